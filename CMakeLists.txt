@@ -1,0 +1,68 @@
+# SSPH: a LAMMPS plugin for solid-body SPH of porous agglomerates
+# (Schaefer, Speith & Kley 2007).  Built against a LAMMPS source tree and
+# the CMake build of that tree (scripts/setup.sh provides both).
+cmake_minimum_required(VERSION 3.20)
+project(ssph VERSION 0.1 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are not allowed; use a build folder")
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (the folder holding src/ and cmake/)")
+set(LAMMPS_BUILD_DIR "" CACHE PATH "CMake build folder of that tree (holds liblammps.so and lmp)")
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/lammps.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS source tree")
+endif()
+if(NOT EXISTS "${LAMMPS_BUILD_DIR}/CMakeCache.txt")
+  message(FATAL_ERROR "LAMMPS_BUILD_DIR='${LAMMPS_BUILD_DIR}' is not a LAMMPS CMake build folder")
+endif()
+
+# Use exactly the MPI, OpenMP and integer sizes of the LAMMPS build.
+load_cache("${LAMMPS_BUILD_DIR}" READ_WITH_PREFIX LMP_ BUILD_MPI BUILD_OMP LAMMPS_SIZES)
+set(BUILD_MPI ${LMP_BUILD_MPI} CACHE BOOL "" FORCE)
+set(BUILD_OMP ${LMP_BUILD_OMP} CACHE BOOL "" FORCE)
+set(LAMMPS_SIZES ${LMP_LAMMPS_SIZES} CACHE STRING "" FORCE)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+set(LAMMPS_HEADER_DIR "${LAMMPS_SOURCE_DIR}/src")
+list(APPEND CMAKE_MODULE_PATH "${LAMMPS_SOURCE_DIR}/examples/plugins")
+include(CheckIncludeFileCXX)
+include(LAMMPSInterfaceCXX)    # target 'lammps': headers, MPI, OpenMP, sizes
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# pure physics, no LAMMPS
+add_library(ssph_physics STATIC src/physics/material.cpp)
+target_include_directories(ssph_physics PUBLIC "${CMAKE_SOURCE_DIR}/src")
+target_link_libraries(ssph_physics PUBLIC Eigen3::Eigen)
+target_compile_options(ssph_physics PRIVATE -Wall -Wextra)
+
+# the plugin: one shared object, auto-loadable from LAMMPS_PLUGIN_PATH
+add_library(ssphplugin MODULE
+  src/ssphplugin.cpp
+  src/pair_ssph.cpp
+  src/fix_ssph.cpp
+  src/fix_ssph_adjust_dt.cpp
+  src/compute_ssph_atom.cpp)
+target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
+target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic"
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")
+
+# the lmp wrapper that finds the plugin
+set(LMP_EXECUTABLE "${LAMMPS_BUILD_DIR}/lmp")
+configure_file(scripts/lmp-ssph.in "${CMAKE_BINARY_DIR}/lmp-ssph" @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+option(SSPH_TESTS "Build the unit tests" ON)
+if(SSPH_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

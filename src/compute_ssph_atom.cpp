@@ -1,0 +1,111 @@
+/* ----------------------------------------------------------------------
+   SSPH plugin: compute ssph/atom
+     compute ID group ssph/atom q1 q2 ...
+     q = rho pressure cs cl sxx syy szz sxy sxz syz vonmises nneigh corrected drho
+------------------------------------------------------------------------- */
+
+#include "compute_ssph_atom.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_ssph.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "compute ssph/atom", error);
+  static const std::map<std::string, int> names = {
+      {"rho", RHO},     {"pressure", PRESSURE}, {"cs", CS},           {"cl", CL},
+      {"sxx", SXX},     {"syy", SYY},           {"szz", SZZ},         {"sxy", SXY},
+      {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
+      {"corrected", CORRECTED}, {"drho", DRHO}};
+  for (int iarg = 3; iarg < narg; iarg++) {
+    auto it = names.find(arg[iarg]);
+    if (it == names.end())
+      error->all(FLERR, iarg,
+                 "Unknown compute ssph/atom quantity {} (rho pressure cs cl sxx syy szz sxy sxz "
+                 "syz vonmises nneigh corrected drho)", arg[iarg]);
+    which.push_back(it->second);
+  }
+  peratom_flag = 1;
+  size_peratom_cols = which.size() == 1 ? 0 : which.size();
+}
+
+ComputeSSPHAtom::~ComputeSSPHAtom()
+{
+  memory->destroy(vec);
+  memory->destroy(arr);
+}
+
+void ComputeSSPHAtom::init()
+{
+  auto fixes = modify->get_fix_by_style("^ssph$");
+  if (fixes.empty()) error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires fix ssph");
+  fix = dynamic_cast<FixSSPH *>(fixes.front());
+}
+
+// Values are those of the last force evaluation (rho is the current state).
+double ComputeSSPHAtom::value(int q, int i) const
+{
+  const double *s = fix->S[i];
+  switch (q) {
+    case RHO: return fix->rho[i];
+    case PRESSURE: return fix->pressure[i];
+    case CS: return fix->cs[i];
+    case CL: return fix->cl[i];
+    case SXX: return s[0];
+    case SYY: return s[1];
+    case SZZ: return s[2];
+    case SXY: return s[3];
+    case SXZ: return s[4];
+    case SYZ: return s[5];
+    case VONMISES: {
+      // sqrt(3 J2), J2 = 1/2 S:S
+      const double ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
+          2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+      return std::sqrt(1.5 * ss);
+    }
+    case NNEIGH: return fix->nneigh[i];
+    case CORRECTED: return fix->corrected[i];
+    case DRHO: return fix->drho[i];
+  }
+  return 0.0;
+}
+
+void ComputeSSPHAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    if (which.size() == 1) {
+      memory->destroy(vec);
+      memory->create(vec, nmax, "ssph/atom:vector");
+      vector_atom = vec;
+    } else {
+      memory->destroy(arr);
+      memory->create(arr, nmax, which.size(), "ssph/atom:array");
+      array_atom = arr;
+    }
+  }
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const bool in = mask[i] & groupbit;
+    if (which.size() == 1) vec[i] = in ? value(which[0], i) : 0.0;
+    else
+      for (size_t k = 0; k < which.size(); k++) arr[i][k] = in ? value(which[k], i) : 0.0;
+  }
+}
+
+double ComputeSSPHAtom::memory_usage()
+{
+  return (double) nmax * which.size() * sizeof(double);
+}

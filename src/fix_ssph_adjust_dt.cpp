@@ -1,0 +1,150 @@
+/* ----------------------------------------------------------------------
+   SSPH plugin: fix ssph/adjust_dt -- adaptive time step
+     dt = min( cfl * min h/(c_L + approach speed),      (Courant, per pair)
+               force * min sqrt(h m / |f|),             (acceleration)
+               strain / max |eps_dot|,                  (strain increment)
+               dtmax )
+------------------------------------------------------------------------- */
+
+#include "fix_ssph_adjust_dt.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "integrate.h"
+#include "modify.h"
+#include "output.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixSSPHAdjustDt::FixSSPHAdjustDt(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), cfl(0.3), force_factor(0.25), strain_increment(0.0), dtmax(0.0),
+    limits{0, 0, 0, 0}, have_dt(false)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix ssph/adjust_dt", error);
+  cfl = utils::numeric(FLERR, arg[3], false, lmp);
+  if (!(cfl > 0.0 && cfl <= 1.0)) error->all(FLERR, 3, "Fix ssph/adjust_dt Courant factor must be in (0,1]");
+  int iarg = 4;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix ssph/adjust_dt " + key, error);
+    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (key == "force") force_factor = v;
+    else if (key == "strain") strain_increment = v;
+    else if (key == "max") dtmax = v;
+    else error->all(FLERR, iarg, "Unknown fix ssph/adjust_dt keyword {}", key);
+    if (v < 0.0) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt {} must be >= 0", key);
+    iarg += 2;
+  }
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  extscalar = 0;
+  extvector = 0;
+  global_freq = 1;
+  restart_global = 1;
+  nevery = 1;
+}
+
+int FixSSPHAdjustDt::setmask()
+{
+  return END_OF_STEP;
+}
+
+void FixSSPHAdjustDt::init()
+{
+  int dim;
+  if (!force->pair || !force->pair->extract("ssph/dt_cfl", dim))
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt requires pair style ssph");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt does not support run_style respa");
+}
+
+void FixSSPHAdjustDt::setup(int)
+{
+  if (!have_dt) adjust();
+}
+
+void FixSSPHAdjustDt::end_of_step()
+{
+  adjust();
+}
+
+void FixSSPHAdjustDt::adjust()
+{
+  int dim;
+  const double big = std::numeric_limits<double>::max();
+  const double *dtc = (double *) force->pair->extract("ssph/dt_cfl", dim);
+  const double *srmax = (double *) force->pair->extract("ssph/strain_rate_max", dim);
+  const double *htype = (double *) force->pair->extract("ssph/h", dim);
+
+  double local[3] = {*dtc, big, 0.0};
+  double **f = atom->f;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  int *type = atom->type;
+  if (force_factor > 0.0) {
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double fsq = f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2];
+      if (fsq <= 0.0) continue;
+      const double m = rmass ? rmass[i] : mass[type[i]];
+      const double t = std::sqrt(htype[type[i]] * m / std::sqrt(fsq));
+      if (t < local[1]) local[1] = t;
+    }
+  }
+  local[2] = -*srmax;    // so that one MIN reduction serves all three
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
+
+  limits[0] = cfl * global[0];
+  limits[1] = force_factor > 0.0 ? force_factor * global[1] : big;
+  limits[2] = (strain_increment > 0.0 && global[2] < 0.0) ? strain_increment / (-global[2]) : big;
+  double dt = std::min(limits[0], std::min(limits[1], limits[2]));
+  if (dtmax > 0.0) dt = std::min(dt, dtmax);
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt computed an invalid time step {}", dt);
+  limits[3] = dt;
+  have_dt = true;
+
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+double FixSSPHAdjustDt::compute_scalar()
+{
+  return update->dt;
+}
+
+// 1 = Courant limit, 2 = force limit, 3 = strain limit, 4 = chosen dt
+double FixSSPHAdjustDt::compute_vector(int n)
+{
+  return limits[n];
+}
+
+void FixSSPHAdjustDt::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    int size = sizeof(double);
+    double flag = have_dt ? 1.0 : 0.0;
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&flag, sizeof(double), 1, fp);
+  }
+}
+
+void FixSSPHAdjustDt::restart(char *buf)
+{
+  have_dt = ((double *) buf)[0] > 0.0;
+}

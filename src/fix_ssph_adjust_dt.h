@@ -1,0 +1,40 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SSPH plugin: fix ssph/adjust_dt -- adaptive time step
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ssph/adjust_dt,FixSSPHAdjustDt);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SSPH_ADJUST_DT_H
+#define LMP_FIX_SSPH_ADJUST_DT_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixSSPHAdjustDt : public Fix {
+ public:
+  FixSSPHAdjustDt(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  double cfl, force_factor, strain_increment, dtmax;
+  double limits[4];    // last dt from: cfl, force, strain, chosen
+  bool have_dt;        // dt already set by this fix (continue without re-evaluation)
+  void adjust();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,536 @@
+/* ----------------------------------------------------------------------
+   SSPH plugin: pair ssph -- elastic-plastic solid SPH
+   continuity, momentum with the full stress tensor, Hooke/Jaumann,
+   corrected velocity gradient, Monaghan artificial viscosity
+------------------------------------------------------------------------- */
+
+#include "pair_ssph.h"
+
+#include "fix_ssph.h"
+#include "physics/correction.h"
+#include "physics/hooke.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+
+PairSSPH::PairSSPH(LAMMPS *lmp) :
+    Pair(lmp), correction(true), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
+    hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr), nmax(0), G(nullptr), B(nullptr),
+    fix(nullptr), dt_cfl(0.0), strain_rate_max(0.0)
+{
+  single_enable = 0;
+  restartinfo = 0;
+  one_coeff = 1;
+  manybody_flag = 1;
+  comm_forward = 12;
+  comm_reverse = 16;
+}
+
+PairSSPH::~PairSSPH()
+{
+  memory->destroy(G);
+  memory->destroy(B);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(hij);
+    memory->destroy(alpha_ij);
+    memory->destroy(beta_ij);
+  }
+}
+
+void PairSSPH::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(hij, n, n, "pair:hij");
+  memory->create(alpha_ij, n, n, "pair:alpha_ij");
+  memory->create(beta_ij, n, n, "pair:beta_ij");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style ssph [correction yes|no] [correction_limit L]
+                   [viscosity switched|standard|off]
+------------------------------------------------------------------------- */
+
+void PairSSPH::settings(int narg, char **arg)
+{
+  correction = true;
+  correction_limit = 5.0;
+  av_mode = ssph::ViscosityMode::SWITCHED;
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style ssph " + key, error);
+    if (key == "correction") {
+      correction = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (key == "correction_limit") {
+      correction_limit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(correction_limit > 1.0))
+        error->all(FLERR, iarg + 1, "Pair style ssph correction_limit must be > 1");
+    } else if (key == "viscosity") {
+      const std::string mode = arg[iarg + 1];
+      if (mode == "switched") av_mode = ssph::ViscosityMode::SWITCHED;
+      else if (mode == "standard") av_mode = ssph::ViscosityMode::STANDARD;
+      else if (mode == "off") av_mode = ssph::ViscosityMode::OFF;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair style ssph viscosity mode {} (switched, standard, off)", mode);
+    } else {
+      error->all(FLERR, iarg, "Unknown pair style ssph keyword {}", key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * file mat_1 ... mat_N h h_1 [... h_N]
+------------------------------------------------------------------------- */
+
+void PairSSPH::coeff(int narg, char **arg)
+{
+  const int ntypes = atom->ntypes;
+  if (!allocated) allocate();
+  if (narg < 3 + ntypes + 2)
+    error->all(FLERR, "Incorrect args for pair coefficients: expected "
+               "'pair_coeff * * <file> <material per type ({})> h <h per type or one h>'", ntypes);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair style ssph requires 'pair_coeff * * <file> ...'");
+
+  // read the material file on rank 0 and broadcast its text
+  matfile = arg[2];
+  std::string text;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(matfile, lmp, nullptr);
+    if (!fp) error->one(FLERR, "Cannot open SSPH material file {}: {}", matfile, utils::getsyserror());
+    char buf[4096];
+    size_t nread;
+    while ((nread = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, nread);
+    fclose(fp);
+  }
+  int len = text.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  text.resize(len);
+  MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
+
+  ssph::MaterialFile file;
+  try {
+    file = ssph::parse_material_file(text);
+  } catch (ssph::MaterialError &e) {
+    error->all(FLERR, "SSPH material file {}: {}", matfile, e.what());
+  }
+  if (file.units != update->unit_style)
+    error->all(FLERR, "SSPH material file {} is in {} units but {} units are in use", matfile,
+               file.units, update->unit_style);
+
+  materials.clear();
+  type2mat.assign(ntypes + 1, -1);
+  std::vector<std::string> names;
+  for (int i = 1; i <= ntypes; i++) {
+    const std::string name = arg[2 + i];
+    if (name == "NULL") continue;
+    int m = 0;
+    while (m < (int) names.size() && names[m] != name) m++;
+    if (m == (int) names.size()) {
+      auto it = file.materials.find(name);
+      if (it == file.materials.end())
+        error->all(FLERR, 2 + i, "Material {} not found in SSPH material file {}", name, matfile);
+      try {
+        materials.push_back(ssph::make_material(it->second));
+      } catch (ssph::MaterialError &e) {
+        error->all(FLERR, "SSPH material file {}: {}", matfile, e.what());
+      }
+      names.push_back(name);
+    }
+    type2mat[i] = m;
+  }
+  if (materials.empty()) error->all(FLERR, "Pair style ssph: all atom types are mapped to NULL");
+
+  int iarg = 3 + ntypes;
+  if (strcmp(arg[iarg], "h") != 0)
+    error->all(FLERR, iarg, "Expected keyword h after the {} material names, got {}", ntypes,
+               arg[iarg]);
+  iarg++;
+  const int nh = narg - iarg;
+  if (nh != 1 && nh != ntypes)
+    error->all(FLERR, iarg, "Keyword h needs 1 or {} smoothing lengths, got {}", ntypes, nh);
+  htype.assign(ntypes + 1, 0.0);
+  for (int i = 1; i <= ntypes; i++) {
+    htype[i] = utils::numeric(FLERR, arg[iarg + (nh == 1 ? 0 : i - 1)], false, lmp);
+    if (!(htype[i] > 0.0))
+      error->all(FLERR, iarg + (nh == 1 ? 0 : i - 1), "Smoothing length h must be > 0");
+  }
+
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) setflag[i][j] = (type2mat[i] >= 0 && type2mat[j] >= 0) ? 1 : 0;
+}
+
+void PairSSPH::init_style()
+{
+  auto fixes = modify->get_fix_by_style("^ssph$");
+  if (fixes.empty())
+    error->all(FLERR, Error::NOLASTLINE,
+               "Pair style ssph requires fix ssph (it holds the per-atom SPH state)");
+  fix = dynamic_cast<FixSSPH *>(fixes.front());
+  if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
+  if (domain->dimension == 2 && domain->zperiodic == 0)
+    error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
+  neighbor->add_request(this);
+
+  const int n = atom->ntypes + 1;
+  kernel.assign(n * n, ssph::CubicSpline(domain->dimension, 1.0));
+}
+
+double PairSSPH::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) error->all(FLERR, Error::NOLASTLINE, "All pair ssph coeffs are not set");
+  const auto &mi = materials[type2mat[i]];
+  const auto &mj = materials[type2mat[j]];
+  hij[i][j] = hij[j][i] = 0.5 * (htype[i] + htype[j]);
+  alpha_ij[i][j] = alpha_ij[j][i] = 0.5 * (mi.av_alpha + mj.av_alpha);
+  beta_ij[i][j] = beta_ij[j][i] = 0.5 * (mi.av_beta + mj.av_beta);
+  const int n = atom->ntypes + 1;
+  kernel[i * n + j] = kernel[j * n + i] = ssph::CubicSpline(domain->dimension, hij[i][j]);
+  return 2.0 * hij[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->grow(G, nmax, 9, "pair:G");
+    memory->grow(B, nmax, 6, "pair:B");
+  }
+
+  // 1) state of the owned atoms at the force evaluation: predicted rho*, S*,
+  //    pressure and sound speeds from the EOS, sigma/rho^2
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  int *type = atom->type;
+  const double dtp = fix->dt_predict;
+  for (int i = 0; i < nlocal; i++) {
+    const ssph::Material *mat = material(type[i]);
+    if (!mat) continue;
+    if (fix->rho[i] <= 0.0) fix->rho[i] = mat->rho0;    // unset: start at rest density
+    const double r = fix->rho[i] + dtp * fix->drho[i];
+    if (!(r > 0.0) || !std::isfinite(r))
+      error->one(FLERR, "Pair ssph: atom {} has non-positive or non-finite density {}",
+                 atom->tag[i], r);
+    double p, c;
+    mat->eos->evaluate(r, nullptr, p, c);
+    fix->rho_star[i] = r;
+    fix->pressure[i] = p;
+    fix->cs[i] = c;
+    fix->cl[i] = std::sqrt(c * c + 4.0 * mat->mu / (3.0 * r));
+    const double ir2 = 1.0 / (r * r);
+    double *sg = fix->sig[i];
+    if (mat->has_strength()) {
+      const double *s = fix->S[i];
+      const double *ds = fix->dS[i];
+      for (int k = 0; k < 6; k++) sg[k] = (s[k] + dtp * ds[k]) * ir2;
+    } else {
+      for (int k = 0; k < 6; k++) sg[k] = 0.0;
+    }
+    sg[0] -= p * ir2;
+    sg[1] -= p * ir2;
+    sg[2] -= p * ir2;
+  }
+
+  // 2) ghosts get rho*, c, c_L, sigma/rho^2 and the predicted velocity
+  comm->forward_comm(this);
+
+  const int nclear = force->newton_pair ? nall : nlocal;
+  for (int i = 0; i < nclear; i++) {
+    for (int k = 0; k < 9; k++) G[i][k] = 0.0;
+    for (int k = 0; k < 6; k++) B[i][k] = 0.0;
+    fix->nneigh[i] = 0;
+  }
+
+  // 3) pair loop: forces, velocity-gradient sums, neighbour counts
+  dt_cfl = std::numeric_limits<double>::max();
+  if (force->newton_pair) {
+    if (correction) pair_loop<1, 1>();
+    else pair_loop<1, 0>();
+  } else {
+    if (correction) pair_loop<0, 1>();
+    else pair_loop<0, 0>();
+  }
+
+  // 4) ghost contributions back to their owners
+  if (force->newton_pair) comm->reverse_comm(this);
+
+  // 5) per-atom rates
+  finish_atoms();
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+template <int NEWTON, int CORR> void PairSSPH::pair_loop()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+
+  const double *rho = fix->rho_star;
+  const double *cs = fix->cs;
+  const double *cl = fix->cl;
+  double **sig = fix->sig;
+  double **vest = fix->vest;
+  int *nn = fix->nneigh;
+  double dtmin = dt_cfl;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (type2mat[itype] < 0) continue;
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const double Vi = mi / rho[i];
+    const double *si = sig[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+    double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double Bi[6] = {0, 0, 0, 0, 0, 0};
+    int nni = 0;
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      if (rsq >= cutsq[itype][jtype]) continue;
+
+      const double r = std::sqrt(rsq);
+      const double h = hij[itype][jtype];
+      const double dwr = kernel[itype * ntp1 + jtype].dw_over_r(r);
+      const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
+
+      const double dvx = vest[j][0] - vxi, dvy = vest[j][1] - vyi, dvz = vest[j][2] - vzi;
+      const double vdotx = -(dvx * delx + dvy * dely + dvz * delz);    // v_ij . x_ij
+
+      const double cbar = 0.5 * (cs[i] + cs[j]);
+      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, cbar, 0.5 * (rho[i] + rho[j]),
+                                             alpha_ij[itype][jtype], beta_ij[itype][jtype]);
+
+      // momentum: dv_i/dt = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) grad_i W_ij
+      const double *sj = sig[j];
+      const double txx = si[0] + sj[0] - pi_ij, tyy = si[1] + sj[1] - pi_ij,
+                   tzz = si[2] + sj[2] - pi_ij;
+      const double txy = si[3] + sj[3], txz = si[4] + sj[4], tyz = si[5] + sj[5];
+      const double mj = rmass ? rmass[j] : mass[jtype];
+      const double mm = mi * mj;
+      const double fx = mm * (txx * gx + txy * gy + txz * gz);
+      const double fy = mm * (txy * gx + tyy * gy + tyz * gz);
+      const double fz = mm * (txz * gx + tyz * gy + tzz * gz);
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+
+      // velocity-gradient sums, shared by i and j (same outer products)
+      const double Vj = mj / rho[j];
+      const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
+                           dvy * gz, dvz * gx, dvz * gy, dvz * gz};
+      for (int k = 0; k < 9; k++) Gi[k] += Vj * o[k];
+      double b[6];
+      if (CORR) {
+        const double w = -dwr;
+        b[0] = w * delx * delx; b[1] = w * dely * dely; b[2] = w * delz * delz;
+        b[3] = w * delx * dely; b[4] = w * delx * delz; b[5] = w * dely * delz;
+        for (int k = 0; k < 6; k++) Bi[k] += Vj * b[k];
+      }
+      nni++;
+
+      if (NEWTON || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        double *Gj = G[j];
+        for (int k = 0; k < 9; k++) Gj[k] += Vi * o[k];
+        if (CORR) {
+          double *Bj = B[j];
+          for (int k = 0; k < 6; k++) Bj[k] += Vi * b[k];
+        }
+        nn[j]++;
+      }
+
+      // time step: signal speed of the pair
+      const double approach = vdotx < 0.0 ? -vdotx / r : 0.0;
+      const double dtp = h / (0.5 * (cl[i] + cl[j]) + approach);
+      if (dtp < dtmin) dtmin = dtp;
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    for (int k = 0; k < 9; k++) G[i][k] += Gi[k];
+    if (CORR)
+      for (int k = 0; k < 6; k++) B[i][k] += Bi[k];
+    nn[i] += nni;
+  }
+  dt_cfl = dtmin;
+}
+
+// Corrected velocity gradient L = G C, continuity and Hooke/Jaumann rates.
+void PairSSPH::finish_atoms()
+{
+  const int nlocal = atom->nlocal;
+  const int dim = domain->dimension;
+  int *type = atom->type;
+  const double dtp = fix->dt_predict;
+  double srmax = 0.0;
+  int nfall = 0;
+
+  for (int i = 0; i < nlocal; i++) {
+    const ssph::Material *mat = material(type[i]);
+    const int itype = type[i];
+    if (!mat) {
+      fix->drho_new[i] = 0.0;
+      for (int k = 0; k < 6; k++) fix->dS_new[i][k] = 0.0;
+      continue;
+    }
+    // atoms without neighbours still limit the step by their own signal time
+    const double dta = htype[itype] / fix->cl[i];
+    if (dta < dt_cfl) dt_cfl = dta;
+
+    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Gm(G[i]);
+    // continuity with the uncorrected divergence (the paper corrects only the
+    // strain and rotation rates)
+    fix->drho_new[i] = -fix->rho_star[i] * Gm.trace();
+
+    if (!mat->has_strength()) {
+      for (int k = 0; k < 6; k++) fix->dS_new[i][k] = 0.0;
+      fix->corrected[i] = 0;
+      continue;
+    }
+    Eigen::Matrix3d L = Gm;
+    fix->corrected[i] = 0;
+    if (correction) {
+      const double *b = B[i];
+      Eigen::Matrix3d Bm;
+      Bm << b[0], b[3], b[4], b[3], b[1], b[5], b[4], b[5], b[2];
+      const auto res = ssph::correction_tensor(Bm, dim, correction_limit);
+      if (res.corrected) {
+        L = Gm * res.C;
+        fix->corrected[i] = 1;
+      } else {
+        nfall++;
+      }
+    }
+    const double *s = fix->S[i];
+    const double *ds = fix->dS[i];
+    Eigen::Matrix3d Sm;
+    Sm << s[0] + dtp * ds[0], s[3] + dtp * ds[3], s[4] + dtp * ds[4], s[3] + dtp * ds[3],
+        s[1] + dtp * ds[1], s[5] + dtp * ds[5], s[4] + dtp * ds[4], s[5] + dtp * ds[5],
+        s[2] + dtp * ds[2];
+    const Eigen::Matrix3d dSm = ssph::jaumann_stress_rate(L, Sm, mat->mu);
+    double *out = fix->dS_new[i];
+    out[0] = dSm(0, 0); out[1] = dSm(1, 1); out[2] = dSm(2, 2);
+    out[3] = dSm(0, 1); out[4] = dSm(0, 2); out[5] = dSm(1, 2);
+    const double sr = (0.5 * (L + L.transpose())).norm();
+    if (sr > srmax) srmax = sr;
+  }
+  strain_rate_max = srmax;
+  fix->nfallback_local = nfall;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const int j = list[ii];
+    buf[m++] = fix->rho_star[j];
+    buf[m++] = fix->cs[j];
+    buf[m++] = fix->cl[j];
+    for (int k = 0; k < 6; k++) buf[m++] = fix->sig[j][k];
+    for (int k = 0; k < 3; k++) buf[m++] = fix->vest[j][k];
+  }
+  return m;
+}
+
+void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    fix->rho_star[i] = buf[m++];
+    fix->cs[i] = buf[m++];
+    fix->cl[i] = buf[m++];
+    for (int k = 0; k < 6; k++) fix->sig[i][k] = buf[m++];
+    for (int k = 0; k < 3; k++) fix->vest[i][k] = buf[m++];
+  }
+}
+
+int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int k = 0; k < 9; k++) buf[m++] = G[i][k];
+    for (int k = 0; k < 6; k++) buf[m++] = B[i][k];
+    buf[m++] = fix->nneigh[i];
+  }
+  return m;
+}
+
+void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const int j = list[ii];
+    for (int k = 0; k < 9; k++) G[j][k] += buf[m++];
+    for (int k = 0; k < 6; k++) B[j][k] += buf[m++];
+    fix->nneigh[j] += static_cast<int>(buf[m++]);
+  }
+}
+
+void *PairSSPH::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "ssph/dt_cfl") == 0) return &dt_cfl;
+  if (strcmp(str, "ssph/strain_rate_max") == 0) return &strain_rate_max;
+  if (strcmp(str, "ssph/h") == 0) {
+    dim = 1;
+    return htype.data();
+  }
+  return nullptr;
+}
+
+double PairSSPH::memory_usage()
+{
+  return (double) nmax * 15 * sizeof(double);
+}

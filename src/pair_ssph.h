@@ -1,0 +1,80 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SSPH plugin: solid-body SPH for porous agglomerates (Schaefer et al. 2007)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(ssph,PairSSPH);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SSPH_H
+#define LMP_PAIR_SSPH_H
+
+#include "pair.h"
+
+#include "physics/kernel.h"
+#include "physics/material.h"
+#include "physics/viscosity.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairSSPH : public Pair {
+ public:
+  PairSSPH(class LAMMPS *);
+  ~PairSSPH() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // material of an atom type (nullptr if the type is mapped to NULL)
+  const ssph::Material *material(int itype) const
+  {
+    return type2mat[itype] < 0 ? nullptr : &materials[type2mat[itype]];
+  }
+
+ protected:
+  // settings
+  bool correction;               // apply the correction tensor to the velocity gradient
+  double correction_limit;       // eigenvalues of B must lie in [1/limit, limit]
+  ssph::ViscosityMode av_mode;
+
+  // materials and per-type data
+  std::string matfile;
+  std::vector<ssph::Material> materials;
+  std::vector<int> type2mat;         // -1 = NULL
+  std::vector<double> htype;         // smoothing length per type
+  std::vector<ssph::CubicSpline> kernel;    // per type pair, h_ij = (h_i + h_j)/2
+  double **hij, **alpha_ij, **beta_ij;
+
+  // per-atom work arrays (owned + ghost)
+  int nmax;
+  double **G;    // sum_j V_j (v_j - v_i) (x) grad_i W_ij   (row-major 3x3)
+  double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
+
+  class FixSSPH *fix;
+
+  // time-step limits of the last evaluation (this rank)
+  double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
+  double strain_rate_max;    // max |eps_dot| (Frobenius)
+
+  void allocate();
+  template <int NEWTON, int CORR> void pair_loop();
+  void finish_atoms();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,56 @@
+// Equation-of-state interface and the non-porous EOS of the elastic core.
+//   linear:     p = K (rho/rho0 - 1),               c^2 = K/rho0
+//   murnaghan:  p = K0/n ((rho/rho0)^n - 1),        c^2 = (K0/rho0) (rho/rho0)^(n-1)
+// The porous Sirono EOS plugs into the same interface; per-particle history
+// (e.g. the reference density rho0') lives in `state` (nstate() values).
+#pragma once
+
+#include <cmath>
+#include <memory>
+
+namespace ssph {
+
+class Eos {
+ public:
+  virtual ~Eos() = default;
+  // Number of per-particle history values this EOS keeps.
+  virtual int nstate() const { return 0; }
+  // Initial history for a particle at the reference density.
+  virtual void init_state(double * /*state*/) const {}
+  // Pressure p and bulk sound speed c at density rho.  May update `state`.
+  virtual void evaluate(double rho, double *state, double &p, double &c) const = 0;
+  // Bulk modulus at the reference state (used for checks and time steps).
+  virtual double bulk_modulus() const = 0;
+};
+
+class LinearEos final : public Eos {
+ public:
+  LinearEos(double rho0, double K) : rho0_(rho0), K_(K), c_(std::sqrt(K / rho0)) {}
+  void evaluate(double rho, double *, double &p, double &c) const override
+  {
+    p = K_ * (rho / rho0_ - 1.0);
+    c = c_;
+  }
+  double bulk_modulus() const override { return K_; }
+
+ private:
+  double rho0_, K_, c_;
+};
+
+class MurnaghanEos final : public Eos {
+ public:
+  MurnaghanEos(double rho0, double K0, double n) : rho0_(rho0), K0_(K0), n_(n) {}
+  void evaluate(double rho, double *, double &p, double &c) const override
+  {
+    const double phi = rho / rho0_;
+    const double phin1 = std::pow(phi, n_ - 1.0);
+    p = K0_ / n_ * (phin1 * phi - 1.0);
+    c = std::sqrt(K0_ / rho0_ * phin1);
+  }
+  double bulk_modulus() const override { return K0_; }
+
+ private:
+  double rho0_, K0_, n_;
+};
+
+}    // namespace ssph

@@ -1,0 +1,62 @@
+// Material parameter files (potentials/*.ssph) and the materials built from them.
+//
+// File format: the first line carries "UNITS: <style>" (LAMMPS potential
+// file convention); '#' starts a comment; materials are blocks
+//   material <name>
+//     <key> <value>
+//     ...
+//   end
+// Keys (all SI-like "per unit" quantities in the stated units):
+//   density        reference density rho0                      (required, > 0)
+//   eos            linear | murnaghan                          (required)
+//   bulk_modulus   K (linear) or K0 (murnaghan)                (required, > 0)
+//   murnaghan_n    exponent n                                  (murnaghan, > 0)
+//   shear_modulus  mu; 0 = no strength (no deviatoric stress)  (default 0, >= 0)
+//   av_alpha       Monaghan alpha                              (default 1, >= 0)
+//   av_beta        Monaghan beta                               (default 0, >= 0)
+#pragma once
+
+#include "eos.h"
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ssph {
+
+struct MaterialSpec {
+  std::string name;
+  int line = 0;                                  // line of "material <name>"
+  std::map<std::string, std::string> values;     // key -> value text
+  std::map<std::string, int> lines;              // key -> line number
+};
+
+struct MaterialFile {
+  std::string units;                             // from the UNITS: tag
+  std::map<std::string, MaterialSpec> materials;
+};
+
+struct Material {
+  std::string name;
+  double rho0 = 0.0;
+  double mu = 0.0;         // shear modulus; 0 = no deviatoric stress
+  double av_alpha = 1.0;
+  double av_beta = 0.0;
+  std::shared_ptr<const Eos> eos;
+  bool has_strength() const { return mu > 0.0; }
+};
+
+class MaterialError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parse the text of a material file; throws MaterialError with a line number.
+MaterialFile parse_material_file(const std::string &text);
+
+// Validate a parsed block and build the material; throws MaterialError.
+Material make_material(const MaterialSpec &spec);
+
+}    // namespace ssph

@@ -1,0 +1,25 @@
+// Artificial viscosity of Monaghan (1983):
+//   mu_ij = h_ij (v_ij . x_ij) / (r_ij^2 + eta^2 h_ij^2),   eta^2 = 0.01,
+//   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij   if v_ij . x_ij < 0,
+// with v_ij = v_i - v_j, x_ij = x_i - x_j, c_ij and rho_ij pair means.
+// Modes: STANDARD acts on every approaching pair; SWITCHED (Sirono 2004,
+// the paper) only when the approach speed -v_ij.x_ij/r_ij exceeds c_ij;
+// OFF never.
+#pragma once
+
+namespace ssph {
+
+enum class ViscosityMode { OFF, STANDARD, SWITCHED };
+
+// vdotx = v_ij . x_ij, r2 = |x_ij|^2.  Returns Pi_ij (>= 0 for approach).
+inline double monaghan_pi(ViscosityMode mode, double vdotx, double r2, double h, double c, double rho,
+                          double alpha, double beta)
+{
+  if (mode == ViscosityMode::OFF || vdotx >= 0.0) return 0.0;
+  // approach speed > c  <=>  vdotx^2 > c^2 r2 (vdotx < 0 here)
+  if (mode == ViscosityMode::SWITCHED && vdotx * vdotx <= c * c * r2) return 0.0;
+  const double mu = h * vdotx / (r2 + 0.01 * h * h);
+  return (-alpha * c * mu + beta * mu * mu) / rho;
+}
+
+}    // namespace ssph

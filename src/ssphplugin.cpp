@@ -1,0 +1,67 @@
+/* ----------------------------------------------------------------------
+   SSPH plugin entry: registers all styles of the package
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+
+#include "version.h"
+
+#include "compute_ssph_atom.h"
+#include "fix_ssph.h"
+#include "fix_ssph_adjust_dt.h"
+#include "pair_ssph.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *pair_ssph_creator(LAMMPS *lmp)
+{
+  return new PairSSPH(lmp);
+}
+
+static Fix *fix_ssph_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixSSPH(lmp, argc, argv);
+}
+
+static Fix *fix_ssph_adjust_dt_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixSSPHAdjustDt(lmp, argc, argv);
+}
+
+static Compute *compute_ssph_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeSSPHAtom(lmp, argc, argv);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.author = "SSPH developers";
+  plugin.handle = handle;
+
+  plugin.style = "pair";
+  plugin.name = "ssph";
+  plugin.info = "SSPH solid-body SPH pair style (Schaefer, Speith & Kley 2007)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_ssph_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "ssph";
+  plugin.info = "SSPH per-atom state and time integration";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_ssph_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "ssph/adjust_dt";
+  plugin.info = "SSPH adaptive time step";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_ssph_adjust_dt_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "ssph/atom";
+  plugin.info = "SSPH per-atom quantities";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_ssph_atom_creator;
+  (*register_plugin)(&plugin, lmp);
+}

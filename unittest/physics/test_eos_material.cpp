@@ -1,0 +1,119 @@
+#include "physics/material.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using namespace ssph;
+
+namespace {
+
+const char *good = R"(# UNITS: si DATE: 2026-12-13
+material elastic
+  density       100.0
+  eos           linear
+  bulk_modulus  6.0e5
+  shear_modulus 3.0e5
+  av_alpha      1.0
+  av_beta       2.0
+end
+material murn   # Murnaghan
+  density 1000
+  eos murnaghan
+  bulk_modulus 2e9
+  murnaghan_n 7
+end
+)";
+
+std::string error_of(const std::string &text, const std::string &name)
+{
+  try {
+    auto f = parse_material_file(text);
+    make_material(f.materials.at(name));
+  } catch (MaterialError &e) {
+    return e.what();
+  }
+  return "";
+}
+
+}    // namespace
+
+TEST(Material, ParseAndBuild)
+{
+  auto f = parse_material_file(good);
+  EXPECT_EQ(f.units, "si");
+  ASSERT_EQ(f.materials.size(), 2u);
+  auto m = make_material(f.materials.at("elastic"));
+  EXPECT_EQ(m.rho0, 100.0);
+  EXPECT_EQ(m.mu, 3.0e5);
+  EXPECT_EQ(m.av_alpha, 1.0);
+  EXPECT_EQ(m.av_beta, 2.0);
+  EXPECT_TRUE(m.has_strength());
+  auto w = make_material(f.materials.at("murn"));
+  EXPECT_FALSE(w.has_strength());
+  EXPECT_EQ(w.av_alpha, 1.0);    // defaults
+  EXPECT_EQ(w.av_beta, 0.0);
+}
+
+// p = K (rho/rho0 - 1): slope K/rho0, c = sqrt(K/rho0) (77.46 m/s for the paper's ice).
+TEST(Eos, Linear)
+{
+  LinearEos eos(100.0, 6.0e5);
+  double p, c;
+  eos.evaluate(110.0, nullptr, p, c);
+  EXPECT_NEAR(p, 6.0e4, 1e-9);
+  EXPECT_NEAR(c, std::sqrt(6.0e3), 1e-12);
+  eos.evaluate(100.0, nullptr, p, c);
+  EXPECT_EQ(p, 0.0);
+  eos.evaluate(90.0, nullptr, p, c);
+  EXPECT_NEAR(p, -6.0e4, 1e-9);
+}
+
+// p = K0/n ((rho/rho0)^n - 1); c^2 = dp/drho, checked by a central difference.
+TEST(Eos, Murnaghan)
+{
+  MurnaghanEos eos(1000.0, 2.0e9, 7.0);
+  double p, c;
+  eos.evaluate(1000.0, nullptr, p, c);
+  EXPECT_EQ(p, 0.0);
+  EXPECT_NEAR(c, std::sqrt(2.0e6), 1e-9);
+  eos.evaluate(1100.0, nullptr, p, c);
+  EXPECT_NEAR(p, 2.0e9 / 7.0 * (std::pow(1.1, 7) - 1.0), 1e-3);
+  double pp, pm, cc;
+  eos.evaluate(1100.0 + 1e-4, nullptr, pp, cc);
+  eos.evaluate(1100.0 - 1e-4, nullptr, pm, cc);
+  EXPECT_NEAR(c * c, (pp - pm) / 2e-4, 1e-6 * c * c);
+}
+
+TEST(Material, Errors)
+{
+  const std::string hdr = "# UNITS: si\n";
+  EXPECT_NE(error_of(hdr + "material a\n eos linear\n bulk_modulus 1\nend\n", "a").find("missing 'density'"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density -1\n eos linear\n bulk_modulus 1\nend\n", "a")
+                .find("density must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos linear\n bulk_modulus -5\nend\n", "a")
+                .find("bulk_modulus must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos linear\n bulk_modulus 1\n shear_modulus -2\nend\n", "a")
+                .find("shear_modulus must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos tillotson\n bulk_modulus 1\nend\n", "a")
+                .find("unknown eos 'tillotson'"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos linear\n bulk_modulus 1\n colour red\nend\n", "a")
+                .find("unknown key 'colour'"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density abc\n eos linear\n bulk_modulus 1\nend\n", "a")
+                .find("'abc' is not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos murnaghan\n bulk_modulus 1\nend\n", "a")
+                .find("missing 'murnaghan_n'"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n", "a").find("has no 'end'"), std::string::npos);
+  EXPECT_NE(error_of("material a\n density 1\n eos linear\n bulk_modulus 1\nend\n", "a").find("UNITS"),
+            std::string::npos);
+  EXPECT_NE(error_of(hdr + "material a\n density 1 2\nend\n", "a").find("line 3"), std::string::npos);
+}
