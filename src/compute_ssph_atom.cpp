@@ -2,6 +2,7 @@
    SSPH plugin: compute ssph/atom
      compute ID group ssph/atom q1 q2 ...
      q = rho pressure cs cl sxx syy szz sxy sxz syz vonmises nneigh corrected drho
+         dsxx dsyy dszz dsxy dsxz dsyz (stress rates of the last evaluation)
 ------------------------------------------------------------------------- */
 
 #include "compute_ssph_atom.h"
@@ -27,13 +28,14 @@ ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       {"rho", RHO},     {"pressure", PRESSURE}, {"cs", CS},           {"cl", CL},
       {"sxx", SXX},     {"syy", SYY},           {"szz", SZZ},         {"sxy", SXY},
       {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
-      {"corrected", CORRECTED}, {"drho", DRHO}};
+      {"corrected", CORRECTED}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
+      {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}};
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = names.find(arg[iarg]);
     if (it == names.end())
       error->all(FLERR, iarg,
                  "Unknown compute ssph/atom quantity {} (rho pressure cs cl sxx syy szz sxy sxz "
-                 "syz vonmises nneigh corrected drho)", arg[iarg]);
+                 "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz)", arg[iarg]);
     which.push_back(it->second);
   }
   peratom_flag = 1;
@@ -77,6 +79,8 @@ double ComputeSSPHAtom::value(int q, int i) const
     case NNEIGH: return fix->nneigh[i];
     case CORRECTED: return fix->corrected[i];
     case DRHO: return fix->drho[i];
+    case DSXX: case DSYY: case DSZZ: case DSXY: case DSXZ: case DSYZ:
+      return fix->dS[i][q - DSXX];
   }
   return 0.0;
 }

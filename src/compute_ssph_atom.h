@@ -26,7 +26,8 @@ class ComputeSSPHAtom : public Compute {
   double memory_usage() override;
 
  private:
-  enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO };
+  enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO,
+                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ };
   std::vector<int> which;
   int nmax;
   double *vec;

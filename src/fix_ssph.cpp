@@ -26,9 +26,6 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
     nneigh(nullptr), corrected(nullptr), nfallback_local(0)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
-  if (igroup != 0 && comm->me == 0)
-    error->warning(FLERR, "Fix ssph integrates only group {}; pair ssph still acts on all atoms",
-                   arg[1]);
 
   time_integrate = 1;
   restart_peratom = 1;
@@ -65,7 +62,8 @@ FixSSPH::~FixSSPH()
 
 int FixSSPH::setmask()
 {
-  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE;
+  // PRE_FORCE only for setup_pre_force (pre_force itself is a no-op)
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | POST_FORCE | FINAL_INTEGRATE;
 }
 
 void FixSSPH::init()
@@ -84,11 +82,6 @@ void FixSSPH::reset_dt()
 }
 
 // The setup force evaluation sees the full-step state: no prediction.
-void FixSSPH::setup_pre_exchange()
-{
-  dt_predict = 0.0;
-}
-
 void FixSSPH::setup_pre_force(int)
 {
   dt_predict = 0.0;
@@ -132,20 +125,29 @@ void FixSSPH::initial_integrate(int)
   const double dth = 0.5 * dtv;
 
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) {
-      for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
-      continue;
-    }
+    rho[i] += dth * drho[i];
+    for (int k = 0; k < 6; k++) S[i][k] += dth * dS[i][k];
+    if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
     for (int k = 0; k < 3; k++) {
       v[i][k] += dtfm * f[i][k];
       x[i][k] += dtv * v[i][k];
       vest[i][k] = v[i][k] + dtfm * f[i][k];
     }
-    rho[i] += dth * drho[i];
-    for (int k = 0; k < 6; k++) S[i][k] += dth * dS[i][k];
   }
   dt_predict = dth;
+}
+
+// Atoms outside the group were moved (or not) by other fixes: their velocity
+// at the force evaluation is the one those fixes set.
+void FixSSPH::post_integrate()
+{
+  if (igroup == 0) return;
+  double **v = atom->v;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(mask[i] & groupbit))
+      for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
 }
 
 void FixSSPH::post_force(int)
@@ -170,9 +172,9 @@ void FixSSPH::final_integrate()
     if (mask[i] & groupbit) {
       const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
       for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
-      rho[i] += dth * drho_new[i];
-      for (int k = 0; k < 6; k++) S[i][k] += dth * dS_new[i][k];
     }
+    rho[i] += dth * drho_new[i];
+    for (int k = 0; k < 6; k++) S[i][k] += dth * dS_new[i][k];
     drho[i] = drho_new[i];
     for (int k = 0; k < 6; k++) dS[i][k] = dS_new[i][k];
     for (int k = 0; k < 3; k++) vsave[i][k] = v[i][k];

@@ -21,6 +21,9 @@ namespace LAMMPS_NS {
 //            vest = v + dt/2 a (predicted v at the force evaluation);
 //   force:   the pair uses the predicted rho* = rho + dt/2 drho, S* likewise;
 //   final:   v += dt/2 a';  rho += dt/2 drho';  S += dt/2 dS'.
+// x and v are integrated for the atoms of the fix group only (others may be
+// moved by another fix, e.g. fix move, or stay put as a boundary); rho and S
+// evolve for every SPH atom.
 class FixSSPH : public Fix {
   friend class PairSSPH;
   friend class ComputeSSPHAtom;
@@ -30,8 +33,8 @@ class FixSSPH : public Fix {
   ~FixSSPH() override;
   int setmask() override;
   void init() override;
-  void setup_pre_exchange() override;
   void setup_pre_force(int) override;
+  void pre_force(int) override {}
   void setup(int) override;
   void initial_integrate(int) override;
   void post_force(int) override;
@@ -52,7 +55,9 @@ class FixSSPH : public Fix {
   // number of atoms whose correction tensor fell back to the identity (last step)
   int nfallback() const { return nfallback_local; }
 
- protected:
+  void post_integrate() override;
+
+  // Per-atom arrays are public, as those of class Atom, for computes and tests.
   double dtv, dtf;
   double dt_predict;    // rho* = rho + dt_predict * drho at the force evaluation
   int nmax_store;

@@ -113,8 +113,7 @@ void PairSSPH::coeff(int narg, char **arg)
   if (narg < 3 + ntypes + 2)
     error->all(FLERR, "Incorrect args for pair coefficients: expected "
                "'pair_coeff * * <file> <material per type ({})> h <h per type or one h>'", ntypes);
-  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
-    error->all(FLERR, "Pair style ssph requires 'pair_coeff * * <file> ...'");
+  // "* *" is enforced by LAMMPS for one_coeff styles
 
   // read the material file on rank 0 and broadcast its text
   matfile = arg[2];

@@ -9,3 +9,15 @@ add_executable(test_physics
   physics/test_eos_material.cpp)
 target_link_libraries(test_physics PRIVATE ssph_physics GTest::gtest_main)
 gtest_discover_tests(test_physics PROPERTIES LABELS physics)
+
+# layer 2: in-process LAMMPS with the plugin loaded
+add_library(ssph_lammps_test_main STATIC lammps/main.cpp)
+target_link_libraries(ssph_lammps_test_main PUBLIC lammps GTest::gtest)
+add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp)
+target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
+target_compile_definitions(test_lammps PRIVATE
+  SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials")
+target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so" Eigen3::Eigen)
+set_target_properties(test_lammps PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
+add_dependencies(test_lammps ssphplugin)
+gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60)

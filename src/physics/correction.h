@@ -9,7 +9,9 @@
 // isolated particles or pairs) the inverse amplifies noise.  We accept the
 // correction only if every eigenvalue of B lies in [1/limit, limit]
 // (limit = 5 by default, the bound on |C| that miluphcuda uses), otherwise
-// C = identity, i.e. the standard SPH gradient.
+// C = identity, i.e. the standard SPH gradient.  The closed-form eigenvalues
+// serve only the test; they lose digits when eigenvalues are degenerate
+// (a perfect lattice), the cofactor inverse does not.
 #pragma once
 
 #include <Eigen/Dense>
@@ -29,17 +31,16 @@ inline CorrectionResult correction_tensor(const Eigen::Matrix3d &B, int dim, dou
   if (dim == 2) {
     Eigen::Matrix2d b = B.topLeftCorner<2, 2>();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
-    es.computeDirect(b);
+    es.computeDirect(b, Eigen::EigenvaluesOnly);
     const Eigen::Vector2d lam = es.eigenvalues();    // ascending
     if (!(lam(0) >= 1.0 / limit && lam(1) <= limit)) return res;
-    res.C.topLeftCorner<2, 2>() =
-        es.eigenvectors() * lam.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+    res.C.topLeftCorner<2, 2>() = b.inverse();
   } else {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(B);
+    es.computeDirect(B, Eigen::EigenvaluesOnly);
     const Eigen::Vector3d lam = es.eigenvalues();
     if (!(lam(0) >= 1.0 / limit && lam(2) <= limit)) return res;
-    res.C = es.eigenvectors() * lam.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+    res.C = B.inverse();    // cofactor inverse: accurate also for degenerate eigenvalues
   }
   res.corrected = true;
   return res;

@@ -1,0 +1,416 @@
+// In-process LAMMPS tests of the elastic solid core (pair ssph + fix ssph).
+#include "ssph_lammps.h"
+
+#include "force.h"
+#include "modify.h"
+#include "update.h"
+#include "fix_ssph.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using ssph_test::Lmp;
+
+namespace {
+
+const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
+
+// A ball of radius R on an fcc lattice of constant a (paper's ice, elastic).
+std::string ball(double a, double R, const std::string &pair_style = "ssph",
+                 const std::string &material = "ice_elastic")
+{
+  char buf[2048];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                "lattice fcc %g\n"
+                "region box block %g %g %g %g %g %g units box\ncreate_box 1 box\n"
+                "region ball sphere 0 0 0 %g units box\ncreate_atoms 1 region ball\n"
+                "mass 1 %.17g\n"
+                "pair_style %s\npair_coeff * * %s %s h %.17g\n"
+                "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\n",
+                a, -2 * R, 2 * R, -2 * R, 2 * R, -2 * R, 2 * R, R, 100.0 * a * a * a / 4.0,
+                pair_style.c_str(), MAT.c_str(), material.c_str(), 1.3 * a / std::sqrt(2.0),
+                0.2 * a);
+  return buf;
+}
+
+double mass_of(Lmp &l)
+{
+  return l.lmp->atom->mass[1];
+}
+
+}    // namespace
+
+TEST(Plugin, RegistersStyles)
+{
+  Lmp l;
+  EXPECT_EQ(l.lmp->force->pair_map->count("ssph"), 1u);
+  EXPECT_EQ(l.lmp->modify->fix_map->count("ssph"), 1u);
+  EXPECT_EQ(l.lmp->modify->fix_map->count("ssph/adjust_dt"), 1u);
+  EXPECT_EQ(l.lmp->modify->compute_map->count("ssph/atom"), 1u);
+}
+
+// Total linear momentum of two colliding elastic bodies (oblique, so all
+// components are exercised) is conserved to round-off: the pair forces are
+// exactly antisymmetric, so only summation order remains (~1e-16 relative per
+// step; the bound 1e-12 of M v over 300 steps is far below any real error).
+TEST(Elastic, MomentumConservedInCollision)
+{
+  Lmp l;
+  const double a = 0.25, R = 0.5;
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
+                "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0.2 0.1 %g units box\n"
+                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
+                "group left type 1\ngroup right type 2\n"
+                "velocity left set 10 1 0 units box\nvelocity right set -10 -1 0 units box\n"
+                "pair_style ssph viscosity standard\n"
+                "pair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
+                "neighbor 0.05 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\ntimestep 5e-4\n",
+                a, -R - 0.6 * a, R, R + 0.6 * a, R, 100.0 * a * a * a / 4.0, MAT.c_str(),
+                1.3 * a / std::sqrt(2.0));
+  l.cmd(buf);
+  const double m = mass_of(l);
+  auto momentum = [&](const std::vector<double> &v, double *p) {
+    p[0] = p[1] = p[2] = 0.0;
+    for (std::size_t i = 0; i < v.size(); i += 3)
+      for (int k = 0; k < 3; k++) p[k] += m * v[i + k];
+  };
+  double p0[3], p[3];
+  momentum(l.gather("v", 3), p0);
+  l.cmd("run 300");
+  const auto v = l.gather("v", 3);
+  const double n = v.size() / 3;
+  momentum(v, p);
+  for (int k = 0; k < 3; k++) p[k] -= p0[k];
+  const double scale = n * m * 10.0;
+  // the bodies did interact: velocities changed substantially
+  double vmax_change = 0.0;
+  for (std::size_t i = 0; i < v.size(); i += 3) vmax_change = std::max(vmax_change, std::fabs(std::fabs(v[i]) - 10.0));
+  EXPECT_GT(vmax_change, 1.0);
+  for (int k = 0; k < 3; k++) EXPECT_LT(std::fabs(p[k]) / scale, 1e-12) << "component " << k;
+  std::printf("momentum drift |P|/(M v): %.3g %.3g %.3g\n", p[0] / scale, p[1] / scale, p[2] / scale);
+}
+
+// The corrected strain rate of a linear velocity field v = v0 + A x is exact:
+// with S = 0, dS/dt = 2 mu (sym A - tr A/3 I) at every corrected particle
+// (relative 1e-9: round-off of sums over ~80 neighbours and the 3x3 inverse);
+// without the correction the surface particles are off by tens of per cent.
+TEST(Elastic, LinearFieldStrainRate)
+{
+  Eigen::Matrix3d A;
+  A << 0.3, -1.2, 0.7, 0.5, 0.9, -0.4, -0.8, 0.2, 1.1;
+  const double mu = 3.0e5;
+  const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
+  const Eigen::Matrix3d expect = 2 * mu * (eps - eps.trace() / 3.0 * Eigen::Matrix3d::Identity());
+  for (bool corr : {true, false}) {
+    Lmp l;
+    l.cmd(ball(0.1134, 0.5, corr ? "ssph correction yes" : "ssph correction no"));
+    char buf[512];
+    std::snprintf(buf, sizeof(buf),
+                  "variable vx atom 0.1+%g*x+%g*y+%g*z\nvariable vy atom -0.2+%g*x+%g*y+%g*z\n"
+                  "variable vz atom 0.05+%g*x+%g*y+%g*z\nvelocity all set v_vx v_vy v_vz\n"
+                  "compute s all ssph/atom dsxx dsyy dszz dsxy dsxz dsyz corrected nneigh\n"
+                  "run 0 post no\n",
+                  A(0, 0), A(0, 1), A(0, 2), A(1, 0), A(1, 1), A(1, 2), A(2, 0), A(2, 1), A(2, 2));
+    l.cmd(buf);
+    const auto s = l.gather("c_s", 8);
+    const auto x = l.gather("x", 3);
+    const std::size_t n = x.size() / 3;
+    double err_max = 0.0, err_surface = 0.0;
+    int ncorr = 0, nsurf = 0;
+    for (std::size_t i = 0; i < n; i++) {
+      const double *d = &s[8 * i];
+      Eigen::Matrix3d dS;
+      dS << d[0], d[3], d[4], d[3], d[1], d[5], d[4], d[5], d[2];
+      const double err = (dS - expect).norm() / expect.norm();
+      const double r = std::sqrt(x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1] + x[3 * i + 2] * x[3 * i + 2]);
+      if (r > 0.5 - 0.1134) {
+        nsurf++;
+        err_surface = std::max(err_surface, err);
+      }
+      if (d[6] > 0.5) {
+        ncorr++;
+        err_max = std::max(err_max, err);
+      }
+    }
+    if (corr) {
+      EXPECT_EQ(ncorr, (int) n) << "every particle of a ball is well conditioned";
+      EXPECT_LT(err_max, 1e-9);
+      std::printf("corrected: max rel. error %.3g over %zu particles\n", err_max, n);
+    } else {
+      EXPECT_EQ(ncorr, 0);
+      EXPECT_GT(err_surface, 0.2);
+      std::printf("uncorrected: surface max rel. error %.3g (%d surface particles)\n", err_surface, nsurf);
+    }
+  }
+}
+
+namespace {
+
+Eigen::Vector3d angular_momentum(Lmp &l)
+{
+  const auto x = l.gather("x", 3), v = l.gather("v", 3);
+  const double m = mass_of(l);
+  const std::size_t n = x.size() / 3;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero(), L = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; i++) c += Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+  c /= n;
+  for (std::size_t i = 0; i < n; i++) {
+    const Eigen::Vector3d r = Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]) - c;
+    L += m * r.cross(Eigen::Vector3d(v[3 * i], v[3 * i + 1], v[3 * i + 2]));
+  }
+  return L;
+}
+
+}    // namespace
+
+// Runs with the adaptive step until simulated time t_end (fix halt stops it).
+void run_until(Lmp &l, double t_end)
+{
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "variable t_now equal time\nfix stop all halt 5 v_t_now > %.17g error continue\n"
+                "run 1000000 post no\nunfix stop\n", t_end);
+  l.cmd(buf);
+}
+
+// A freely spinning elastic sphere (omega = 10 /s, surface speed 5 m/s,
+// Mach 0.05) over one revolution.  With the correction the rigid part of the
+// motion produces no spurious strain rate, so only the true centrifugal
+// stress torques the particles; without it the surface shells see a spurious
+// shear and the spin decays.
+TEST(Elastic, SpinningSphereAngularMomentum)
+{
+  double drift[2];
+  for (int corr = 1; corr >= 0; corr--) {
+    Lmp l;
+    l.cmd(ball(0.1134, 0.5, corr ? "ssph correction yes" : "ssph correction no"));
+    l.cmd("variable vx atom -10.0*y\nvariable vy atom 10.0*x\n"
+          "velocity all set v_vx v_vy 0.0\n"
+          "fix dt all ssph/adjust_dt 0.3\n"
+          "run 0 post no");
+    const Eigen::Vector3d L0 = angular_momentum(l);
+    run_until(l, 2.0 * M_PI / 10.0);
+    const Eigen::Vector3d L1 = angular_momentum(l);
+    drift[corr] = (L1 - L0).norm() / L0.norm();
+    std::printf("spinning sphere, correction %s: |dL|/|L| = %.3g after %ld steps\n", corr ? "on " : "off",
+                drift[corr], (long) l.lmp->update->ntimestep);
+  }
+  EXPECT_LT(drift[1], 1e-3);
+  EXPECT_GT(drift[0], 5.0 * drift[1]);
+}
+
+// A pre-stressed body in prescribed rigid rotation (fix move; fix ssph then
+// integrates only rho and S): its deviatoric stress must rotate with it,
+// S(t) = Q S0 Q^T, with unchanged invariants.  The Jaumann sign error of the
+// paper's eq. (6) as printed would give Q^T S0 Q, off by O(|S0|) after a
+// quarter turn.  Bound 1e-5: the trapezoidal rule's error
+// ~ N (omega dt)^3 / 12 ~ 1e-7 plus round-off, far below the O(1) sign error.
+TEST(Elastic, RotatingPrestressedBody)
+{
+  Lmp l;
+  l.cmd(ball(0.15, 0.45));
+  l.cmd("unfix state\ngroup none empty\nfix state none ssph\n"
+        "fix spin all move rotate 0 0 0 0.3 -0.5 0.8 0.6283185307179586\n"
+        "timestep 1e-4");
+  // fix move sets v only from the first step on: start with omega x r
+  const Eigen::Vector3d w = 10.0 * Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "variable wx atom %.17g*z-%.17g*y\nvariable wy atom %.17g*x-%.17g*z\n"
+                "variable wz atom %.17g*y-%.17g*x\nvelocity all set v_wx v_wy v_wz",
+                w(1), w(2), w(2), w(0), w(0), w(1));
+  l.cmd(buf);
+  // static_cast: the plugin is dlopen-ed, its type info is not linked here
+  auto *base = l.lmp->modify->get_fix_by_id("state");
+  ASSERT_STREQ(base->style, "ssph");
+  auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(base);
+  ASSERT_NE(fix, nullptr);
+  Eigen::Matrix3d S0;
+  S0 << 1.0, 0.4, -0.3, 0.4, -0.2, 0.6, -0.3, 0.6, -0.8;
+  S0 *= 1e3;
+  for (int i = 0; i < l.lmp->atom->nlocal; i++) {
+    double *s = fix->S[i];
+    s[0] = S0(0, 0); s[1] = S0(1, 1); s[2] = S0(2, 2);
+    s[3] = S0(0, 1); s[4] = S0(0, 2); s[5] = S0(1, 2);
+  }
+  l.cmd("compute s all ssph/atom sxx syy szz sxy sxz syz\nrun 250 post no");    // quarter turn
+  const double t = 250 * 1e-4;
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  const Eigen::Matrix3d Q = Eigen::AngleAxisd(2.0 * M_PI / 0.6283185307179586 * t, axis).toRotationMatrix();
+  const Eigen::Matrix3d expect = Q * S0 * Q.transpose(), wrong = Q.transpose() * S0 * Q;
+  const auto s = l.gather("c_s", 6);
+  double err = 0.0, err_wrong = 1e300, err_inv = 0.0;
+  for (std::size_t i = 0; i < s.size(); i += 6) {
+    Eigen::Matrix3d S;
+    S << s[i], s[i + 3], s[i + 4], s[i + 3], s[i + 1], s[i + 5], s[i + 4], s[i + 5], s[i + 2];
+    err = std::max(err, (S - expect).norm() / S0.norm());
+    err_wrong = std::min(err_wrong, (S - wrong).norm() / S0.norm());
+    err_inv = std::max(err_inv, std::fabs((S * S).trace() - (S0 * S0).trace()) / (S0 * S0).trace());
+  }
+  std::printf("rotating pre-stressed body: max |S - Q S0 Q^T|/|S0| = %.3g, J2 change %.3g, "
+              "distance to the wrong-sign answer %.3g\n", err, err_inv, err_wrong);
+  EXPECT_LT(err, 1e-5);
+  EXPECT_LT(err_inv, 1e-5);
+  EXPECT_GT(err_wrong, 0.1);
+}
+
+namespace {
+
+// Speed of a plane longitudinal pulse in a periodic bar (uniaxial strain):
+// a Gaussian velocity pulse splits into two halves; the centroid of v_x^2 on
+// the right of the start travels at the P-wave speed.
+double pulse_speed(int dim, const std::string &material)
+{
+  const double dx = 0.02, w = 8 * dx, x0 = 100 * dx;
+  Lmp l;
+  char buf[2048];
+  std::snprintf(buf, sizeof(buf),
+                "units si\ndimension %d\nboundary p p p\natom_style atomic\natom_modify map array\n"
+                "lattice %s %g\nregion box block 0 200 0 6 %s units lattice\ncreate_box 1 box\n"
+                "create_atoms 1 box\nmass 1 %.17g\n"
+                "pair_style ssph\npair_coeff * * %s %s h %.17g\n"
+                "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
+                "variable vx atom 0.1*exp(-1.0*((x-%.17g)/%.17g)^2)\nvelocity all set v_vx 0 0\n"
+                "variable w atom (x>%.17g)*vx*vx\nvariable wx atom v_w*x\n"
+                "compute sw all reduce sum v_w\ncompute swx all reduce sum v_wx\n"
+                "variable xc equal c_swx/c_sw\nthermo_style custom step time v_xc\n",
+                dim, dim == 3 ? "sc" : "sq", dx, dim == 3 ? "0 6" : "-0.5 0.5", 100.0 * std::pow(dx, dim), MAT.c_str(),
+                material.c_str(), 1.3 * dx, 0.3 * dx, x0, w, x0);
+  l.cmd(buf);
+  double t[2], xc[2];
+  const double tend[2] = {0.006, 0.014};
+  for (int k = 0; k < 2; k++) {
+    run_until(l, tend[k]);
+    l.cmd("run 0 post no");
+    t[k] = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+    xc[k] = *static_cast<double *>(lammps_extract_variable(l.lmp, "xc", nullptr));
+  }
+  return (xc[1] - xc[0]) / (t[1] - t[0]);
+}
+
+}    // namespace
+
+// c_L = sqrt((K + 4 mu/3)/rho) = 100 m/s for the paper's ice at phi = 1;
+// without shear strength the bulk speed sqrt(K/rho) = 77.46 m/s.  The pulse
+// is 8 spacings wide, so SPH dispersion stays below 1 %; the issue asks for
+// "within a few per cent", we assert 3 %.
+TEST(Elastic, PWaveSpeed3D)
+{
+  const double c = pulse_speed(3, "ice_elastic");
+  const double cf = pulse_speed(3, "ice_fluid");
+  std::printf("3D P wave: %.3f m/s (expected 100, error %.2f %%), no shear %.3f m/s (expected 77.46)\n",
+              c, 100.0 * (c / 100.0 - 1.0), cf);
+  EXPECT_NEAR(c / 100.0, 1.0, 0.03);
+  EXPECT_NEAR(cf / std::sqrt(6.0e3), 1.0, 0.03);
+}
+
+// dimension 2 is plane strain: the same P-wave speed as in 3D.
+TEST(Elastic, PWaveSpeed2D)
+{
+  const double c = pulse_speed(2, "ice_elastic");
+  std::printf("2D P wave: %.3f m/s (expected 100, error %.2f %%)\n", c, 100.0 * (c / 100.0 - 1.0));
+  EXPECT_NEAR(c / 100.0, 1.0, 0.03);
+}
+
+namespace {
+
+// Two elastic spheres in oblique contact, with the adaptive time step.
+std::string collision_scene()
+{
+  const double a = 0.2, R = 0.4;
+  char buf[1500];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
+                "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0.15 0.05 %g units box\n"
+                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
+                "group left type 1\ngroup right type 2\n"
+                "velocity left set 10 1 0 units box\nvelocity right set -10 -1 0 units box\n",
+                a, -R - 0.6 * a, R, R + 0.6 * a, R, 100.0 * a * a * a / 4.0);
+  return buf;
+}
+
+std::string collision_styles()
+{
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "pair_style ssph\npair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
+                "neighbor 0.04 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
+                "compute s all ssph/atom rho sxx syy szz sxy sxz syz\n",
+                MAT.c_str(), 1.3 * 0.2 / std::sqrt(2.0));
+  return buf;
+}
+
+double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double scale = 0.0, d = 0.0;
+  for (std::size_t i = 0; i < a.size(); i++) {
+    scale = std::max(scale, std::fabs(a[i]));
+    d = std::max(d, std::fabs(a[i] - b[i]));
+  }
+  return scale > 0.0 ? d / scale : d;
+}
+
+}    // namespace
+
+// 200 steps equal 100 steps + write_restart + read_restart + 100 steps, and
+// equal "run 100" twice: the fix carries the last step's rates and force over
+// (see FixSSPH::setup), and the adaptive step restarts from the stored dt.
+// Bitwise identity is not possible: setup re-sorts atoms and rebuilds the
+// neighbour lists, which changes the summation order; the measured difference
+// is ~4e-15 relative.  Without carrying the rates over it is 3e-4 (x) to 7e-3
+// (v) (measured by
+// disabling FixSSPH::setup's restore), so 1e-12 separates the two cleanly.
+TEST(Elastic, RestartContinuesExactly)
+{
+  const std::string file = "ssph_test_restart.bin";
+  std::vector<double> x_ref, v_ref, s_ref;
+  double t_ref;
+  {
+    Lmp l;
+    l.cmd(collision_scene() + collision_styles() + "run 200 post no");
+    x_ref = l.gather("x", 3);
+    v_ref = l.gather("v", 3);
+    s_ref = l.gather("c_s", 7);
+    t_ref = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+  }
+  {
+    Lmp l;
+    l.cmd(collision_scene() + collision_styles() + "run 100 post no\nrun 100 post no");
+    EXPECT_LT(max_rel_diff(x_ref, l.gather("x", 3)), 1e-12) << "run 100 twice";
+    EXPECT_LT(max_rel_diff(s_ref, l.gather("c_s", 7)), 1e-12) << "run 100 twice";
+  }
+  {
+    Lmp l;
+    l.cmd(collision_scene() + collision_styles() + "run 100 post no\nwrite_restart " + file);
+  }
+  Lmp l;
+  l.cmd("read_restart " + file + "\n" + collision_styles() + "run 100 post no");
+  const double t = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+  const auto x = l.gather("x", 3), v = l.gather("v", 3), s = l.gather("c_s", 7);
+  std::printf("restart: max rel. difference x %.3g v %.3g rho/S %.3g, time %.17g vs %.17g\n",
+              max_rel_diff(x_ref, x), max_rel_diff(v_ref, v), max_rel_diff(s_ref, s), t, t_ref);
+  EXPECT_LT(max_rel_diff(x_ref, x), 1e-12);
+  EXPECT_LT(max_rel_diff(v_ref, v), 1e-12);
+  EXPECT_LT(max_rel_diff(s_ref, s), 1e-12);
+  EXPECT_EQ(t, t_ref);
+  // the bodies interacted (stress is not trivially zero)
+  double smax = 0.0;
+  for (std::size_t i = 0; i < s.size(); i += 7) smax = std::max(smax, std::fabs(s[i + 1]));
+  EXPECT_GT(smax, 100.0);
+  std::remove(file.c_str());
+}

@@ -1,0 +1,103 @@
+// Bad input gives a LAMMPS error that names the problem.
+#include "ssph_lammps.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+using ssph_test::error_message;
+using ssph_test::Lmp;
+
+namespace {
+
+const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
+
+const char *box = "units si\nboundary s s s\natom_style atomic\n"
+                  "region box block 0 1 0 1 0 1 units box\ncreate_box 2 box\n"
+                  "create_atoms 1 single 0.5 0.5 0.5 units box\nmass * 1.0\n";
+
+std::string write_file(const std::string &name, const std::string &text)
+{
+  std::ofstream(name) << text;
+  return name;
+}
+
+#define EXPECT_ERROR(lines, substring)                                         \
+  do {                                                                         \
+    Lmp l;                                                                     \
+    const std::string msg = error_message(l, std::string(box) + (lines));      \
+    EXPECT_NE(msg.find(substring), std::string::npos) << "message: " << msg;   \
+  } while (0)
+
+}    // namespace
+
+TEST(Errors, PairStyleKeywords)
+{
+  EXPECT_ERROR("pair_style ssph colour red", "Unknown pair style ssph keyword colour");
+  EXPECT_ERROR("pair_style ssph viscosity", "Illegal pair_style ssph viscosity command: missing argument");
+  EXPECT_ERROR("pair_style ssph viscosity loud", "Unknown pair style ssph viscosity mode loud");
+  EXPECT_ERROR("pair_style ssph correction maybe", "Expected boolean parameter");
+  EXPECT_ERROR("pair_style ssph correction_limit 0.5", "correction_limit must be > 1");
+}
+
+TEST(Errors, PairCoeff)
+{
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic h 0.1",
+               "Incorrect args for pair coefficients");
+  EXPECT_ERROR("pair_style ssph\npair_coeff 1 2 " + MAT + " ice_elastic ice_elastic h 0.1",
+               "Pair_coeff must start with * * for pair style ssph");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * no_such_file.ssph ice_elastic ice_elastic h 0.1",
+               "Cannot open SSPH material file no_such_file.ssph");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic granite h 0.1",
+               "Material granite not found in SSPH material file");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1 0.2 0.3",
+               "Keyword h needs 1 or 2 smoothing lengths, got 3");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h -0.1",
+               "Smoothing length h must be > 0");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic smooth 0.1",
+               "Expected keyword h");
+}
+
+TEST(Errors, MaterialFile)
+{
+  const std::string neg = write_file("ssph_test_negative.ssph",
+      "# UNITS: si\nmaterial bad\n density 100\n eos linear\n bulk_modulus -6e5\nend\n");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + neg + " bad bad h 0.1",
+               "line 5: material bad: bulk_modulus must be > 0");
+  const std::string miss = write_file("ssph_test_missing.ssph",
+      "# UNITS: si\nmaterial bad\n density 100\n bulk_modulus 6e5\nend\n");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + miss + " bad bad h 0.1", "missing 'eos'");
+  const std::string units = write_file("ssph_test_units.ssph",
+      "# UNITS: cgs\nmaterial bad\n density 0.1\n eos linear\n bulk_modulus 6e6\nend\n");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + units + " bad bad h 0.1",
+               "requires cgs units but si units are in use");
+  const std::string nounits = write_file("ssph_test_nounits.ssph",
+      "# a file without units\nmaterial bad\n density 0.1\n eos linear\n bulk_modulus 6e6\nend\n");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + nounits + " bad bad h 0.1",
+               "must state the unit system");
+  for (auto f : {neg, miss, units, nounits}) std::remove(f.c_str());
+}
+
+TEST(Errors, MissingStateFixAndPair)
+{
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\nrun 0",
+               "Pair style ssph requires fix ssph");
+  EXPECT_ERROR("pair_style zero 1.0\npair_coeff * *\nfix s all ssph\nrun 0",
+               "Fix ssph requires pair style ssph");
+  EXPECT_ERROR("fix s all ssph extra", "Illegal fix ssph command: unknown keyword extra");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
+               "fix s all ssph\nfix t all ssph\nrun 0", "There must be only one fix ssph");
+}
+
+TEST(Errors, AdjustDtAndCompute)
+{
+  EXPECT_ERROR("fix d all ssph/adjust_dt", "Illegal fix ssph/adjust_dt command: missing argument");
+  EXPECT_ERROR("fix d all ssph/adjust_dt 2.0", "Courant factor must be in (0,1]");
+  EXPECT_ERROR("fix d all ssph/adjust_dt 0.3 speed 2", "Unknown fix ssph/adjust_dt keyword speed");
+  EXPECT_ERROR("pair_style zero 1.0\npair_coeff * *\nfix d all ssph/adjust_dt 0.3\nrun 0",
+               "Fix ssph/adjust_dt requires pair style ssph");
+  EXPECT_ERROR("compute c all ssph/atom temperature", "Unknown compute ssph/atom quantity temperature");
+  EXPECT_ERROR("compute c all ssph/atom", "Illegal compute ssph/atom command: missing argument");
+}
