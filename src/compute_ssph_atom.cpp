@@ -3,6 +3,7 @@
      compute ID group ssph/atom q1 q2 ...
      q = rho pressure cs cl sxx syy szz sxy sxz syz vonmises nneigh corrected drho
          dsxx dsyy dszz dsxy dsxz dsyz (stress rates of the last evaluation)
+         energy (elastic energy of the atom: m [u(rho) + S:S/(4 mu rho)])
 ------------------------------------------------------------------------- */
 
 #include "compute_ssph_atom.h"
@@ -10,6 +11,8 @@
 #include "atom.h"
 #include "error.h"
 #include "fix_ssph.h"
+#include "force.h"
+#include "pair_ssph.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -29,13 +32,13 @@ ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       {"sxx", SXX},     {"syy", SYY},           {"szz", SZZ},         {"sxy", SXY},
       {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
       {"corrected", CORRECTED}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
-      {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}};
+      {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY}};
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = names.find(arg[iarg]);
     if (it == names.end())
       error->all(FLERR, iarg,
                  "Unknown compute ssph/atom quantity {} (rho pressure cs cl sxx syy szz sxy sxz "
-                 "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz)", arg[iarg]);
+                 "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz energy)", arg[iarg]);
     which.push_back(it->second);
   }
   peratom_flag = 1;
@@ -53,6 +56,8 @@ void ComputeSSPHAtom::init()
   auto fixes = modify->get_fix_by_style("^ssph$");
   if (fixes.empty()) error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires fix ssph");
   fix = dynamic_cast<FixSSPH *>(fixes.front());
+  pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
+  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires pair style ssph");
 }
 
 // Values are those of the last force evaluation (rho is the current state).
@@ -81,6 +86,14 @@ double ComputeSSPHAtom::value(int q, int i) const
     case DRHO: return fix->drho[i];
     case DSXX: case DSYY: case DSZZ: case DSXY: case DSXZ: case DSYZ:
       return fix->dS[i][q - DSXX];
+    case ENERGY: {
+      const auto *mat = pair->material(atom->type[i]);
+      if (!mat) return 0.0;
+      const double ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
+          2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+      const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+      return m * mat->specific_elastic_energy(fix->rho[i], nullptr, ss);
+    }
   }
   return 0.0;
 }

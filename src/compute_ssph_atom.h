@@ -27,12 +27,13 @@ class ComputeSSPHAtom : public Compute {
 
  private:
   enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO,
-                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ };
+                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY };
   std::vector<int> which;
   int nmax;
   double *vec;
   double **arr;
   class FixSSPH *fix;
+  class PairSSPH *pair;
   double value(int q, int i) const;
 };
 

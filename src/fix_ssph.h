@@ -15,19 +15,20 @@ FixStyle(ssph,FixSSPH);
 
 namespace LAMMPS_NS {
 
-// Owns the per-atom SPH state (density, deviatoric stress, their rates) and
-// integrates x, v, rho and S with a velocity-Verlet (kick-drift-kick) scheme:
-//   initial: v += dt/2 a;  x += dt v;  rho += dt/2 drho;  S += dt/2 dS;
-//            vest = v + dt/2 a (predicted v at the force evaluation);
-//   force:   the pair uses the predicted rho* = rho + dt/2 drho, S* likewise;
-//   final:   v += dt/2 a';  rho += dt/2 drho';  S += dt/2 dS'.
-// x and v are integrated for the atoms of the fix group only (others may be
-// moved by another fix, e.g. fix move, or stay put as a boundary); rho and S
-// evolve for every SPH atom.
+// Owns the per-atom SPH state (density, deviatoric stress) and integrates
+// x, v with velocity Verlet, rho and S with the central-difference
+// (leapfrog) update of explicit solid codes:
+//   initial:  v(n+1/2) = v(n) + dt/2 a(n);   x(n+1) = x(n) + dt v(n+1/2)
+//   pair:     pass 1, velocity gradient of the chord velocities
+//             (x(n+1) - x(n))/dt at the midpoint configuration, then
+//             rho(n+1) = rho(n) exp(-dt div v),  S(n+1) = Jaumann/Hooke step;
+//             pass 2, forces from sigma(n+1) at x(n+1)
+//   final:    v(n+1) = v(n+1/2) + dt/2 a(n+1)
+// For a linear elastic solid this is the symplectic Verlet scheme of the
+// displacements, so the elastic energy does not grow at a stable step.
+// x and v are integrated for the fix group only (others may be moved by
+// another fix, e.g. fix move, or stay put); rho and S evolve for all SPH atoms.
 class FixSSPH : public Fix {
-  friend class PairSSPH;
-  friend class ComputeSSPHAtom;
-
  public:
   FixSSPH(class LAMMPS *, int, char **);
   ~FixSSPH() override;
@@ -37,6 +38,7 @@ class FixSSPH : public Fix {
   void pre_force(int) override {}
   void setup(int) override;
   void initial_integrate(int) override;
+  void post_integrate() override;
   void post_force(int) override;
   void final_integrate() override;
   void reset_dt() override;
@@ -52,41 +54,32 @@ class FixSSPH : public Fix {
   int maxsize_restart() override;
   double memory_usage() override;
 
-  // number of atoms whose correction tensor fell back to the identity (last step)
-  int nfallback() const { return nfallback_local; }
-
-  void post_integrate() override;
-
   // Per-atom arrays are public, as those of class Atom, for computes and tests.
   double dtv, dtf;
-  double dt_predict;    // rho* = rho + dt_predict * drho at the force evaluation
+  double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
   int nmax_store;
-  bool restored_from_file;
-  bool derivs_valid;    // drho/dS/f of the last step can be carried over
+  int nfallback_local;    // atoms whose correction tensor fell back (last step)
 
-  // persistent per-atom state (exchanged, written to restart files)
+  // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)
   double **S;        // deviatoric stress: xx yy zz xy xz yz
-  double *drho;      // drho/dt of the last force evaluation
-  double **dS;       // dS/dt of the last force evaluation
-  double **vest;     // predicted velocity used by the force evaluation
   double **fsave;    // force of the last step, restored at setup for exact continuation
   double **vsave;    // velocity when fsave was taken; restore only if unchanged
   int *saved;        // 1 if fsave/vsave hold valid data
-
-  // transient per-atom data filled by the pair style (owned + ghost)
-  double *rho_star;     // predicted density at the force evaluation
-  double **sig;         // sigma/rho^2 at the force evaluation: xx yy zz xy xz yz
-  double *pressure;     // p at the force evaluation
-  double *cs;           // bulk sound speed
-  double *cl;           // longitudinal (P-wave) speed, for the time step
-  double *drho_new;     // rates of this force evaluation
-  double **dS_new;
-  int *nneigh;          // neighbours within the kernel support
-  int *corrected;       // 1 if the correction tensor was applied
-  int nfallback_local;
-
-  int ncomm_exchange() const { return 1 + 6 + 1 + 6 + 3 + 3 + 3 + 1; }
+  // per step (exchanged: they live from post_integrate to the force evaluation)
+  double **w;        // velocity of the gradient pass: (x(n+1) - x(n))/dt, v at setup
+  double **hd;       // half the displacement of the step, (x(n+1) - x(n))/2
+  // owned only, set at the end of a step
+  double **xprev;
+  // transient, filled by the pair style (owned + ghost where communicated)
+  double **fstress;    // force stress (S C^T - p I)/rho^2, row-major 3x3
+  double *pressure;    // p
+  double *cs;          // bulk sound speed
+  double *cl;          // longitudinal (P-wave) speed, for the time step
+  double *drho;        // d rho/dt and dS/dt of the last evaluation (output)
+  double **dS;
+  int *nneigh;       // neighbours within the kernel support
+  int *corrected;    // 1 if the correction tensor was applied
 };
 
 }    // namespace LAMMPS_NS

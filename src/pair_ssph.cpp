@@ -29,15 +29,15 @@
 using namespace LAMMPS_NS;
 
 PairSSPH::PairSSPH(LAMMPS *lmp) :
-    Pair(lmp), correction(true), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
+    Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr), nmax(0), G(nullptr), B(nullptr),
-    fix(nullptr), dt_cfl(0.0), strain_rate_max(0.0)
+    fix(nullptr), dt_cfl(0.0), strain_rate_max(0.0), comm_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;
   one_coeff = 1;
   manybody_flag = 1;
-  comm_forward = 12;
+  comm_forward = 12;    // max of the two stages (7 and 12)
   comm_reverse = 16;
 }
 
@@ -68,13 +68,13 @@ void PairSSPH::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style ssph [correction yes|no] [correction_limit L]
+   pair_style ssph [correction off|rates|consistent] [correction_limit L]
                    [viscosity switched|standard|off]
 ------------------------------------------------------------------------- */
 
 void PairSSPH::settings(int narg, char **arg)
 {
-  correction = true;
+  correction = Correction::RATES;
   correction_limit = 5.0;
   av_mode = ssph::ViscosityMode::SWITCHED;
   int iarg = 0;
@@ -82,7 +82,13 @@ void PairSSPH::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style ssph " + key, error);
     if (key == "correction") {
-      correction = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      const std::string mode = arg[iarg + 1];
+      if (mode == "off") correction = Correction::OFF;
+      else if (mode == "rates") correction = Correction::RATES;
+      else if (mode == "consistent") correction = Correction::CONSISTENT;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair style ssph correction mode {} (off, rates, consistent)", mode);
     } else if (key == "correction_limit") {
       correction_limit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(correction_limit > 1.0))
@@ -223,71 +229,212 @@ void PairSSPH::compute(int eflag, int vflag)
     memory->grow(G, nmax, 9, "pair:G");
     memory->grow(B, nmax, 6, "pair:B");
   }
-
-  // 1) state of the owned atoms at the force evaluation: predicted rho*, S*,
-  //    pressure and sound speeds from the EOS, sigma/rho^2
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   int *type = atom->type;
-  const double dtp = fix->dt_predict;
-  for (int i = 0; i < nlocal; i++) {
-    const ssph::Material *mat = material(type[i]);
-    if (!mat) continue;
-    if (fix->rho[i] <= 0.0) fix->rho[i] = mat->rho0;    // unset: start at rest density
-    const double r = fix->rho[i] + dtp * fix->drho[i];
-    if (!(r > 0.0) || !std::isfinite(r))
-      error->one(FLERR, "Pair ssph: atom {} has non-positive or non-finite density {}",
-                 atom->tag[i], r);
-    double p, c;
-    mat->eos->evaluate(r, nullptr, p, c);
-    fix->rho_star[i] = r;
-    fix->pressure[i] = p;
-    fix->cs[i] = c;
-    fix->cl[i] = std::sqrt(c * c + 4.0 * mat->mu / (3.0 * r));
-    const double ir2 = 1.0 / (r * r);
-    double *sg = fix->sig[i];
-    if (mat->has_strength()) {
-      const double *s = fix->S[i];
-      const double *ds = fix->dS[i];
-      for (int k = 0; k < 6; k++) sg[k] = (s[k] + dtp * ds[k]) * ir2;
-    } else {
-      for (int k = 0; k < 6; k++) sg[k] = 0.0;
-    }
-    sg[0] -= p * ir2;
-    sg[1] -= p * ir2;
-    sg[2] -= p * ir2;
-  }
 
-  // 2) ghosts get rho*, c, c_L, sigma/rho^2 and the predicted velocity
+  for (int i = 0; i < nlocal; i++)
+    if (fix->rho[i] <= 0.0 && material(type[i])) fix->rho[i] = material(type[i])->rho0;
+
+  // 1) gradient pass: velocity gradient of the step at the midpoint configuration
+  comm_stage = 0;
   comm->forward_comm(this);
-
   const int nclear = force->newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; i++) {
     for (int k = 0; k < 9; k++) G[i][k] = 0.0;
     for (int k = 0; k < 6; k++) B[i][k] = 0.0;
     fix->nneigh[i] = 0;
   }
-
-  // 3) pair loop: forces, velocity-gradient sums, neighbour counts
-  dt_cfl = std::numeric_limits<double>::max();
   if (force->newton_pair) {
-    if (correction) pair_loop<1, 1>();
-    else pair_loop<1, 0>();
+    if (correction != Correction::OFF) gradient_pass<1, 1>();
+    else gradient_pass<1, 0>();
   } else {
-    if (correction) pair_loop<0, 1>();
-    else pair_loop<0, 0>();
+    if (correction != Correction::OFF) gradient_pass<0, 1>();
+    else gradient_pass<0, 0>();
   }
-
-  // 4) ghost contributions back to their owners
   if (force->newton_pair) comm->reverse_comm(this);
 
-  // 5) per-atom rates
-  finish_atoms();
+  // 2) advance rho and S of the owned atoms, equation of state, sigma/rho^2
+  update_state();
+
+  // 3) force pass with the new stress
+  comm_stage = 1;
+  comm->forward_comm(this);
+  dt_cfl = std::numeric_limits<double>::max();
+  if (force->newton_pair) force_pass<1>();
+  else force_pass<0>();
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <int NEWTON, int CORR> void PairSSPH::pair_loop()
+template <int NEWTON, int CORR> void PairSSPH::gradient_pass()
+{
+  double **x = atom->x;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  double **w = fix->w;
+  double **hd = fix->hd;
+  int *nn = fix->nneigh;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (type2mat[itype] < 0) continue;
+    // midpoint configuration x(n+1/2) = x(n+1) - hd
+    const double xi = x[i][0] - hd[i][0], yi = x[i][1] - hd[i][1], zi = x[i][2] - hd[i][2];
+    const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double Bi[6] = {0, 0, 0, 0, 0, 0};
+    int nni = 0;
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double delx = xi - (x[j][0] - hd[j][0]);
+      const double dely = yi - (x[j][1] - hd[j][1]);
+      const double delz = zi - (x[j][2] - hd[j][2]);
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      if (rsq >= cutsq[itype][jtype]) continue;
+
+      const double dwr = kernel[itype * ntp1 + jtype].dw_over_r(std::sqrt(rsq));
+      const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
+      const double dvx = w[j][0] - wxi, dvy = w[j][1] - wyi, dvz = w[j][2] - wzi;
+      const double mj = rmass ? rmass[j] : mass[jtype];
+
+      // i and j share the outer products: (w_i - w_j) (x) grad_j W_ji = dv (x) g
+      const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
+                           dvy * gz, dvz * gx, dvz * gy, dvz * gz};
+      for (int k = 0; k < 9; k++) Gi[k] += mj * o[k];
+      double b[6];
+      if (CORR) {
+        const double c = -dwr;    // (x_j - x_i) (x) grad_i W_ij = -dwr del (x) del
+        b[0] = c * delx * delx; b[1] = c * dely * dely; b[2] = c * delz * delz;
+        b[3] = c * delx * dely; b[4] = c * delx * delz; b[5] = c * dely * delz;
+        for (int k = 0; k < 6; k++) Bi[k] += mj * b[k];
+      }
+      nni++;
+      if (NEWTON || j < nlocal) {
+        double *Gj = G[j];
+        for (int k = 0; k < 9; k++) Gj[k] += mi * o[k];
+        if (CORR) {
+          double *Bj = B[j];
+          for (int k = 0; k < 6; k++) Bj[k] += mi * b[k];
+        }
+        nn[j]++;
+      }
+    }
+    for (int k = 0; k < 9; k++) G[i][k] += Gi[k];
+    if (CORR)
+      for (int k = 0; k < 6; k++) B[i][k] += Bi[k];
+    nn[i] += nni;
+  }
+}
+
+// Velocity gradient G_i = (1/rho_i) sum_j m_j (w_j - w_i) (x) grad_i W_ij and
+// B_i likewise.  The weights m_j/rho_i (instead of the paper's m_j/rho_j, the
+// same to first order) make the continuity equation
+// drho_i/dt = -rho_i tr G_i = sum_j m_j (v_i - v_j) . grad_i W_ij the partner of
+// the momentum equation, so that pressure work and compression energy balance
+// exactly; in L = G C the weight 1/rho_i cancels.
+// Corrected velocity gradient L = G C; continuity rho' = rho exp(-dt div v)
+// with the uncorrected divergence (the paper corrects only the strain and
+// rotation rates); Hooke/Jaumann step of S; equation of state.
+void PairSSPH::update_state()
+{
+  const int nlocal = atom->nlocal;
+  const int dim = domain->dimension;
+  int *type = atom->type;
+  const double dt = fix->dt_step;
+  fix->dt_step = 0.0;    // a second evaluation in the same step must not advance again
+  double srmax = 0.0;
+  int nfall = 0;
+
+  for (int i = 0; i < nlocal; i++) {
+    const ssph::Material *mat = material(type[i]);
+    if (!mat) continue;
+    double r = fix->rho[i];
+    const Eigen::Matrix3d Gm =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(G[i]) / r;
+    const double div = Gm.trace();
+    if (dt > 0.0) {
+      const double rnew = r * std::exp(-dt * div);
+      fix->drho[i] = (rnew - r) / dt;
+      r = fix->rho[i] = rnew;
+    } else {
+      fix->drho[i] = -r * div;
+    }
+    if (!std::isfinite(r))
+      error->one(FLERR, "Pair ssph: atom {} has a non-finite density", atom->tag[i]);
+
+    double *s = fix->S[i];
+    double *ds = fix->dS[i];
+    fix->corrected[i] = 0;
+    Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
+    if (mat->has_strength()) {
+      Eigen::Matrix3d L = Gm;
+      if (correction != Correction::OFF) {
+        const double *b = B[i];
+        Eigen::Matrix3d Bm;
+        Bm << b[0], b[3], b[4], b[3], b[1], b[5], b[4], b[5], b[2];
+        Bm /= fix->rho[i];
+        const auto res = ssph::correction_tensor(Bm, dim, correction_limit);
+        if (res.corrected) {
+          L = Gm * res.C;
+          if (correction == Correction::CONSISTENT) C = res.C;
+          fix->corrected[i] = 1;
+        } else {
+          nfall++;
+        }
+      }
+      Eigen::Matrix3d Sm;
+      Sm << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+      Eigen::Matrix3d rate;
+      if (dt > 0.0) {
+        const Eigen::Matrix3d Snew = ssph::jaumann_stress_update(L, Sm, mat->mu, dt);
+        rate = (Snew - Sm) / dt;
+        Sm = Snew;
+        s[0] = Sm(0, 0); s[1] = Sm(1, 1); s[2] = Sm(2, 2);
+        s[3] = Sm(0, 1); s[4] = Sm(0, 2); s[5] = Sm(1, 2);
+      } else {
+        rate = ssph::jaumann_stress_rate(L, Sm, mat->mu);
+      }
+      ds[0] = rate(0, 0); ds[1] = rate(1, 1); ds[2] = rate(2, 2);
+      ds[3] = rate(0, 1); ds[4] = rate(0, 2); ds[5] = rate(1, 2);
+      const double sr = (0.5 * (L + L.transpose())).norm();
+      if (sr > srmax) srmax = sr;
+    } else {
+      for (int k = 0; k < 6; k++) s[k] = ds[k] = 0.0;
+    }
+
+    double p, c;
+    mat->eos->evaluate(r, nullptr, p, c);
+    fix->pressure[i] = p;
+    fix->cs[i] = c;
+    fix->cl[i] = std::sqrt(c * c + 4.0 * mat->mu / (3.0 * r));
+    // force stress F = (S C^T - p I)/rho^2: the momentum equation is
+    // f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
+    const double ir2 = 1.0 / (r * r);
+    Eigen::Matrix3d Sm;
+    Sm << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+    Eigen::Matrix3d F = (Sm * C.transpose() - p * Eigen::Matrix3d::Identity()) * ir2;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix->fstress[i]) = F;
+  }
+  strain_rate_max = srmax;
+  fix->nfallback_local = nfall;
+}
+
+template <int NEWTON> void PairSSPH::force_pass()
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -297,12 +444,11 @@ template <int NEWTON, int CORR> void PairSSPH::pair_loop()
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
 
-  const double *rho = fix->rho_star;
+  const double *rho = fix->rho;
   const double *cs = fix->cs;
   const double *cl = fix->cl;
-  double **sig = fix->sig;
-  double **vest = fix->vest;
-  int *nn = fix->nneigh;
+  double **fs = fix->fstress;
+  double **w = fix->w;
   double dtmin = dt_cfl;
 
   const int inum = list->inum;
@@ -315,14 +461,12 @@ template <int NEWTON, int CORR> void PairSSPH::pair_loop()
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
+    const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
     const double mi = rmass ? rmass[i] : mass[itype];
-    const double Vi = mi / rho[i];
-    const double *si = sig[i];
+    const double *Fi = fs[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-    double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    double Bi[6] = {0, 0, 0, 0, 0, 0};
-    int nni = 0;
+    // atoms without neighbours still limit the step by their own signal time
+    dtmin = std::min(dtmin, htype[itype] / cl[i]);
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -340,52 +484,31 @@ template <int NEWTON, int CORR> void PairSSPH::pair_loop()
       const double dwr = kernel[itype * ntp1 + jtype].dw_over_r(r);
       const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
 
-      const double dvx = vest[j][0] - vxi, dvy = vest[j][1] - vyi, dvz = vest[j][2] - vzi;
-      const double vdotx = -(dvx * delx + dvy * dely + dvz * delz);    // v_ij . x_ij
+      // v_ij . x_ij with the step's velocities
+      const double vdotx =
+          (wxi - w[j][0]) * delx + (wyi - w[j][1]) * dely + (wzi - w[j][2]) * delz;
+      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, 0.5 * (cs[i] + cs[j]),
+                                             0.5 * (rho[i] + rho[j]), alpha_ij[itype][jtype],
+                                             beta_ij[itype][jtype]);
 
-      const double cbar = 0.5 * (cs[i] + cs[j]);
-      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, cbar, 0.5 * (rho[i] + rho[j]),
-                                             alpha_ij[itype][jtype], beta_ij[itype][jtype]);
-
-      // momentum: dv_i/dt = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) grad_i W_ij
-      const double *sj = sig[j];
-      const double txx = si[0] + sj[0] - pi_ij, tyy = si[1] + sj[1] - pi_ij,
-                   tzz = si[2] + sj[2] - pi_ij;
-      const double txy = si[3] + sj[3], txz = si[4] + sj[4], tyz = si[5] + sj[5];
-      const double mj = rmass ? rmass[j] : mass[jtype];
-      const double mm = mi * mj;
-      const double fx = mm * (txx * gx + txy * gy + txz * gz);
-      const double fy = mm * (txy * gx + tyy * gy + tyz * gz);
-      const double fz = mm * (txz * gx + tyz * gy + tzz * gz);
+      // dv_i/dt = sum_j m_j (F_i + F_j - Pi_ij I) grad_i W_ij, F = sigma C^T/rho^2
+      const double *Fj = fs[j];
+      double t[9];
+      for (int k = 0; k < 9; k++) t[k] = Fi[k] + Fj[k];
+      t[0] -= pi_ij;
+      t[4] -= pi_ij;
+      t[8] -= pi_ij;
+      const double mm = mi * (rmass ? rmass[j] : mass[jtype]);
+      const double fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
+      const double fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
+      const double fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);
       fxi += fx;
       fyi += fy;
       fzi += fz;
-
-      // velocity-gradient sums, shared by i and j (same outer products)
-      const double Vj = mj / rho[j];
-      const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
-                           dvy * gz, dvz * gx, dvz * gy, dvz * gz};
-      for (int k = 0; k < 9; k++) Gi[k] += Vj * o[k];
-      double b[6];
-      if (CORR) {
-        const double w = -dwr;
-        b[0] = w * delx * delx; b[1] = w * dely * dely; b[2] = w * delz * delz;
-        b[3] = w * delx * dely; b[4] = w * delx * delz; b[5] = w * dely * delz;
-        for (int k = 0; k < 6; k++) Bi[k] += Vj * b[k];
-      }
-      nni++;
-
       if (NEWTON || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
-        double *Gj = G[j];
-        for (int k = 0; k < 9; k++) Gj[k] += Vi * o[k];
-        if (CORR) {
-          double *Bj = B[j];
-          for (int k = 0; k < 6; k++) Bj[k] += Vi * b[k];
-        }
-        nn[j]++;
       }
 
       // time step: signal speed of the pair
@@ -396,75 +519,8 @@ template <int NEWTON, int CORR> void PairSSPH::pair_loop()
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
-    for (int k = 0; k < 9; k++) G[i][k] += Gi[k];
-    if (CORR)
-      for (int k = 0; k < 6; k++) B[i][k] += Bi[k];
-    nn[i] += nni;
   }
   dt_cfl = dtmin;
-}
-
-// Corrected velocity gradient L = G C, continuity and Hooke/Jaumann rates.
-void PairSSPH::finish_atoms()
-{
-  const int nlocal = atom->nlocal;
-  const int dim = domain->dimension;
-  int *type = atom->type;
-  const double dtp = fix->dt_predict;
-  double srmax = 0.0;
-  int nfall = 0;
-
-  for (int i = 0; i < nlocal; i++) {
-    const ssph::Material *mat = material(type[i]);
-    const int itype = type[i];
-    if (!mat) {
-      fix->drho_new[i] = 0.0;
-      for (int k = 0; k < 6; k++) fix->dS_new[i][k] = 0.0;
-      continue;
-    }
-    // atoms without neighbours still limit the step by their own signal time
-    const double dta = htype[itype] / fix->cl[i];
-    if (dta < dt_cfl) dt_cfl = dta;
-
-    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Gm(G[i]);
-    // continuity with the uncorrected divergence (the paper corrects only the
-    // strain and rotation rates)
-    fix->drho_new[i] = -fix->rho_star[i] * Gm.trace();
-
-    if (!mat->has_strength()) {
-      for (int k = 0; k < 6; k++) fix->dS_new[i][k] = 0.0;
-      fix->corrected[i] = 0;
-      continue;
-    }
-    Eigen::Matrix3d L = Gm;
-    fix->corrected[i] = 0;
-    if (correction) {
-      const double *b = B[i];
-      Eigen::Matrix3d Bm;
-      Bm << b[0], b[3], b[4], b[3], b[1], b[5], b[4], b[5], b[2];
-      const auto res = ssph::correction_tensor(Bm, dim, correction_limit);
-      if (res.corrected) {
-        L = Gm * res.C;
-        fix->corrected[i] = 1;
-      } else {
-        nfall++;
-      }
-    }
-    const double *s = fix->S[i];
-    const double *ds = fix->dS[i];
-    Eigen::Matrix3d Sm;
-    Sm << s[0] + dtp * ds[0], s[3] + dtp * ds[3], s[4] + dtp * ds[4], s[3] + dtp * ds[3],
-        s[1] + dtp * ds[1], s[5] + dtp * ds[5], s[4] + dtp * ds[4], s[5] + dtp * ds[5],
-        s[2] + dtp * ds[2];
-    const Eigen::Matrix3d dSm = ssph::jaumann_stress_rate(L, Sm, mat->mu);
-    double *out = fix->dS_new[i];
-    out[0] = dSm(0, 0); out[1] = dSm(1, 1); out[2] = dSm(2, 2);
-    out[3] = dSm(0, 1); out[4] = dSm(0, 2); out[5] = dSm(1, 2);
-    const double sr = (0.5 * (L + L.transpose())).norm();
-    if (sr > srmax) srmax = sr;
-  }
-  strain_rate_max = srmax;
-  fix->nfallback_local = nfall;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -474,11 +530,15 @@ int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int j = list[ii];
-    buf[m++] = fix->rho_star[j];
-    buf[m++] = fix->cs[j];
-    buf[m++] = fix->cl[j];
-    for (int k = 0; k < 6; k++) buf[m++] = fix->sig[j][k];
-    for (int k = 0; k < 3; k++) buf[m++] = fix->vest[j][k];
+    buf[m++] = fix->rho[j];
+    if (comm_stage == 0) {
+      for (int k = 0; k < 3; k++) buf[m++] = fix->w[j][k];
+      for (int k = 0; k < 3; k++) buf[m++] = fix->hd[j][k];
+    } else {
+      buf[m++] = fix->cs[j];
+      buf[m++] = fix->cl[j];
+      for (int k = 0; k < 9; k++) buf[m++] = fix->fstress[j][k];
+    }
   }
   return m;
 }
@@ -487,11 +547,15 @@ void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    fix->rho_star[i] = buf[m++];
-    fix->cs[i] = buf[m++];
-    fix->cl[i] = buf[m++];
-    for (int k = 0; k < 6; k++) fix->sig[i][k] = buf[m++];
-    for (int k = 0; k < 3; k++) fix->vest[i][k] = buf[m++];
+    fix->rho[i] = buf[m++];
+    if (comm_stage == 0) {
+      for (int k = 0; k < 3; k++) fix->w[i][k] = buf[m++];
+      for (int k = 0; k < 3; k++) fix->hd[i][k] = buf[m++];
+    } else {
+      fix->cs[i] = buf[m++];
+      fix->cl[i] = buf[m++];
+      for (int k = 0; k < 9; k++) fix->fstress[i][k] = buf[m++];
+    }
   }
 }
 

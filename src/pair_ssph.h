@@ -46,7 +46,10 @@ class PairSSPH : public Pair {
 
  protected:
   // settings
-  bool correction;               // apply the correction tensor to the velocity gradient
+  // correction tensor: OFF (standard SPH gradient), RATES (the paper: strain
+  // and rotation rates only), CONSISTENT (also in the deviatoric force, so
+  // that the stress power and the force work balance: energy-conserving)
+  enum class Correction { OFF, RATES, CONSISTENT } correction;
   double correction_limit;       // eigenvalues of B must lie in [1/limit, limit]
   ssph::ViscosityMode av_mode;
 
@@ -60,7 +63,7 @@ class PairSSPH : public Pair {
 
   // per-atom work arrays (owned + ghost)
   int nmax;
-  double **G;    // sum_j V_j (v_j - v_i) (x) grad_i W_ij   (row-major 3x3)
+  double **G;    // sum_j V_j (w_j - w_i) (x) grad_i W_ij   (row-major 3x3)
   double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
 
   class FixSSPH *fix;
@@ -69,9 +72,12 @@ class PairSSPH : public Pair {
   double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
   double strain_rate_max;    // max |eps_dot| (Frobenius)
 
+  int comm_stage;    // which forward communication: 0 gradient pass, 1 force pass
+
   void allocate();
-  template <int NEWTON, int CORR> void pair_loop();
-  void finish_atoms();
+  template <int NEWTON, int CORR> void gradient_pass();
+  void update_state();
+  template <int NEWTON> void force_pass();
 };
 
 }    // namespace LAMMPS_NS

@@ -21,3 +21,19 @@ target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_
 set_target_properties(test_lammps PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_lammps ssphplugin)
 gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60)
+
+# layer 3: MPI runs (2 ranks)
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(test_mpi mpi/test_mpi.cpp)
+target_include_directories(test_mpi PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
+target_compile_definitions(test_mpi PRIVATE
+  SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials")
+target_link_libraries(test_mpi PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so")
+set_target_properties(test_mpi PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
+add_dependencies(test_mpi ssphplugin)
+add_test(NAME mpi.OneVsTwoRanks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+          $<TARGET_FILE:test_mpi> --gtest_filter=MPI.OneVsTwoRanks)
+# Open MPI refuses to run as root (CI runs as root) unless told it may.
+set_tests_properties(mpi.OneVsTwoRanks PROPERTIES LABELS mpi TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")

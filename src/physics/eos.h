@@ -1,6 +1,7 @@
 // Equation-of-state interface and the non-porous EOS of the elastic core.
 //   linear:     p = K (rho/rho0 - 1),               c^2 = K/rho0
 //   murnaghan:  p = K0/n ((rho/rho0)^n - 1),        c^2 = (K0/rho0) (rho/rho0)^(n-1)
+// (murnaghan_n must differ from 1)
 // The porous Sirono EOS plugs into the same interface; per-particle history
 // (e.g. the reference density rho0') lives in `state` (nstate() values).
 #pragma once
@@ -21,6 +22,8 @@ class Eos {
   virtual void evaluate(double rho, double *state, double &p, double &c) const = 0;
   // Bulk modulus at the reference state (used for checks and time steps).
   virtual double bulk_modulus() const = 0;
+  // Specific compression energy u(rho) = int_{rho0}^{rho} p/rho'^2 drho' (elastic EOS).
+  virtual double specific_energy(double rho, const double *state) const = 0;
 };
 
 class LinearEos final : public Eos {
@@ -32,6 +35,11 @@ class LinearEos final : public Eos {
     c = c_;
   }
   double bulk_modulus() const override { return K_; }
+  double specific_energy(double rho, const double *) const override
+  {
+    const double phi = rho / rho0_;
+    return K_ / rho0_ * (std::log(phi) + 1.0 / phi - 1.0);
+  }
 
  private:
   double rho0_, K_, c_;
@@ -48,6 +56,11 @@ class MurnaghanEos final : public Eos {
     c = std::sqrt(K0_ / rho0_ * phin1);
   }
   double bulk_modulus() const override { return K0_; }
+  double specific_energy(double rho, const double *) const override
+  {
+    const double phi = rho / rho0_;
+    return K0_ / (n_ * rho0_) * ((std::pow(phi, n_ - 1.0) - 1.0) / (n_ - 1.0) + 1.0 / phi - 1.0);
+  }
 
  private:
   double rho0_, K0_, n_;

@@ -114,6 +114,7 @@ Material make_material(const MaterialSpec &spec)
     known.insert("murnaghan_n");
     const double K0 = positive("bulk_modulus", need("bulk_modulus"));
     const double n = positive("murnaghan_n", need("murnaghan_n"));
+    if (n == 1.0) fail("material " + spec.name + ": murnaghan_n must differ from 1", spec.lines.at("murnaghan_n"));
     m.eos = std::make_shared<MurnaghanEos>(m.rho0, K0, n);
   } else {
     fail("material " + spec.name + ": unknown eos '" + eos + "' (linear, murnaghan)",

@@ -46,6 +46,11 @@ struct Material {
   double av_beta = 0.0;
   std::shared_ptr<const Eos> eos;
   bool has_strength() const { return mu > 0.0; }
+  // elastic energy per unit mass: compression u(rho) plus shear S:S/(4 mu rho)
+  double specific_elastic_energy(double rho, const double *state, double SS) const
+  {
+    return eos->specific_energy(rho, state) + (mu > 0.0 ? SS / (4.0 * mu * rho) : 0.0);
+  }
 };
 
 class MaterialError : public std::runtime_error {

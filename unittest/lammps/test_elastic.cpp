@@ -115,7 +115,7 @@ TEST(Elastic, LinearFieldStrainRate)
   const Eigen::Matrix3d expect = 2 * mu * (eps - eps.trace() / 3.0 * Eigen::Matrix3d::Identity());
   for (bool corr : {true, false}) {
     Lmp l;
-    l.cmd(ball(0.1134, 0.5, corr ? "ssph correction yes" : "ssph correction no"));
+    l.cmd(ball(0.1134, 0.5, corr ? "ssph correction rates" : "ssph correction off"));
     char buf[512];
     std::snprintf(buf, sizeof(buf),
                   "variable vx atom 0.1+%g*x+%g*y+%g*z\nvariable vy atom -0.2+%g*x+%g*y+%g*z\n"
@@ -192,10 +192,11 @@ void run_until(Lmp &l, double t_end)
 // shear and the spin decays.
 TEST(Elastic, SpinningSphereAngularMomentum)
 {
-  double drift[2];
-  for (int corr = 1; corr >= 0; corr--) {
+  const char *modes[3] = {"off", "rates", "consistent"};
+  double drift[3];
+  for (int m = 0; m < 3; m++) {
     Lmp l;
-    l.cmd(ball(0.1134, 0.5, corr ? "ssph correction yes" : "ssph correction no"));
+    l.cmd(ball(0.14, 0.5, std::string("ssph correction ") + modes[m]));
     l.cmd("variable vx atom -10.0*y\nvariable vy atom 10.0*x\n"
           "velocity all set v_vx v_vy 0.0\n"
           "fix dt all ssph/adjust_dt 0.3\n"
@@ -203,20 +204,65 @@ TEST(Elastic, SpinningSphereAngularMomentum)
     const Eigen::Vector3d L0 = angular_momentum(l);
     run_until(l, 2.0 * M_PI / 10.0);
     const Eigen::Vector3d L1 = angular_momentum(l);
-    drift[corr] = (L1 - L0).norm() / L0.norm();
-    std::printf("spinning sphere, correction %s: |dL|/|L| = %.3g after %ld steps\n", corr ? "on " : "off",
-                drift[corr], (long) l.lmp->update->ntimestep);
+    drift[m] = (L1 - L0).norm() / L0.norm();
+    std::printf("spinning sphere, correction %-10s: |dL|/|L| = %.3g after %ld steps\n", modes[m],
+                drift[m], (long) l.lmp->update->ntimestep);
   }
+  // measured: off ~1, rates 3.6e-5, consistent ~1e-5 (see the note)
   EXPECT_LT(drift[1], 1e-3);
-  EXPECT_GT(drift[0], 5.0 * drift[1]);
+  EXPECT_LT(drift[2], 1e-3);
+  EXPECT_GT(drift[0], 100.0 * drift[1]);
+}
+
+// Total energy (kinetic + elastic: compression u(rho) and shear S:S/(4 mu rho))
+// of two elastic spheres that collide and ring freely, without artificial
+// viscosity.  "off" and "consistent" pair the stress power with the force
+// work, so only the time discretisation error remains (measured 0.3 % and
+// 0.6 % after 2000 steps); "rates" (the paper's) feeds a corrected strain
+// rate to S but not to the force and gains energy (measured +9 %).  Bounds:
+// 2 % for the consistent forms, and "rates" gains more than 3 %.
+TEST(Elastic, EnergyOfFreeRinging)
+{
+  const char *modes[3] = {"off", "rates", "consistent"};
+  double gain[3];
+  for (int m = 0; m < 3; m++) {
+    Lmp l;
+    const double a = 0.15, R = 0.5;
+    char buf[2048];
+    std::snprintf(buf, sizeof(buf),
+                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                  "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
+                  "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0 0 %g units box\n"
+                  "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
+                  "group left type 1\ngroup right type 2\n"
+                  "velocity left set 5 0 0 units box\nvelocity right set -5 0 0 units box\n"
+                  "pair_style ssph correction %s viscosity off\n"
+                  "pair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
+                  "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
+                  "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
+                  "compute s all ssph/atom energy\ncompute eel all reduce sum c_s\n"
+                  "variable etot equal ke+c_eel\nthermo_style custom step ke v_etot\nrun 0 post no\n",
+                  a, -R - 0.5 * a, R, R + 0.5 * a, R, 100.0 * a * a * a / 4.0, modes[m], MAT.c_str(),
+                  1.3 * a / std::sqrt(2.0), 0.2 * a);
+    l.cmd(buf);
+    const double e0 = *static_cast<double *>(lammps_extract_variable(l.lmp, "etot", nullptr));
+    l.cmd("run 2000 post no");
+    const double e1 = *static_cast<double *>(lammps_extract_variable(l.lmp, "etot", nullptr));
+    gain[m] = e1 / e0 - 1.0;
+    std::printf("free ringing, correction %-10s: energy change %+.3f %%\n", modes[m], 100.0 * gain[m]);
+  }
+  EXPECT_LT(std::fabs(gain[0]), 0.02);
+  EXPECT_LT(std::fabs(gain[2]), 0.02);
+  EXPECT_GT(gain[1], 0.03);
 }
 
 // A pre-stressed body in prescribed rigid rotation (fix move; fix ssph then
 // integrates only rho and S): its deviatoric stress must rotate with it,
 // S(t) = Q S0 Q^T, with unchanged invariants.  The Jaumann sign error of the
 // paper's eq. (6) as printed would give Q^T S0 Q, off by O(|S0|) after a
-// quarter turn.  Bound 1e-5: the trapezoidal rule's error
-// ~ N (omega dt)^3 / 12 ~ 1e-7 plus round-off, far below the O(1) sign error.
+// quarter turn.  The discrete step (Cayley rotation of S with the chord
+// velocities at the midpoint configuration) is exact for a rigid rotation, so
+// only round-off remains (measured 2e-13); the bound 1e-10 allows for it.
 TEST(Elastic, RotatingPrestressedBody)
 {
   Lmp l;
@@ -261,8 +307,8 @@ TEST(Elastic, RotatingPrestressedBody)
   }
   std::printf("rotating pre-stressed body: max |S - Q S0 Q^T|/|S0| = %.3g, J2 change %.3g, "
               "distance to the wrong-sign answer %.3g\n", err, err_inv, err_wrong);
-  EXPECT_LT(err, 1e-5);
-  EXPECT_LT(err_inv, 1e-5);
+  EXPECT_LT(err, 1e-10);
+  EXPECT_LT(err_inv, 1e-10);
   EXPECT_GT(err_wrong, 0.1);
 }
 
@@ -407,7 +453,7 @@ TEST(Elastic, RestartContinuesExactly)
   EXPECT_LT(max_rel_diff(x_ref, x), 1e-12);
   EXPECT_LT(max_rel_diff(v_ref, v), 1e-12);
   EXPECT_LT(max_rel_diff(s_ref, s), 1e-12);
-  EXPECT_EQ(t, t_ref);
+  EXPECT_NEAR(t, t_ref, 1e-14 * t_ref);    // time is re-accumulated when dt changes
   // the bodies interacted (stress is not trivially zero)
   double smax = 0.0;
   for (std::size_t i = 0; i < s.size(); i += 7) smax = std::max(smax, std::fabs(s[i + 1]));

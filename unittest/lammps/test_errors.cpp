@@ -38,7 +38,7 @@ TEST(Errors, PairStyleKeywords)
   EXPECT_ERROR("pair_style ssph colour red", "Unknown pair style ssph keyword colour");
   EXPECT_ERROR("pair_style ssph viscosity", "Illegal pair_style ssph viscosity command: missing argument");
   EXPECT_ERROR("pair_style ssph viscosity loud", "Unknown pair style ssph viscosity mode loud");
-  EXPECT_ERROR("pair_style ssph correction maybe", "Expected boolean parameter");
+  EXPECT_ERROR("pair_style ssph correction maybe", "Unknown pair style ssph correction mode maybe");
   EXPECT_ERROR("pair_style ssph correction_limit 0.5", "correction_limit must be > 1");
 }
 

@@ -1,0 +1,101 @@
+// MPI layer: run under "mpirun -np 2".  The same scene on 2 ranks and on 1
+// rank (rank 0 alone, MPI_COMM_SELF) must agree.
+#include "ssph_lammps.h"
+
+#include "comm.h"
+#include "update.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using ssph_test::Lmp;
+
+namespace {
+
+const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
+
+// Two elastic spheres collide across the processor boundary at x = 0, so
+// atoms migrate between ranks and interact through ghosts.
+std::string scene(int nsteps)
+{
+  const double a = 0.16, R = 0.4;
+  char buf[2048];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                "processors * 1 1\n"
+                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
+                "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0.15 0.05 %g units box\n"
+                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
+                "group left type 1\ngroup right type 2\n"
+                "velocity left set 15 1 0 units box\nvelocity right set -15 -1 0 units box\n"
+                "pair_style ssph\npair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
+                "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
+                "compute s all ssph/atom rho sxx syy szz sxy sxz syz\n"
+                "run %d post no\n",
+                a, -R - 0.6 * a, R, R + 0.6 * a, R, 100.0 * a * a * a / 4.0, MAT.c_str(),
+                1.3 * a / std::sqrt(2.0), nsteps);
+  return buf;
+}
+
+double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double scale = 0.0, d = 0.0;
+  for (std::size_t i = 0; i < a.size(); i++) {
+    scale = std::max(scale, std::fabs(a[i]));
+    d = std::max(d, std::fabs(a[i] - b[i]));
+  }
+  return d / scale;
+}
+
+}    // namespace
+
+// 1 vs 2 ranks differ only in the order of the neighbour sums (round-off,
+// ~1e-16 per operation) which the dynamics amplifies over the 300 steps of
+// contact; the measured difference is ~1e-13.  A missing ghost update or a
+// lost reverse-communicated term shows up at 1e-3 or more, so 1e-9 separates.
+TEST(MPI, OneVsTwoRanks)
+{
+  int me, nprocs;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ASSERT_EQ(nprocs, 2) << "run this test with mpirun -np 2";
+
+  std::vector<double> x2, v2, s2;
+  double t2;
+  int nlocal_min;
+  {
+    Lmp l(MPI_COMM_WORLD);
+    l.cmd(scene(300));
+    ASSERT_EQ(l.lmp->comm->nprocs, 2);
+    x2 = l.gather("x", 3);
+    v2 = l.gather("v", 3);
+    s2 = l.gather("c_s", 7);
+    t2 = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+    int n = l.lmp->atom->nlocal;
+    MPI_Allreduce(&n, &nlocal_min, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  }
+  EXPECT_GT(nlocal_min, 100) << "both ranks own atoms";
+
+  double diff[4] = {0, 0, 0, 0};
+  if (me == 0) {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(300));
+    const double t1 = l.lmp->update->atime +
+        (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+    diff[0] = max_rel_diff(x2, l.gather("x", 3));
+    diff[1] = max_rel_diff(v2, l.gather("v", 3));
+    diff[2] = max_rel_diff(s2, l.gather("c_s", 7));
+    diff[3] = std::fabs(t1 - t2) / t2;
+    std::printf("1 vs 2 ranks: max rel. difference x %.3g v %.3g rho/S %.3g time %.3g\n", diff[0],
+                diff[1], diff[2], diff[3]);
+  }
+  MPI_Bcast(diff, 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_LT(diff[0], 1e-9);
+  EXPECT_LT(diff[1], 1e-9);
+  EXPECT_LT(diff[2], 1e-9);
+  EXPECT_LT(diff[3], 1e-9);
+}
