@@ -460,3 +460,56 @@ TEST(Elastic, RestartContinuesExactly)
   EXPECT_GT(smax, 100.0);
   std::remove(file.c_str());
 }
+
+// An isolated particle and an isolated pair: the correction falls back to the
+// identity (B = 0 or of rank 1), nothing becomes NaN, the pair's momentum is
+// conserved and the lone particle keeps its velocity exactly.
+TEST(Elastic, IsolatedParticleAndPair)
+{
+  Lmp l;
+  l.cmd("units si\nboundary m m m\natom_style atomic\natom_modify map array\n"
+        "region box block -2 2 -2 2 -2 2 units box\ncreate_box 1 box\n"
+        "create_atoms 1 single -1.5 0 0 units box\n"
+        "create_atoms 1 single 0.5 0 0 units box\ncreate_atoms 1 single 0.58 0.01 0 units box\n"
+        "mass 1 0.036\n"
+        "pair_style ssph\npair_coeff * * " + MAT + " ice_elastic h 0.1\n"
+        "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
+        "velocity all set 1 0.5 0 units box\n"
+        "group p id 2 3\nvelocity p set -1 0 0.2 units box\n"
+        "compute s all ssph/atom rho pressure corrected nneigh\nrun 200 post no");
+  const auto v = l.gather("v", 3), x = l.gather("x", 3), s = l.gather("c_s", 4);
+  for (double d : v) EXPECT_TRUE(std::isfinite(d));
+  for (double d : x) EXPECT_TRUE(std::isfinite(d));
+  for (double d : s) EXPECT_TRUE(std::isfinite(d));
+  EXPECT_EQ(v[0], 1.0);
+  EXPECT_EQ(v[1], 0.5);
+  EXPECT_EQ(s[2], 0.0);    // the lone particle: no correction
+  EXPECT_EQ(s[3], 0.0);    // and no neighbours
+  EXPECT_EQ(s[4 + 2], 0.0);    // the pair: fallback
+  EXPECT_EQ(s[4 + 3], 1.0);
+  EXPECT_NEAR(v[3] + v[6], -2.0, 1e-14);
+  EXPECT_NEAR(v[4] + v[7], 0.0, 1e-14);
+}
+
+// Per-atom masses (fix property/atom rmass) give the same motion as per-type
+// masses of the same value, and newton_pair off the same as on (round-off).
+TEST(Elastic, PerAtomMassAndNewtonOff)
+{
+  std::vector<double> ref;
+  for (int variant = 0; variant < 3; variant++) {
+    Lmp l;
+    if (variant == 2) l.cmd("newton off");
+    l.cmd(collision_scene());
+    if (variant == 1)
+      l.cmd("fix m all property/atom rmass\nset group all mass " + std::to_string(100.0 * 0.2 * 0.2 * 0.2 / 4.0));
+    l.cmd(collision_styles() + "run 150 post no");
+    const auto x = l.gather("x", 3);
+    if (variant == 0) {
+      ref = x;
+      continue;
+    }
+    const double d = max_rel_diff(ref, x);
+    std::printf("%s: max rel. difference of x %.3g\n", variant == 1 ? "per-atom mass" : "newton off", d);
+    EXPECT_LT(d, 1e-12);
+  }
+}
