@@ -88,10 +88,12 @@ fetch_orig() {
               -o APT::Get::AllowUnauthenticated=true
               -o APT::Sandbox::User=root)
   say "fetching Debian source package lammps=$debian_version (orig tarball only)"
-  apt-get "${aopt[@]}" update -qq || die "apt-get update of the private sid deb-src list failed"
+  # apt's own output names the mirror; keep it in the cache's log, not on screen
+  apt-get "${aopt[@]}" update -qq > "$st/update.log" 2>&1 \
+    || die "apt-get update of the private sid deb-src list failed (log: $st/update.log)"
   # The .dsc / .debian.tar.xz may be missing on the mirror; only the orig tarball matters.
-  (cd "$dl" && apt-get "${aopt[@]}" source --download-only "lammps=$debian_version") || true
-  [ -f "$dl/$orig" ] || die "the LAMMPS orig tarball $orig could not be downloaded (set LAMMPS_TARBALL or LAMMPS_SOURCE to use your own)"
+  (cd "$dl" && apt-get "${aopt[@]}" source --download-only "lammps=$debian_version") > "$st/source.log" 2>&1 || true
+  [ -f "$dl/$orig" ] || die "the LAMMPS orig tarball $orig could not be downloaded (log: $st/source.log; set LAMMPS_TARBALL or LAMMPS_SOURCE to use your own)"
   echo "$orig_sha256  $dl/$orig" | sha256sum -c --status \
     || die "$orig has the wrong sha256 (expected $orig_sha256); delete $dl/$orig and retry"
   say "verified $orig"
@@ -147,7 +149,9 @@ lammps() {
       || { tail -n 40 "$bld.configure.log"; die "LAMMPS configure failed (log: $bld.configure.log)"; }
     cmake --build "$bld" -j "$jobs" > "$bld.build.log" 2>&1 \
       || { tail -n 40 "$bld.build.log"; die "LAMMPS build failed (log: $bld.build.log)"; }
-    "$bld/lmp" -h | grep -q -- '-DLAMMPS_PNG' || die "the LAMMPS build has no PNG support (libpng missing at configure time?)"
+    # (not "lmp -h | grep -q": grep's early exit gives lmp a SIGPIPE, which pipefail reports)
+    "$bld/lmp" -h > "$bld/lmp-help.txt" 2>&1 || die "the built lmp does not run (see $bld/lmp-help.txt)"
+    grep -q -- '-DLAMMPS_PNG' "$bld/lmp-help.txt" || die "the LAMMPS build has no PNG support (libpng missing at configure time?)"
     touch "$bld/.complete"
   fi
   ln -sfn "$src" "$cache/lammps-src-current"
