@@ -50,6 +50,7 @@ add_library(ssphplugin MODULE
   src/pair_ssph.cpp
   src/fix_ssph.cpp
   src/fix_ssph_adjust_dt.cpp
+  src/fix_ssph_vonmises.cpp
   src/compute_ssph_atom.cpp)
 target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
 target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)

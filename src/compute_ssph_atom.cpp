@@ -4,6 +4,9 @@
      q = rho pressure cs cl sxx syy szz sxy sxz syz vonmises nneigh corrected drho
          dsxx dsyy dszz dsxy dsxz dsyz (stress rates of the last evaluation)
          energy (elastic energy of the atom: m [u(rho) + S:S/(4 mu rho)])
+         rho0p phi branch sigma tensile yield (porous EOS: reference density,
+         rho/rho0, 0 elastic 1 compacting 2 tensile yield, Sigma(rho), T(rho), Y(rho))
+         vmfactor wplastic (fix ssph/vonmises: last factor f, plastic work)
 ------------------------------------------------------------------------- */
 
 #include "compute_ssph_atom.h"
@@ -12,11 +15,14 @@
 #include "error.h"
 #include "fix_ssph.h"
 #include "force.h"
+#include "fix_ssph_vonmises.h"
 #include "pair_ssph.h"
+#include "physics/sirono.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -24,7 +30,8 @@
 using namespace LAMMPS_NS;
 
 ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr)
+    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr), pair(nullptr),
+    plastic(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute ssph/atom", error);
   static const std::map<std::string, int> names = {
@@ -32,13 +39,16 @@ ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       {"sxx", SXX},     {"syy", SYY},           {"szz", SZZ},         {"sxy", SXY},
       {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
       {"corrected", CORRECTED}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
-      {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY}};
+      {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY},
+      {"rho0p", RHO0P}, {"phi", PHI}, {"branch", BRANCH}, {"sigma", SIGMA}, {"tensile", TENSILE},
+      {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}};
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = names.find(arg[iarg]);
     if (it == names.end())
       error->all(FLERR, iarg,
                  "Unknown compute ssph/atom quantity {} (rho pressure cs cl sxx syy szz sxy sxz "
-                 "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz energy)", arg[iarg]);
+                 "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz energy rho0p phi "
+                 "branch sigma tensile yield vmfactor wplastic)", arg[iarg]);
     which.push_back(it->second);
   }
   peratom_flag = 1;
@@ -58,6 +68,11 @@ void ComputeSSPHAtom::init()
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
   if (!pair) error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires pair style ssph");
+  auto vm = modify->get_fix_by_style("^ssph/vonmises$");
+  plastic = vm.empty() ? nullptr : dynamic_cast<FixSSPHVonMises *>(vm.front());
+  for (int q : which)
+    if ((q == VMFACTOR || q == WPLASTIC) && !plastic)
+      error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom vmfactor and wplastic require fix ssph/vonmises");
 }
 
 // Values are those of the last force evaluation (rho is the current state).
@@ -92,8 +107,32 @@ double ComputeSSPHAtom::value(int q, int i) const
       const double ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
           2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
       const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-      return m * mat->specific_elastic_energy(fix->rho[i], nullptr, ss);
+      return m * mat->specific_elastic_energy(fix->rho[i], fix->eos[i], ss);
     }
+    case RHO0P: {
+      const auto *mat = pair->material(atom->type[i]);
+      if (!mat) return 0.0;
+      return mat->sirono ? fix->eos[i][0] : mat->rho0;
+    }
+    case PHI: {
+      const auto *mat = pair->material(atom->type[i]);
+      return mat ? fix->rho[i] / mat->rho0 : 0.0;
+    }
+    case BRANCH: {
+      const auto *mat = pair->material(atom->type[i]);
+      return (mat && mat->sirono) ? fix->eos[i][1] : 0.0;
+    }
+    case SIGMA: case TENSILE: {
+      const auto *mat = pair->material(atom->type[i]);
+      if (!mat || !mat->sirono) return 0.0;
+      return q == SIGMA ? mat->sirono->Sigma(fix->rho[i]) : mat->sirono->T(fix->rho[i]);
+    }
+    case YIELD: {
+      const auto *mat = pair->material(atom->type[i]);
+      return mat ? std::max(0.0, mat->yield_strength(fix->rho[i])) : 0.0;
+    }
+    case VMFACTOR: return plastic->factor[i];
+    case WPLASTIC: return plastic->wplastic[i];
   }
   return 0.0;
 }

@@ -27,13 +27,15 @@ class ComputeSSPHAtom : public Compute {
 
  private:
   enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO,
-                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY };
+                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY,
+                  RHO0P, PHI, BRANCH, SIGMA, TENSILE, YIELD, VMFACTOR, WPLASTIC };
   std::vector<int> which;
   int nmax;
   double *vec;
   double **arr;
   class FixSSPH *fix;
   class PairSSPH *pair;
+  class FixSSPHVonMises *plastic;
   double value(int q, int i) const;
 };
 

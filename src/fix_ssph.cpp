@@ -12,6 +12,8 @@
 #include "pair.h"
 #include "update.h"
 
+#include "physics/eos.h"
+
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -19,7 +21,7 @@ using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), nmax_store(0), nfallback_local(0),
-    rho(nullptr), S(nullptr), fsave(nullptr), vsave(nullptr), saved(nullptr), w(nullptr),
+    rho(nullptr), S(nullptr), eos(nullptr), fsave(nullptr), vsave(nullptr), saved(nullptr), w(nullptr),
     hd(nullptr), xprev(nullptr), fstress(nullptr), pressure(nullptr), cs(nullptr), cl(nullptr),
     drho(nullptr), dS(nullptr), nneigh(nullptr), corrected(nullptr)
 {
@@ -41,6 +43,7 @@ FixSSPH::~FixSSPH()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(rho);
   memory->destroy(S);
+  memory->destroy(eos);
   memory->destroy(fsave);
   memory->destroy(vsave);
   memory->destroy(saved);
@@ -179,6 +182,7 @@ void FixSSPH::grow_arrays(int nmax)
 {
   memory->grow(rho, nmax, "ssph:rho");
   memory->grow(S, nmax, 6, "ssph:S");
+  memory->grow(eos, nmax, ssph::max_eos_state, "ssph:eos");
   memory->grow(fsave, nmax, 3, "ssph:fsave");
   memory->grow(vsave, nmax, 3, "ssph:vsave");
   memory->grow(saved, nmax, "ssph:saved");
@@ -209,6 +213,7 @@ void FixSSPH::copy_arrays(int i, int j, int)
   rho[j] = rho[i];
   saved[j] = saved[i];
   memcpy(S[j], S[i], 6 * sizeof(double));
+  memcpy(eos[j], eos[i], ssph::max_eos_state * sizeof(double));
   memcpy(fsave[j], fsave[i], 3 * sizeof(double));
   memcpy(vsave[j], vsave[i], 3 * sizeof(double));
   memcpy(w[j], w[i], 3 * sizeof(double));
@@ -217,10 +222,11 @@ void FixSSPH::copy_arrays(int i, int j, int)
 }
 
 // New atoms (create_atoms after the fix): density unset (the pair sets rho0
-// of the atom's material), stress-free, at rest in the current step.
+// and the EOS history of the atom's material), stress-free, at rest.
 void FixSSPH::set_arrays(int i)
 {
   rho[i] = 0.0;
+  for (int k = 0; k < ssph::max_eos_state; k++) eos[i][k] = 0.0;
   saved[i] = 0;
   for (int k = 0; k < 6; k++) S[i][k] = 0.0;
   for (int k = 0; k < 3; k++) {
@@ -234,6 +240,7 @@ int FixSSPH::pack_exchange(int i, double *buf)
   int m = 0;
   buf[m++] = rho[i];
   for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
+  for (int k = 0; k < ssph::max_eos_state; k++) buf[m++] = eos[i][k];
   for (int k = 0; k < 3; k++) buf[m++] = fsave[i][k];
   for (int k = 0; k < 3; k++) buf[m++] = vsave[i][k];
   buf[m++] = saved[i];
@@ -247,6 +254,7 @@ int FixSSPH::unpack_exchange(int i, double *buf)
   int m = 0;
   rho[i] = buf[m++];
   for (int k = 0; k < 6; k++) S[i][k] = buf[m++];
+  for (int k = 0; k < ssph::max_eos_state; k++) eos[i][k] = buf[m++];
   for (int k = 0; k < 3; k++) fsave[i][k] = buf[m++];
   for (int k = 0; k < 3; k++) vsave[i][k] = buf[m++];
   saved[i] = static_cast<int>(buf[m++]);
@@ -255,12 +263,13 @@ int FixSSPH::unpack_exchange(int i, double *buf)
   return m;
 }
 
-// restart record: count, rho, S(6), fsave(3), vsave(3), saved
+// restart record: count, rho, S(6), eos(max_eos_state), fsave(3), vsave(3), saved
 int FixSSPH::pack_restart(int i, double *buf)
 {
   int m = 1;
   buf[m++] = rho[i];
   for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
+  for (int k = 0; k < ssph::max_eos_state; k++) buf[m++] = eos[i][k];
   for (int k = 0; k < 3; k++) buf[m++] = fsave[i][k];
   for (int k = 0; k < 3; k++) buf[m++] = vsave[i][k];
   buf[m++] = saved[i];
@@ -276,6 +285,7 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   m++;
   rho[nlocal] = extra[nlocal][m++];
   for (int k = 0; k < 6; k++) S[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < ssph::max_eos_state; k++) eos[nlocal][k] = extra[nlocal][m++];
   for (int k = 0; k < 3; k++) fsave[nlocal][k] = extra[nlocal][m++];
   for (int k = 0; k < 3; k++) vsave[nlocal][k] = extra[nlocal][m++];
   saved[nlocal] = static_cast<int>(extra[nlocal][m++]);
@@ -283,7 +293,7 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
 
 int FixSSPH::maxsize_restart()
 {
-  return 1 + 1 + 6 + 3 + 3 + 1;
+  return 1 + 1 + 6 + ssph::max_eos_state + 3 + 3 + 1;
 }
 
 int FixSSPH::size_restart(int)
@@ -293,6 +303,6 @@ int FixSSPH::size_restart(int)
 
 double FixSSPH::memory_usage()
 {
-  return (double) atom->nmax * (1 + 6 + 3 + 3 + 3 + 3 + 3 + 9 + 4 + 6) * sizeof(double) +
+  return (double) atom->nmax * (1 + 6 + ssph::max_eos_state + 3 + 3 + 3 + 3 + 3 + 9 + 4 + 6) * sizeof(double) +
       (double) atom->nmax * 3 * sizeof(int);
 }

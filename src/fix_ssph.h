@@ -63,6 +63,7 @@ class FixSSPH : public Fix {
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)
   double **S;        // deviatoric stress: xx yy zz xy xz yz
+  double **eos;      // history of the equation of state (Sirono: rho0', branch)
   double **fsave;    // force of the last step, restored at setup for exact continuation
   double **vsave;    // velocity when fsave was taken; restore only if unchanged
   int *saved;        // 1 if fsave/vsave hold valid data

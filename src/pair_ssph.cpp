@@ -7,8 +7,10 @@
 #include "pair_ssph.h"
 
 #include "fix_ssph.h"
+#include "fix_ssph_vonmises.h"
 #include "physics/correction.h"
 #include "physics/hooke.h"
+#include "physics/yield.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -31,7 +33,7 @@ using namespace LAMMPS_NS;
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr), nmax(0), G(nullptr), B(nullptr),
-    fix(nullptr), dt_cfl(0.0), strain_rate_max(0.0), comm_stage(0)
+    fix(nullptr), plastic(nullptr), dt_cfl(0.0), strain_rate_max(0.0), comm_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -199,6 +201,8 @@ void PairSSPH::init_style()
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
+  auto vm = modify->get_fix_by_style("^ssph/vonmises$");
+  plastic = vm.empty() ? nullptr : dynamic_cast<FixSSPHVonMises *>(vm.front());
   neighbor->add_request(this);
 
   const int n = atom->ntypes + 1;
@@ -233,8 +237,14 @@ void PairSSPH::compute(int eflag, int vflag)
   const int nall = nlocal + atom->nghost;
   int *type = atom->type;
 
-  for (int i = 0; i < nlocal; i++)
-    if (fix->rho[i] <= 0.0 && material(type[i])) fix->rho[i] = material(type[i])->rho0;
+  // atoms new to the fix start at the rest state of their material
+  for (int i = 0; i < nlocal; i++) {
+    const ssph::Material *mat = material(type[i]);
+    if (fix->rho[i] <= 0.0 && mat) {
+      fix->rho[i] = mat->rho0;
+      mat->eos->init_state(fix->eos[i]);
+    }
+  }
 
   // 1) gradient pass: velocity gradient of the step at the midpoint configuration
   comm_stage = 0;
@@ -377,6 +387,11 @@ void PairSSPH::update_state()
     if (!std::isfinite(r))
       error->one(FLERR, "Pair ssph: atom {} has a non-finite density", atom->tag[i]);
 
+    // equation of state first: it may move the history (rho0') of porous materials
+    double p, c;
+    mat->eos->evaluate(r, fix->eos[i], p, c);
+    const double mu = mat->shear_modulus(r);
+
     double *s = fix->S[i];
     double *ds = fix->dS[i];
     fix->corrected[i] = 0;
@@ -401,13 +416,15 @@ void PairSSPH::update_state()
       Sm << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
       Eigen::Matrix3d rate;
       if (dt > 0.0) {
-        const Eigen::Matrix3d Snew = ssph::jaumann_stress_update(L, Sm, mat->mu, dt);
-        rate = (Snew - Sm) / dt;
-        Sm = Snew;
-        s[0] = Sm(0, 0); s[1] = Sm(1, 1); s[2] = Sm(2, 2);
-        s[3] = Sm(0, 1); s[4] = Sm(0, 2); s[5] = Sm(1, 2);
+        const Eigen::Matrix3d Snew = ssph::jaumann_stress_update(L, Sm, mu, dt);
+        s[0] = Snew(0, 0); s[1] = Snew(1, 1); s[2] = Snew(2, 2);
+        s[3] = Snew(0, 1); s[4] = Snew(0, 2); s[5] = Snew(1, 2);
+        if (plastic && (atom->mask[i] & plastic->groupbit)) limit_stress(i, s, r, mu, *mat);
+        Eigen::Matrix3d Sl;
+        Sl << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+        rate = (Sl - Sm) / dt;
       } else {
-        rate = ssph::jaumann_stress_rate(L, Sm, mat->mu);
+        rate = ssph::jaumann_stress_rate(L, Sm, mu);
       }
       ds[0] = rate(0, 0); ds[1] = rate(1, 1); ds[2] = rate(2, 2);
       ds[3] = rate(0, 1); ds[4] = rate(0, 2); ds[5] = rate(1, 2);
@@ -417,11 +434,9 @@ void PairSSPH::update_state()
       for (int k = 0; k < 6; k++) s[k] = ds[k] = 0.0;
     }
 
-    double p, c;
-    mat->eos->evaluate(r, nullptr, p, c);
     fix->pressure[i] = p;
     fix->cs[i] = c;
-    fix->cl[i] = std::sqrt(c * c + 4.0 * mat->mu / (3.0 * r));
+    fix->cl[i] = std::sqrt(c * c + 4.0 * mu / (3.0 * r));
     // force stress F = (S C^T - p I)/rho^2: the momentum equation is
     // f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
     const double ir2 = 1.0 / (r * r);
@@ -432,6 +447,22 @@ void PairSSPH::update_state()
   }
   strain_rate_max = srmax;
   fix->nfallback_local = nfall;
+}
+
+// von Mises: S -> f S with the yield stress of the material at density r;
+// the plastic work is the shear energy given up, m (1 - f^2) S:S / (4 mu rho).
+void PairSSPH::limit_stress(int i, double *s, double r, double mu, const ssph::Material &mat)
+{
+  const double Y = mat.yield_strength(r);
+  if (Y < 0.0) return;    // a material without yield limit stays elastic
+  const double J2 = ssph::second_invariant(s);
+  const double f = ssph::von_mises_factor(plastic->form, J2, Y);
+  plastic->factor[i] = f;
+  if (f < 1.0) {
+    for (int k = 0; k < 6; k++) s[k] *= f;
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    plastic->wplastic[i] += m * (1.0 - f * f) * 2.0 * J2 / (4.0 * mu * r);
+  }
 }
 
 template <int NEWTON> void PairSSPH::force_pass()

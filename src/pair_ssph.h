@@ -67,6 +67,7 @@ class PairSSPH : public Pair {
   double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
 
   class FixSSPH *fix;
+  class FixSSPHVonMises *plastic;    // nullptr: no plasticity (elastic materials)
 
   // time-step limits of the last evaluation (this rank)
   double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
@@ -77,6 +78,7 @@ class PairSSPH : public Pair {
   void allocate();
   template <int NEWTON, int CORR> void gradient_pass();
   void update_state();
+  void limit_stress(int i, double *s, double r, double mu, const ssph::Material &mat);
   template <int NEWTON> void force_pass();
 };
 

@@ -9,6 +9,7 @@
 #include "compute_ssph_atom.h"
 #include "fix_ssph.h"
 #include "fix_ssph_adjust_dt.h"
+#include "fix_ssph_vonmises.h"
 #include "pair_ssph.h"
 
 using namespace LAMMPS_NS;
@@ -26,6 +27,11 @@ static Fix *fix_ssph_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_ssph_adjust_dt_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixSSPHAdjustDt(lmp, argc, argv);
+}
+
+static Fix *fix_ssph_vonmises_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixSSPHVonMises(lmp, argc, argv);
 }
 
 static Compute *compute_ssph_atom_creator(LAMMPS *lmp, int argc, char **argv)
@@ -57,6 +63,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "ssph/adjust_dt";
   plugin.info = "SSPH adaptive time step";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_ssph_adjust_dt_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "ssph/vonmises";
+  plugin.info = "SSPH von Mises plasticity";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_ssph_vonmises_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

@@ -11,6 +11,9 @@
 
 namespace ssph {
 
+// Largest number of per-particle history values of any EOS (fix ssph stores this many).
+constexpr int max_eos_state = 2;
+
 class Eos {
  public:
   virtual ~Eos() = default;
@@ -20,8 +23,8 @@ class Eos {
   virtual void init_state(double * /*state*/) const {}
   // Pressure p and bulk sound speed c at density rho.  May update `state`.
   virtual void evaluate(double rho, double *state, double &p, double &c) const = 0;
-  // Bulk modulus at the reference state (used for checks and time steps).
-  virtual double bulk_modulus() const = 0;
+  // Bulk modulus law K(rho) (for a shear modulus given as a ratio to it).
+  virtual double bulk_modulus(double rho) const = 0;
   // Specific compression energy u(rho) = int_{rho0}^{rho} p/rho'^2 drho' (elastic EOS).
   virtual double specific_energy(double rho, const double *state) const = 0;
 };
@@ -34,7 +37,7 @@ class LinearEos final : public Eos {
     p = K_ * (rho / rho0_ - 1.0);
     c = c_;
   }
-  double bulk_modulus() const override { return K_; }
+  double bulk_modulus(double) const override { return K_; }
   double specific_energy(double rho, const double *) const override
   {
     const double phi = rho / rho0_;
@@ -55,7 +58,8 @@ class MurnaghanEos final : public Eos {
     p = K0_ / n_ * (phin1 * phi - 1.0);
     c = std::sqrt(K0_ / rho0_ * phin1);
   }
-  double bulk_modulus() const override { return K0_; }
+  // tangent modulus rho dp/drho = K0 (rho/rho0)^n
+  double bulk_modulus(double rho) const override { return K0_ * std::pow(rho / rho0_, n_); }
   double specific_energy(double rho, const double *) const override
   {
     const double phi = rho / rho0_;

@@ -1,5 +1,7 @@
 #include "material.h"
 
+#include "sirono.h"
+
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -116,11 +118,45 @@ Material make_material(const MaterialSpec &spec)
     const double n = positive("murnaghan_n", need("murnaghan_n"));
     if (n == 1.0) fail("material " + spec.name + ": murnaghan_n must differ from 1", spec.lines.at("murnaghan_n"));
     m.eos = std::make_shared<MurnaghanEos>(m.rho0, K0, n);
+  } else if (eos == "sirono") {
+    for (auto k : {"bulk_exponent", "compressive_strength", "compressive_exponent", "tensile_strength",
+                   "tensile_exponent", "solid_density"})
+      known.insert(k);
+    SironoParams q;
+    q.rho0 = m.rho0;
+    q.K0 = positive("bulk_modulus", need("bulk_modulus"));
+    q.g = need("bulk_exponent");
+    if (!(q.g >= 1.0))
+      fail("material " + spec.name + ": bulk_exponent must be >= 1", spec.lines.at("bulk_exponent"));
+    q.Sigma0 = positive("compressive_strength", need("compressive_strength"));
+    q.a = positive("compressive_exponent", need("compressive_exponent"));
+    q.T0 = positive("tensile_strength", need("tensile_strength"));
+    q.b = positive("tensile_exponent", need("tensile_exponent"));
+    q.rho_s = positive("solid_density", need("solid_density"));
+    if (!(q.rho_s > m.rho0))
+      fail("material " + spec.name + ": solid_density must exceed density", spec.lines.at("solid_density"));
+    m.sirono = std::make_shared<SironoEos>(q);
+    m.eos = m.sirono;
   } else {
-    fail("material " + spec.name + ": unknown eos '" + eos + "' (linear, murnaghan)",
+    fail("material " + spec.name + ": unknown eos '" + eos + "' (linear, murnaghan, sirono)",
          spec.lines.at("eos"));
   }
+  known.insert("shear_ratio");
+  known.insert("yield_strength");
   m.mu = nonneg("shear_modulus", 0.0);
+  if (has("shear_ratio")) {
+    if (has("shear_modulus"))
+      fail("material " + spec.name + ": give shear_modulus or shear_ratio, not both", spec.lines.at("shear_ratio"));
+    m.shear_ratio = positive("shear_ratio", number(spec, "shear_ratio"));
+  }
+  if (has("yield_strength")) {
+    if (m.sirono)
+      fail("material " + spec.name + ": eos sirono sets Y = sqrt(2 T Sigma/3); yield_strength is not used",
+           spec.lines.at("yield_strength"));
+    m.yield = positive("yield_strength", number(spec, "yield_strength"));
+  }
+  if ((m.sirono || m.yield > 0.0) && !m.has_strength())
+    fail("material " + spec.name + ": a yield strength needs shear_modulus or shear_ratio", spec.line);
   m.av_alpha = nonneg("av_alpha", 1.0);
   m.av_beta = nonneg("av_beta", 0.0);
   for (const auto &kv : spec.values)
@@ -128,6 +164,12 @@ Material make_material(const MaterialSpec &spec)
       fail("material " + spec.name + ": unknown key '" + kv.first + "' for eos " + eos,
            spec.lines.at(kv.first));
   return m;
+}
+
+double Material::yield_strength(double rho) const
+{
+  if (sirono) return std::sqrt(2.0 * sirono->T(rho) * sirono->Sigma(rho) / 3.0);
+  return yield > 0.0 ? yield : -1.0;
 }
 
 }    // namespace ssph

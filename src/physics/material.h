@@ -8,10 +8,15 @@
 //   end
 // Keys (all SI-like "per unit" quantities in the stated units):
 //   density        reference density rho0                      (required, > 0)
-//   eos            linear | murnaghan                          (required)
-//   bulk_modulus   K (linear) or K0 (murnaghan)                (required, > 0)
-//   murnaghan_n    exponent n                                  (murnaghan, > 0)
+//   eos            linear | murnaghan | sirono                 (required)
+//   bulk_modulus   K (linear) or K0 (murnaghan, sirono)        (required, > 0)
+//   murnaghan_n    exponent n                                  (murnaghan, > 0, != 1)
+//   bulk_exponent, compressive_strength, compressive_exponent,
+//   tensile_strength, tensile_exponent, solid_density          (sirono, all required)
 //   shear_modulus  mu; 0 = no strength (no deviatoric stress)  (default 0, >= 0)
+//   shear_ratio    mu = ratio * K(rho) instead of a constant   (> 0; not with shear_modulus)
+//   yield_strength von Mises yield stress Y (non-porous; sirono uses
+//                  Y = sqrt(2 T Sigma / 3))                    (> 0, optional)
 //   av_alpha       Monaghan alpha                              (default 1, >= 0)
 //   av_beta        Monaghan beta                               (default 0, >= 0)
 #pragma once
@@ -38,18 +43,31 @@ struct MaterialFile {
   std::map<std::string, MaterialSpec> materials;
 };
 
+class SironoEos;
+
 struct Material {
   std::string name;
   double rho0 = 0.0;
-  double mu = 0.0;         // shear modulus; 0 = no deviatoric stress
+  double mu = 0.0;            // constant shear modulus; 0 = no deviatoric stress
+  double shear_ratio = 0.0;   // or mu = shear_ratio * K(rho)
+  double yield = 0.0;         // constant von Mises yield stress (0 = none)
   double av_alpha = 1.0;
   double av_beta = 0.0;
   std::shared_ptr<const Eos> eos;
-  bool has_strength() const { return mu > 0.0; }
+  std::shared_ptr<const SironoEos> sirono;    // set if the EOS is Sirono's
+
+  bool has_strength() const { return mu > 0.0 || shear_ratio > 0.0; }
+  double shear_modulus(double rho) const
+  {
+    return shear_ratio > 0.0 ? shear_ratio * eos->bulk_modulus(rho) : mu;
+  }
+  // von Mises yield stress at density rho; a negative value means "no yield limit"
+  double yield_strength(double rho) const;
   // elastic energy per unit mass: compression u(rho) plus shear S:S/(4 mu rho)
   double specific_elastic_energy(double rho, const double *state, double SS) const
   {
-    return eos->specific_energy(rho, state) + (mu > 0.0 ? SS / (4.0 * mu * rho) : 0.0);
+    const double m = shear_modulus(rho);
+    return eos->specific_energy(rho, state) + (m > 0.0 ? SS / (4.0 * m * rho) : 0.0);
   }
 };
 

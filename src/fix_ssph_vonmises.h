@@ -1,0 +1,49 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SSPH plugin: fix ssph/vonmises -- von Mises plasticity
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ssph/vonmises,FixSSPHVonMises);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SSPH_VONMISES_H
+#define LMP_FIX_SSPH_VONMISES_H
+
+#include "fix.h"
+
+#include "physics/yield.h"
+
+namespace LAMMPS_NS {
+
+// Limits the deviatoric stress of its group to the yield stress Y(rho) of the
+// material: S -> f S.  pair ssph applies it right after each stress update,
+// before the forces; the fix keeps the per-atom factor and plastic work.
+class FixSSPHVonMises : public Fix {
+ public:
+  FixSSPHVonMises(class LAMMPS *, int, char **);
+  ~FixSSPHVonMises() override;
+  int setmask() override { return 0; }
+  void init() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return 2; }
+  int maxsize_restart() override { return 2; }
+  double memory_usage() override;
+
+  ssph::VonMisesForm form;
+  double *factor;      // f of the last stress update (1 = elastic)
+  double *wplastic;    // accumulated plastic work of the atom (energy)
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

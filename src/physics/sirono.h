@@ -1,0 +1,139 @@
+// The porous equation of state of Sirono (2004), as used by Schaefer, Speith
+// & Kley (2007), with density-dependent strengths (phi = rho/rho0):
+//   compressive strength  Sigma(rho) = Sigma0 phi^a
+//   tensile strength      T(rho)     = T0 phi^b
+//   bulk modulus          K(rho)     = K0 phi^g
+// Each particle carries its reference (stress-free) density rho0' (state[0],
+// starting at rho0).  The elastic line through rho0' is
+//   p_el(rho) = K(rho0') (rho/rho0' - 1).
+// Branches:
+//   elastic      -T(rho) <= p_el(rho) <= Sigma(rho):  p = p_el, rho0' unchanged;
+//   compacting   p_el(rho) > Sigma(rho) (rho >= rho_c): p = Sigma(rho), and
+//                rho0' rises so that the new elastic line passes through
+//                (rho, Sigma(rho)):  K(x)(rho/x - 1) = Sigma(rho);
+//   tensile      p_el(rho) < -T(rho): p = -T(rho), and rho0' falls so that the
+//                line passes through (rho, -T(rho)):  K(x)(rho/x - 1) = -T(rho).
+// So unloading after compaction is elastic along the line of the new rho0'
+// with modulus K(rho0'), reloading stays elastic until it meets Sigma again,
+// and p >= -T(rho) always.  rho_c(rho0') is where p_el meets Sigma; it need not
+// be computed: the branch test p_el > Sigma is the same condition.
+//
+// The roots: with c = K0/rho0^g, K(x)(rho/x - 1) = c x^(g-1) (rho - x).
+//   compaction (x < rho): c x^(g-1)(rho - x) rises from 0 at x = 0 to its
+//   maximum at x* = (g-1)/g rho and falls to 0 at x = rho; the root is the one
+//   on (max(x_old, x*), rho), where the function falls monotonically: the
+//   continuous continuation of rho0' <= rho.  Bracketed Newton/bisection.
+//   tension (x > rho): c x^(g-1)(x - rho) rises monotonically from 0: unique
+//   root on (rho, x_old).
+// Sound speed: sqrt(K(rho0')/rho0') elastic and tensile, sqrt(dSigma/drho) =
+// sqrt(a Sigma/rho) while compacting.
+#pragma once
+
+#include "eos.h"
+
+#include <cmath>
+
+namespace ssph {
+
+enum class SironoBranch { ELASTIC = 0, COMPACTING = 1, TENSILE = 2 };
+
+struct SironoParams {
+  double rho0;      // initial (porous) density
+  double K0, g;     // bulk modulus law
+  double Sigma0, a; // compressive strength law
+  double T0, b;     // tensile strength law
+  double rho_s;     // density of the solid matrix (upper bound of rho0')
+};
+
+class SironoEos final : public Eos {
+ public:
+  explicit SironoEos(const SironoParams &q) : q_(q), c_(q.K0 / std::pow(q.rho0, q.g)) {}
+
+  int nstate() const override { return 2; }    // rho0', branch of the last evaluation
+  void init_state(double *state) const override
+  {
+    state[0] = q_.rho0;
+    state[1] = 0.0;
+  }
+
+  double K(double rho) const { return q_.K0 * std::pow(rho / q_.rho0, q_.g); }
+  double Sigma(double rho) const { return q_.Sigma0 * std::pow(rho / q_.rho0, q_.a); }
+  double T(double rho) const { return q_.T0 * std::pow(rho / q_.rho0, q_.b); }
+  const SironoParams &params() const { return q_; }
+
+  // elastic-line pressure of reference density x at density rho
+  double p_el(double rho, double x) const { return K(x) * (rho / x - 1.0); }
+
+  void evaluate(double rho, double *state, double &p, double &c) const override
+  {
+    double x = state[0];
+    const double pel = p_el(rho, x);
+    const double sig = Sigma(rho);
+    const double ten = T(rho);
+    if (pel > sig) {
+      x = root(rho, sig, std::max(x, (q_.g - 1.0) / q_.g * rho), rho);
+      if (x > q_.rho_s) x = q_.rho_s;
+      state[0] = x;
+      state[1] = static_cast<double>(SironoBranch::COMPACTING);
+      p = sig;
+      c = std::sqrt(q_.a * sig / rho);
+    } else if (pel < -ten) {
+      x = root(rho, -ten, rho, x);
+      state[0] = x;
+      state[1] = static_cast<double>(SironoBranch::TENSILE);
+      p = -ten;
+      c = std::sqrt(K(x) / x);
+    } else {
+      state[1] = static_cast<double>(SironoBranch::ELASTIC);
+      p = pel;
+      c = std::sqrt(K(x) / x);
+    }
+  }
+
+  double bulk_modulus(double rho) const override { return K(rho); }
+
+  // Compression energy along the current elastic line (what unloading would
+  // return); the plastic work is not part of it.
+  double specific_energy(double rho, const double *state) const override
+  {
+    const double x = state ? state[0] : q_.rho0;
+    const double phi = rho / x;
+    return K(x) / x * (std::log(phi) + 1.0 / phi - 1.0);
+  }
+
+ private:
+  SironoParams q_;
+  double c_;    // K0 / rho0^g
+
+  // Root of K(x)(rho/x - 1) = target on [lo, hi], where the left side is
+  // monotone and changes sign relative to target.  Newton steps kept inside
+  // the bracket, bisection otherwise; stops at a relative step of 1e-15 or a
+  // bracket of 1e-14 (at most 100 steps, typically 4-6).
+  double root(double rho, double target, double lo, double hi) const
+  {
+    auto f = [&](double x) { return c_ * std::pow(x, q_.g - 1.0) * (rho - x) - target; };
+    double flo = f(lo), fhi = f(hi);
+    if (flo == 0.0) return lo;
+    if (fhi == 0.0) return hi;
+    if ((flo > 0.0) == (fhi > 0.0)) return std::fabs(flo) < std::fabs(fhi) ? lo : hi;
+    double x = 0.5 * (lo + hi);
+    for (int it = 0; it < 100 && (hi - lo) > 1e-14 * hi; it++) {
+      const double fx = f(x);
+      if (fx == 0.0) return x;
+      if ((fx > 0.0) == (flo > 0.0)) {
+        lo = x;
+        flo = fx;
+      } else {
+        hi = x;
+      }
+      const double df = c_ * std::pow(x, q_.g - 2.0) * ((q_.g - 1.0) * (rho - x) - x);
+      double xn = df != 0.0 ? x - fx / df : 0.5 * (lo + hi);
+      if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+      if (std::fabs(xn - x) <= 1e-15 * x) return xn;
+      x = xn;
+    }
+    return x;
+  }
+};
+
+}    // namespace ssph
