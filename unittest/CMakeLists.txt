@@ -14,7 +14,7 @@ gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 # layer 2: in-process LAMMPS with the plugin loaded
 add_library(ssph_lammps_test_main STATIC lammps/main.cpp)
 target_link_libraries(ssph_lammps_test_main PUBLIC lammps GTest::gtest)
-add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp)
+add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps/test_porous.cpp)
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials")

@@ -1,0 +1,287 @@
+// In-process LAMMPS tests of the porous agglomerate: Sirono EOS, von Mises.
+#include "ssph_lammps.h"
+
+#include "update.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using ssph_test::error_message;
+using ssph_test::Lmp;
+
+namespace {
+
+const std::string ICE = SSPH_POTENTIALS "/ice.ssph";
+
+double var(Lmp &l, const char *name)
+{
+  return *static_cast<double *>(lammps_extract_variable(l.lmp, name, nullptr));
+}
+
+// The block of examples/porous_compression, reduced: 11 layers of the paper's
+// ice between a fixed and a moving piston, periodic laterally.
+std::string block(double vp)
+{
+  char buf[4096];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary f p p\natom_style atomic\natom_modify map array\n"
+                "variable dx equal 0.05\nvariable L0 equal 11*v_dx\n"
+                "lattice sc 0.05\n"
+                "region box block $(-4.5*v_dx) $(v_L0+8.5*v_dx) $(-0.5*v_dx) $(3.5*v_dx) $(-0.5*v_dx) $(3.5*v_dx) units box\n"
+                "create_box 2 box\n"
+                "region blk block $(-0.1*v_dx) $(10.1*v_dx) INF INF INF INF units box\n"
+                "region pl block $(-3.1*v_dx) $(-0.9*v_dx) INF INF INF INF units box\n"
+                "region pr block $(10.9*v_dx) $(13.1*v_dx) INF INF INF INF units box\n"
+                "create_atoms 1 region blk\ncreate_atoms 2 region pl\ncreate_atoms 2 region pr\n"
+                "mass * $(100.0*v_dx^3)\ngroup block type 1\ngroup right region pr\n"
+                "pair_style ssph\npair_coeff * * %s ice ice_plastic h 0.065\n"
+                "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state block ssph\nfix yield block ssph/vonmises\ntimestep 1.0e-4\n"
+                "fix push right move linear -%g 0 0 units box\n"
+                "compute s block ssph/atom rho pressure rho0p branch\n"
+                "compute rho block reduce ave c_s[1]\ncompute p block reduce ave c_s[2]\n"
+                "compute rho0p block reduce ave c_s[3]\ncompute bmax block reduce max c_s[4]\n"
+                "variable xr0 equal $(xcm(right,x))\n"
+                "variable rhogeo equal 100.0*v_L0/(v_L0-(v_xr0-xcm(right,x)))\n"
+                "variable sig equal 600.0*(c_rho/100.0)^6\n"
+                "variable rho equal c_rho\nvariable p equal c_p\nvariable rho0p equal c_rho0p\n"
+                "variable bmax equal c_bmax\n"
+                "thermo_style custom step c_rho v_rhogeo c_p v_sig c_rho0p c_bmax\n",
+                ICE.c_str(), vp);
+  return buf;
+}
+
+}    // namespace
+
+// Quasi-static uniaxial compression (piston 0.2 m/s; compaction waves run at
+// sqrt(dSigma/drho) = 6 m/s and faster) to 80 % of the length: the block's mean
+// pressure follows Sigma(mean rho) (measured within 1 %, bound 5 %: the
+// dynamic overpressure of the compaction front), the continuity density
+// follows the geometric M/V (measured 0.4 %, bound 1 %).  Unloading (piston
+// withdrawn until p = 0, then held) is elastic: every particle ends on the
+// elastic branch near zero pressure (bound 10 % of Sigma at the maximum: the
+// block rings after the stop) with a permanently raised density rho ~ rho0'
+// ~ 1.25 rho0.
+TEST(Porous, UniaxialCompressionTracesSigma)
+{
+  Lmp l;
+  l.cmd(block(0.2));
+  double worst_p = 0.0, worst_rho = 0.0;
+  int nsample = 0;
+  for (int k = 0; k < 11; k++) {
+    l.cmd("run 500 post no");
+    const double rho = var(l, "rho"), p = var(l, "p"), sig = var(l, "sig"), geo = var(l, "rhogeo");
+    worst_rho = std::max(worst_rho, std::fabs(rho / geo - 1.0));
+    if (rho > 101.0) {
+      worst_p = std::max(worst_p, std::fabs(p / sig - 1.0));
+      nsample++;
+    }
+  }
+  const double rho_max = var(l, "rho");
+  std::printf("compression to rho = %.2f: max |p/Sigma - 1| = %.3f over %d samples, "
+              "max |rho/rho_geo - 1| = %.4f\n", rho_max, worst_p, nsample, worst_rho);
+  EXPECT_GT(rho_max, 120.0);
+  EXPECT_GE(nsample, 8);
+  EXPECT_LT(worst_p, 0.05);
+  EXPECT_LT(worst_rho, 0.01);
+  EXPECT_LE(var(l, "bmax"), 1.0) << "no tensile yield while compressing";
+
+  // unload: withdraw the piston slowly until the mean pressure reaches zero
+  // (the elastic recovery L Sigma/K(rho0') is below 1 mm), then hold it there
+  l.cmd("unfix push\nfix pull right move linear 0.01 0 0 units box\n"
+        "fix stop all halt 10 v_p < 0.0 error continue\nrun 5000 post no\n"
+        "unfix stop\nunfix pull\nrun 500 post no");
+  const double rho = var(l, "rho"), p = var(l, "p"), rho0p = var(l, "rho0p");
+  const double sig_max = 600.0 * std::pow(rho_max / 100.0, 6);
+  std::printf("unloaded: rho %.3f, rho0' %.3f, p %.1f Pa (Sigma at the maximum %.0f Pa)\n", rho,
+              rho0p, p, sig_max);
+  EXPECT_EQ(var(l, "bmax"), 0.0) << "every particle elastic after unloading";
+  EXPECT_LT(std::fabs(p), 0.1 * sig_max);
+  EXPECT_NEAR(rho / rho0p, 1.0, 0.005);
+  EXPECT_GT(rho, 1.18 * 100.0);
+  EXPECT_NEAR(rho0p / rho_max, 1.0, 0.01);
+}
+
+// Pure shear v = (e x, -e y, 0), prescribed (fix move): the stress grows as
+// Hooke's law, S_xx = 2 mu e t, then yields at Y = sqrt(2 T Sigma/3) = 1549 Pa.
+// Radial return leaves sqrt(3 J2) = Y exactly; the paper's (Benz) form
+// leaves it at or below Y.  The yield bounds are round-off (1e-12, 1e-9): the
+// corrected gradient of the linear field is exact.  Hooke's law holds to
+// 1e-5: fix move advances x by explicit Euler, so the chord velocities of a
+// step see the gradient e/(1 + e dt/2) (measured 1.6e-6).
+TEST(Porous, PureShearYieldsAtY)
+{
+  for (const char *form : {"radial", "benz"}) {
+    Lmp l;
+    char buf[2048];
+    std::snprintf(buf, sizeof(buf),
+                  "units si\nboundary s s p\natom_style atomic\natom_modify map array\n"
+                  "lattice sc 0.05\nregion box block 0 8 0 8 0 3 units lattice\ncreate_box 1 box\n"
+                  "create_atoms 1 box\nmass 1 0.0125\n"
+                  "pair_style ssph\npair_coeff * * %s ice h 0.065\n"
+                  "group none empty\nfix state none ssph\nfix yield all ssph/vonmises form %s\n"
+                  "variable vx atom 1.0*(x-0.175)\nvariable vy atom -1.0*(y-0.175)\n"
+                  "velocity all set v_vx v_vy 0.0\n"
+                  "fix shear all move variable NULL NULL NULL v_vx v_vy NULL\n"
+                  "timestep 1.0e-5\n"
+                  "compute s all ssph/atom sxx vonmises yield vmfactor wplastic rho\n",
+                  ICE.c_str(), form);
+    l.cmd(buf);
+    l.cmd("run 50 post no");    // t = 5e-4 s < t_yield = 1.49e-3 s
+    const double t1 = 50 * 1e-5;
+    auto s = l.gather("c_s", 6);
+    auto x = l.gather("x", 3);
+    const std::size_t n = x.size() / 3;
+    double err_hooke = 0.0;
+    for (std::size_t i = 0; i < n; i++) {
+      const bool interior = x[3 * i] > 0.12 && x[3 * i] < 0.23 && x[3 * i + 1] > 0.12 && x[3 * i + 1] < 0.23;
+      if (interior) err_hooke = std::max(err_hooke, std::fabs(s[6 * i] / (2 * 3.0e5 * t1) - 1.0));
+    }
+    l.cmd("run 250 post no");    // t = 3e-3 s: yielded
+    s = l.gather("c_s", 6);
+    x = l.gather("x", 3);
+    double over = 0.0, under_interior = 0.0;
+    int nyield = 0;
+    for (std::size_t i = 0; i < n; i++) {
+      const double vm = s[6 * i + 1], Y = s[6 * i + 2];
+      over = std::max(over, vm / Y - 1.0);
+      const bool interior = x[3 * i] > 0.12 && x[3 * i] < 0.23 && x[3 * i + 1] > 0.12 && x[3 * i + 1] < 0.23;
+      if (interior) {
+        under_interior = std::max(under_interior, 1.0 - vm / Y);
+        if (s[6 * i + 3] < 1.0) nyield++;
+        EXPECT_GT(s[6 * i + 4], 0.0) << "plastic work";
+      }
+    }
+    std::printf("pure shear (%s): Hooke error %.2g, max sqrt(3J2)/Y - 1 = %.2g, interior max "
+                "1 - sqrt(3J2)/Y = %.2g, %d interior atoms yielding\n",
+                form, err_hooke, over, under_interior, nyield);
+    EXPECT_LT(err_hooke, 1e-5);
+    EXPECT_LE(over, 1e-12);
+    EXPECT_GT(nyield, 0);
+    if (std::string(form) == "radial") EXPECT_LT(under_interior, 1e-9);
+  }
+}
+
+// The paper's ice sphere at rest, with velocity noise of 1 mm/s, over ten
+// sound-crossing times (2R/c_L = 0.01 s): no spurious compaction (every
+// particle elastic, rho0' unchanged), pressure far below Sigma0 = 600 Pa,
+// no growth of the kinetic energy.
+TEST(Porous, IceSphereAtRestStaysAtRest)
+{
+  Lmp l;
+  char buf[2048];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                "lattice fcc 0.1134\nregion box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
+                "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\n"
+                "mass 1 $(100.0*0.1134^3/4.0)\n"
+                "pair_style ssph\npair_coeff * * %s ice h $(1.3*0.1134/sqrt(2.0))\n"
+                "neighbor 0.02 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\nfix yield all ssph/vonmises\nfix dt all ssph/adjust_dt 0.3\n"
+                "variable nx atom normal(0.0,1.0e-3,11)\nvariable ny atom normal(0.0,1.0e-3,12)\n"
+                "variable nz atom normal(0.0,1.0e-3,13)\nvelocity all set v_nx v_ny v_nz\n"
+                "compute s all ssph/atom pressure rho0p branch vonmises\n"
+                "compute pmax all reduce max c_s[1]\ncompute pmin all reduce min c_s[1]\n"
+                "compute r0max all reduce max c_s[2]\ncompute r0min all reduce min c_s[2]\n"
+                "compute bmax all reduce max c_s[3]\ncompute smax all reduce max c_s[4]\n"
+                "variable pmax equal c_pmax\nvariable pmin equal c_pmin\nvariable r0max equal c_r0max\n"
+                "variable r0min equal c_r0min\nvariable bmax equal c_bmax\nvariable smax equal c_smax\n"
+                "variable ke equal ke\nthermo_style custom step time ke c_pmax c_bmax\nrun 0 post no\n",
+                ICE.c_str());
+  l.cmd(buf);
+  const double ke0 = var(l, "ke");
+  double pabs = 0.0, smax = 0.0, kemax = 0.0, bmax = 0.0;
+  while (l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt < 0.1) {
+    l.cmd("run 50 post no");
+    pabs = std::max(pabs, std::max(var(l, "pmax"), -var(l, "pmin")));
+    smax = std::max(smax, var(l, "smax"));
+    kemax = std::max(kemax, var(l, "ke"));
+    bmax = std::max(bmax, var(l, "bmax"));
+  }
+  std::printf("ice sphere at rest: max |p| %.3g Pa, max sqrt(3J2) %.3g Pa, max KE/KE0 %.3f, "
+              "rho0' in [%.17g, %.17g]\n", pabs, smax, kemax / ke0, var(l, "r0min"), var(l, "r0max"));
+  EXPECT_EQ(bmax, 0.0);
+  EXPECT_EQ(var(l, "r0min"), 100.0);
+  EXPECT_EQ(var(l, "r0max"), 100.0);
+  EXPECT_LT(pabs, 60.0);
+  EXPECT_LT(smax, 60.0);
+  EXPECT_LT(kemax, 1.1 * ke0);
+}
+
+// A restart keeps the porous history (rho0') and the plastic work.
+TEST(Porous, RestartKeepsHistory)
+{
+  const std::string file = "ssph_test_porous.restart";
+  std::vector<double> ref;
+  {
+    Lmp l;
+    l.cmd(block(0.2) + "compute h block ssph/atom rho0p wplastic rho\nrun 1500 post no");
+    ref = l.gather("c_h", 3);
+  }
+  {
+    Lmp l;
+    l.cmd(block(0.2) + "run 750 post no\nwrite_restart " + file);
+  }
+  Lmp l;
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "read_restart %s\npair_style ssph\npair_coeff * * %s ice ice_plastic h 0.065\n"
+                "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state block ssph\nfix yield block ssph/vonmises\n"
+                "fix push right move linear -0.2 0 0 units box\n"
+                "compute h block ssph/atom rho0p wplastic rho\nrun 750 post no",
+                file.c_str(), ICE.c_str());
+  l.cmd(buf);
+  const auto h = l.gather("c_h", 3);
+  double d = 0.0, wmax = 0.0, r0 = 0.0;
+  for (std::size_t i = 0; i < h.size(); i++) {
+    if (ref[i] != 0.0) d = std::max(d, std::fabs(h[i] / ref[i] - 1.0));
+    if (i % 3 == 1) wmax = std::max(wmax, ref[i]);
+    if (i % 3 == 0) r0 = std::max(r0, ref[i]);
+  }
+  std::printf("porous restart: max rel. difference %.3g (rho0' up to %.2f, plastic work up to %.3g J)\n",
+              d, r0, wmax);
+  EXPECT_GT(r0, 101.0);
+  EXPECT_GT(wmax, 0.0);
+  EXPECT_LT(d, 1e-10);
+  std::remove(file.c_str());
+}
+
+TEST(Porous, Errors)
+{
+  const char *box = "units si\nboundary s s s\natom_style atomic\n"
+                    "region box block 0 1 0 1 0 1 units box\ncreate_box 1 box\n"
+                    "create_atoms 1 single 0.5 0.5 0.5 units box\nmass * 1.0\n";
+  {
+    Lmp l;
+    EXPECT_NE(error_message(l, std::string(box) + "fix y all ssph/vonmises form tresca")
+                  .find("Unknown fix ssph/vonmises form tresca"), std::string::npos);
+  }
+  {
+    Lmp l;
+    EXPECT_NE(error_message(l, std::string(box) + "fix y all ssph/vonmises limit 2")
+                  .find("Unknown fix ssph/vonmises keyword limit"), std::string::npos);
+  }
+  {
+    Lmp l;
+    const std::string msg = error_message(l, std::string(box) + "pair_style ssph\npair_coeff * * " + ICE +
+                                                 " ice h 0.1\nfix s all ssph\n"
+                                                 "compute c all ssph/atom vmfactor\nrun 0");
+    EXPECT_NE(msg.find("vmfactor and wplastic require fix ssph/vonmises"), std::string::npos) << msg;
+  }
+  {
+    Lmp l;
+    std::FILE *fp = std::fopen("ssph_test_bad_sirono.ssph", "w");
+    std::fputs("# UNITS: si\nmaterial ice\n density 100\n eos sirono\n bulk_modulus 6e5\n"
+               " bulk_exponent 4\n compressive_strength 600\n compressive_exponent 6\n"
+               " tensile_exponent 5\n solid_density 1000\n shear_ratio 0.5\nend\n", fp);
+    std::fclose(fp);
+    const std::string msg = error_message(l, std::string(box) + "pair_style ssph\n"
+                                                 "pair_coeff * * ssph_test_bad_sirono.ssph ice h 0.1");
+    EXPECT_NE(msg.find("missing 'tensile_strength'"), std::string::npos) << msg;
+    std::remove("ssph_test_bad_sirono.ssph");
+  }
+}
