@@ -235,7 +235,9 @@ void FixSSPH::set_arrays(int i)
   }
 }
 
-int FixSSPH::pack_exchange(int i, double *buf)
+// The persistent state, in the order of exchange and restart records:
+// rho, S(6), eos(max_eos_state), fsave(3), vsave(3), saved
+int FixSSPH::pack_state(int i, double *buf) const
 {
   int m = 0;
   buf[m++] = rho[i];
@@ -244,12 +246,10 @@ int FixSSPH::pack_exchange(int i, double *buf)
   for (int k = 0; k < 3; k++) buf[m++] = fsave[i][k];
   for (int k = 0; k < 3; k++) buf[m++] = vsave[i][k];
   buf[m++] = saved[i];
-  for (int k = 0; k < 3; k++) buf[m++] = w[i][k];
-  for (int k = 0; k < 3; k++) buf[m++] = hd[i][k];
   return m;
 }
 
-int FixSSPH::unpack_exchange(int i, double *buf)
+int FixSSPH::unpack_state(int i, const double *buf)
 {
   int m = 0;
   rho[i] = buf[m++];
@@ -258,23 +258,32 @@ int FixSSPH::unpack_exchange(int i, double *buf)
   for (int k = 0; k < 3; k++) fsave[i][k] = buf[m++];
   for (int k = 0; k < 3; k++) vsave[i][k] = buf[m++];
   saved[i] = static_cast<int>(buf[m++]);
+  return m;
+}
+
+// exchange: the persistent state plus w and hd, which live from
+// post_integrate (before the exchange) to the force evaluation
+int FixSSPH::pack_exchange(int i, double *buf)
+{
+  int m = pack_state(i, buf);
+  for (int k = 0; k < 3; k++) buf[m++] = w[i][k];
+  for (int k = 0; k < 3; k++) buf[m++] = hd[i][k];
+  return m;
+}
+
+int FixSSPH::unpack_exchange(int i, double *buf)
+{
+  int m = unpack_state(i, buf);
   for (int k = 0; k < 3; k++) w[i][k] = buf[m++];
   for (int k = 0; k < 3; k++) hd[i][k] = buf[m++];
   return m;
 }
 
-// restart record: count, rho, S(6), eos(max_eos_state), fsave(3), vsave(3), saved
+// restart record: count, then the persistent state
 int FixSSPH::pack_restart(int i, double *buf)
 {
-  int m = 1;
-  buf[m++] = rho[i];
-  for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
-  for (int k = 0; k < ssph::max_eos_state; k++) buf[m++] = eos[i][k];
-  for (int k = 0; k < 3; k++) buf[m++] = fsave[i][k];
-  for (int k = 0; k < 3; k++) buf[m++] = vsave[i][k];
-  buf[m++] = saved[i];
-  buf[0] = m;
-  return m;
+  buf[0] = 1 + pack_state(i, buf + 1);
+  return static_cast<int>(buf[0]);
 }
 
 void FixSSPH::unpack_restart(int nlocal, int nth)
@@ -282,13 +291,7 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  rho[nlocal] = extra[nlocal][m++];
-  for (int k = 0; k < 6; k++) S[nlocal][k] = extra[nlocal][m++];
-  for (int k = 0; k < ssph::max_eos_state; k++) eos[nlocal][k] = extra[nlocal][m++];
-  for (int k = 0; k < 3; k++) fsave[nlocal][k] = extra[nlocal][m++];
-  for (int k = 0; k < 3; k++) vsave[nlocal][k] = extra[nlocal][m++];
-  saved[nlocal] = static_cast<int>(extra[nlocal][m++]);
+  unpack_state(nlocal, &extra[nlocal][m + 1]);
 }
 
 int FixSSPH::maxsize_restart()

@@ -54,6 +54,9 @@ class FixSSPH : public Fix {
   int maxsize_restart() override;
   double memory_usage() override;
 
+  int pack_state(int i, double *buf) const;
+  int unpack_state(int i, const double *buf);
+
   // Per-atom arrays are public, as those of class Atom, for computes and tests.
   double dtv, dtf;
   double dt_step;    // step the pair advances rho and S by (0 at setup: no update)

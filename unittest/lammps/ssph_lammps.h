@@ -6,9 +6,12 @@
 #include "input.h"
 #include "lammps.h"
 #include "library.h"
+#include "update.h"
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,13 +57,32 @@ class Lmp {
     return data;
   }
 
-  double value(const std::string &expr)    // an equal-style expression
+  // value of an equal-style variable
+  double variable(const std::string &name)
   {
-    return lammps_get_thermo(lmp, expr.c_str());
+    return *static_cast<double *>(lammps_extract_variable(lmp, name.c_str(), nullptr));
+  }
+
+  // simulated time, also when the time step has changed during the run
+  double time() const
+  {
+    const auto *u = lmp->update;
+    return u->atime + (u->ntimestep - u->atimestep) * u->dt;
   }
 
   LAMMPS_NS::LAMMPS *lmp;
 };
+
+// max |a - b| / max |a|
+inline double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double scale = 0.0, d = 0.0;
+  for (std::size_t i = 0; i < a.size(); i++) {
+    scale = std::max(scale, std::fabs(a[i]));
+    d = std::max(d, std::fabs(a[i] - b[i]));
+  }
+  return scale > 0.0 ? d / scale : d;
+}
 
 // The message of the LAMMPS error raised by `lines` ("" if none).
 inline std::string error_message(Lmp &l, const std::string &lines)
@@ -71,17 +93,6 @@ inline std::string error_message(Lmp &l, const std::string &lines)
     return e.what();
   }
   return "";
-}
-
-// Common set-up: SI units, the paper's ice without porosity (elastic.ssph),
-// an fcc lattice of constant a; h = 1.3 x the nearest-neighbour distance.
-inline std::string preamble(double a, const std::string &boundary = "s s s", int dim = 3)
-{
-  std::ostringstream s;
-  s << "units si\ndimension " << dim << "\nboundary " << boundary
-    << "\natom_style atomic\natom_modify map array\n"
-    << "variable a equal " << a << "\n";
-  return s.str();
 }
 
 }    // namespace ssph_test

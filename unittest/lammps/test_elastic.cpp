@@ -16,6 +16,7 @@
 #include <string>
 
 using ssph_test::Lmp;
+using ssph_test::max_rel_diff;
 
 namespace {
 
@@ -245,9 +246,9 @@ TEST(Elastic, EnergyOfFreeRinging)
                   a, -R - 0.5 * a, R, R + 0.5 * a, R, 100.0 * a * a * a / 4.0, modes[m], MAT.c_str(),
                   1.3 * a / std::sqrt(2.0), 0.2 * a);
     l.cmd(buf);
-    const double e0 = *static_cast<double *>(lammps_extract_variable(l.lmp, "etot", nullptr));
+    const double e0 = l.variable("etot");
     l.cmd("run 2000 post no");
-    const double e1 = *static_cast<double *>(lammps_extract_variable(l.lmp, "etot", nullptr));
+    const double e1 = l.variable("etot");
     gain[m] = e1 / e0 - 1.0;
     std::printf("free ringing, correction %-10s: energy change %+.3f %%\n", modes[m], 100.0 * gain[m]);
   }
@@ -341,8 +342,8 @@ double pulse_speed(int dim, const std::string &material)
   for (int k = 0; k < 2; k++) {
     run_until(l, tend[k]);
     l.cmd("run 0 post no");
-    t[k] = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
-    xc[k] = *static_cast<double *>(lammps_extract_variable(l.lmp, "xc", nullptr));
+    t[k] = l.time();
+    xc[k] = l.variable("xc");
   }
   return (xc[1] - xc[0]) / (t[1] - t[0]);
 }
@@ -401,15 +402,6 @@ std::string collision_styles()
   return buf;
 }
 
-double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b)
-{
-  double scale = 0.0, d = 0.0;
-  for (std::size_t i = 0; i < a.size(); i++) {
-    scale = std::max(scale, std::fabs(a[i]));
-    d = std::max(d, std::fabs(a[i] - b[i]));
-  }
-  return scale > 0.0 ? d / scale : d;
-}
 
 }    // namespace
 
@@ -432,7 +424,7 @@ TEST(Elastic, RestartContinuesExactly)
     x_ref = l.gather("x", 3);
     v_ref = l.gather("v", 3);
     s_ref = l.gather("c_s", 7);
-    t_ref = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+    t_ref = l.time();
   }
   {
     Lmp l;
@@ -446,7 +438,7 @@ TEST(Elastic, RestartContinuesExactly)
   }
   Lmp l;
   l.cmd("read_restart " + file + "\n" + collision_styles() + "run 100 post no");
-  const double t = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+  const double t = l.time();
   const auto x = l.gather("x", 3), v = l.gather("v", 3), s = l.gather("c_s", 7);
   std::printf("restart: max rel. difference x %.3g v %.3g rho/S %.3g, time %.17g vs %.17g\n",
               max_rel_diff(x_ref, x), max_rel_diff(v_ref, v), max_rel_diff(s_ref, s), t, t_ref);

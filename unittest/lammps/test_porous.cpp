@@ -16,10 +16,6 @@ namespace {
 
 const std::string ICE = SSPH_POTENTIALS "/ice.ssph";
 
-double var(Lmp &l, const char *name)
-{
-  return *static_cast<double *>(lammps_extract_variable(l.lmp, name, nullptr));
-}
 
 // The block of examples/porous_compression, reduced: 11 layers of the paper's
 // ice between a fixed and a moving piston, periodic laterally.
@@ -73,32 +69,32 @@ TEST(Porous, UniaxialCompressionTracesSigma)
   int nsample = 0;
   for (int k = 0; k < 11; k++) {
     l.cmd("run 500 post no");
-    const double rho = var(l, "rho"), p = var(l, "p"), sig = var(l, "sig"), geo = var(l, "rhogeo");
+    const double rho = l.variable("rho"), p = l.variable("p"), sig = l.variable("sig"), geo = l.variable("rhogeo");
     worst_rho = std::max(worst_rho, std::fabs(rho / geo - 1.0));
     if (rho > 101.0) {
       worst_p = std::max(worst_p, std::fabs(p / sig - 1.0));
       nsample++;
     }
   }
-  const double rho_max = var(l, "rho");
+  const double rho_max = l.variable("rho");
   std::printf("compression to rho = %.2f: max |p/Sigma - 1| = %.3f over %d samples, "
               "max |rho/rho_geo - 1| = %.4f\n", rho_max, worst_p, nsample, worst_rho);
   EXPECT_GT(rho_max, 120.0);
   EXPECT_GE(nsample, 8);
   EXPECT_LT(worst_p, 0.05);
   EXPECT_LT(worst_rho, 0.01);
-  EXPECT_LE(var(l, "bmax"), 1.0) << "no tensile yield while compressing";
+  EXPECT_LE(l.variable("bmax"), 1.0) << "no tensile yield while compressing";
 
   // unload: withdraw the piston slowly until the mean pressure reaches zero
   // (the elastic recovery L Sigma/K(rho0') is below 1 mm), then hold it there
   l.cmd("unfix push\nfix pull right move linear 0.01 0 0 units box\n"
         "fix stop all halt 10 v_p < 0.0 error continue\nrun 5000 post no\n"
         "unfix stop\nunfix pull\nrun 500 post no");
-  const double rho = var(l, "rho"), p = var(l, "p"), rho0p = var(l, "rho0p");
+  const double rho = l.variable("rho"), p = l.variable("p"), rho0p = l.variable("rho0p");
   const double sig_max = 600.0 * std::pow(rho_max / 100.0, 6);
   std::printf("unloaded: rho %.3f, rho0' %.3f, p %.1f Pa (Sigma at the maximum %.0f Pa)\n", rho,
               rho0p, p, sig_max);
-  EXPECT_EQ(var(l, "bmax"), 0.0) << "every particle elastic after unloading";
+  EXPECT_EQ(l.variable("bmax"), 0.0) << "every particle elastic after unloading";
   EXPECT_LT(std::fabs(p), 0.1 * sig_max);
   EXPECT_NEAR(rho / rho0p, 1.0, 0.005);
   EXPECT_GT(rho, 1.18 * 100.0);
@@ -192,20 +188,20 @@ TEST(Porous, IceSphereAtRestStaysAtRest)
                 "variable ke equal ke\nthermo_style custom step time ke c_pmax c_bmax\nrun 0 post no\n",
                 ICE.c_str());
   l.cmd(buf);
-  const double ke0 = var(l, "ke");
+  const double ke0 = l.variable("ke");
   double pabs = 0.0, smax = 0.0, kemax = 0.0, bmax = 0.0;
-  while (l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt < 0.1) {
+  while (l.time() < 0.1) {
     l.cmd("run 50 post no");
-    pabs = std::max(pabs, std::max(var(l, "pmax"), -var(l, "pmin")));
-    smax = std::max(smax, var(l, "smax"));
-    kemax = std::max(kemax, var(l, "ke"));
-    bmax = std::max(bmax, var(l, "bmax"));
+    pabs = std::max(pabs, std::max(l.variable("pmax"), -l.variable("pmin")));
+    smax = std::max(smax, l.variable("smax"));
+    kemax = std::max(kemax, l.variable("ke"));
+    bmax = std::max(bmax, l.variable("bmax"));
   }
   std::printf("ice sphere at rest: max |p| %.3g Pa, max sqrt(3J2) %.3g Pa, max KE/KE0 %.3f, "
-              "rho0' in [%.17g, %.17g]\n", pabs, smax, kemax / ke0, var(l, "r0min"), var(l, "r0max"));
+              "rho0' in [%.17g, %.17g]\n", pabs, smax, kemax / ke0, l.variable("r0min"), l.variable("r0max"));
   EXPECT_EQ(bmax, 0.0);
-  EXPECT_EQ(var(l, "r0min"), 100.0);
-  EXPECT_EQ(var(l, "r0max"), 100.0);
+  EXPECT_EQ(l.variable("r0min"), 100.0);
+  EXPECT_EQ(l.variable("r0max"), 100.0);
   EXPECT_LT(pabs, 60.0);
   EXPECT_LT(smax, 60.0);
   EXPECT_LT(kemax, 1.1 * ke0);

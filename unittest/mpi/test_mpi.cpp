@@ -12,6 +12,7 @@
 #include <string>
 
 using ssph_test::Lmp;
+using ssph_test::max_rel_diff;
 
 namespace {
 
@@ -41,15 +42,6 @@ std::string scene(int nsteps)
   return buf;
 }
 
-double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b)
-{
-  double scale = 0.0, d = 0.0;
-  for (std::size_t i = 0; i < a.size(); i++) {
-    scale = std::max(scale, std::fabs(a[i]));
-    d = std::max(d, std::fabs(a[i] - b[i]));
-  }
-  return d / scale;
-}
 
 }    // namespace
 
@@ -74,7 +66,7 @@ TEST(MPI, OneVsTwoRanks)
     x2 = l.gather("x", 3);
     v2 = l.gather("v", 3);
     s2 = l.gather("c_s", 7);
-    t2 = l.lmp->update->atime + (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+    t2 = l.time();
     int n = l.lmp->atom->nlocal;
     MPI_Allreduce(&n, &nlocal_min, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   }
@@ -84,8 +76,7 @@ TEST(MPI, OneVsTwoRanks)
   if (me == 0) {
     Lmp l(MPI_COMM_SELF);
     l.cmd(scene(300));
-    const double t1 = l.lmp->update->atime +
-        (l.lmp->update->ntimestep - l.lmp->update->atimestep) * l.lmp->update->dt;
+    const double t1 = l.time();
     diff[0] = max_rel_diff(x2, l.gather("x", 3));
     diff[1] = max_rel_diff(v2, l.gather("v", 3));
     diff[2] = max_rel_diff(s2, l.gather("c_s", 7));
