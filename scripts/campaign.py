@@ -1,0 +1,193 @@
+#!/usr/bin/python3
+"""Run the paper's collision series and write doc/results.md.
+
+    scripts/campaign.py [--series A,B,sirono,beyond,convergence|all] [--res quick|paper|fine]
+                        [--np 2] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
+
+Each run is examples/collisions/in.collision with the series' parameters,
+on --np MPI ranks (mpirun), followed by scripts/collision_analysis.py.  A
+run whose summary exists is not run again (delete its folder to redo it).
+Progress: one line per run.  The report holds the Q-vs-b plot, the picture
+table, the fragment table and the paper's statements beside ours.
+"""
+import argparse
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.dirname(here)
+sys.path.insert(0, here)
+import collision_analysis  # noqa: E402
+
+SERIES = {
+    "A": [dict(name=f"A_b{b}", vimp=20.0, b=b, mat="ice", tend=0.662) for b in (0.0, 0.2, 0.4, 0.8, 1.2)],
+    "B": [dict(name=f"B_{m}", vimp=10.0, b=0.0, mat=m, tend=0.5)
+          for m in ("ice", "ice_600_600", "ice_6000_6000", "ice_60000_6000", "ice_60000_60000")],
+    "sirono": [dict(name="sirono_3to10", vimp=10.0, b=0.0, mat="ice", tend=0.5, R1=1.0, R2=0.3)],
+    "beyond": [dict(name="spin_b0.4", vimp=20.0, b=0.4, mat="ice", tend=0.662, spin1=5.0, spin2=5.0),
+               dict(name="unequal_1to0.6", vimp=20.0, b=0.0, mat="ice", tend=0.662, R1=1.0, R2=0.6)],
+    "test": [dict(name="test_b0", vimp=20.0, b=0.0, mat="ice", tend=0.02)],
+}
+SERIES["convergence"] = [SERIES["A"][0], SERIES["A"][3]]
+
+# The paper's statements (REFERENCE.md section 2; paper sections 4.1, 4.2)
+PAPER = {
+    "A_b0.0": ("Q < 0.003; flattened discs at rest, a few particles fly off; no compaction",
+               lambda s: s["Q_end"] < 0.003 and s["outcome"] != "bouncing"),
+    "A_b0.2": ("Q < 0.1; discs rotating slowly",
+               lambda s: s["Q_end"] < 0.1),
+    "A_b0.4": ("Q < 0.1; strongly prolate, small pieces quarried out",
+               lambda s: s["Q_end"] < 0.1),
+    "A_b0.8": ("Q > 0.2; two rotating half-spheres plus small fragments",
+               lambda s: s["Q_end"] > 0.2 and not s["joined"]),
+    "A_b1.2": ("Q > 0.5; two rotating half-spheres, faster than for b = 0.8",
+               lambda s: s["Q_end"] > 0.5 and not s["joined"]),
+    "B_ice": ("two half-spheres, relative velocity vanishing, no particles pulled out",
+              lambda s: s["relative_speed"] < 0.5 and s["ejecta_particles"] == 0),
+    "B_ice_600_600": ("sticks into a disc-like body, many particles ejected",
+                      lambda s: s["outcome"] == "sticking" and s["ejecta_particles"] > 0),
+    "B_ice_6000_6000": ("sticks, elongated body, few particles lost",
+                        lambda s: s["outcome"] == "sticking"),
+    "B_ice_60000_6000": ("bounces, flattened only at contact",
+                         lambda s: s["outcome"] == "bouncing"),
+    "B_ice_60000_60000": ("nearly elastic rebound",
+                          lambda s: s["outcome"] == "bouncing" and s["Q_end"] > 0.5),
+    "sirono_3to10": ("perfect sticking (Sirono 2004)", lambda s: s["outcome"] == "sticking"),
+}
+
+
+def run(case, res, np_, outdir, tend_scale, lmp):
+    name = case["name"]
+    d = os.path.join(outdir, name)
+    summary = os.path.join(d, name + ".json")
+    if os.path.exists(summary):
+        with open(summary) as f:
+            return json.load(f), 0.0, True
+    os.makedirs(d, exist_ok=True)
+    args = []
+    if np_ > 1:
+        args = ["mpirun", "-np", str(np_), "--oversubscribe"]
+        if os.geteuid() == 0:
+            args.append("--allow-run-as-root")
+    args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"),
+             "-log", name + ".log", "-screen", "none", "-var", "name", name, "-var", "res", res]
+    for k in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2"):
+        if k in case:
+            args += ["-var", k, str(case[k])]
+    args += ["-var", "tend", str(case["tend"] * tend_scale)]
+    t0 = time.time()
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    r = subprocess.run(args, cwd=d, env=env)
+    if r.returncode != 0:
+        sys.exit(f"run {name} failed (see {d}/{name}.log)")
+    s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
+    s["wall_seconds"] = time.time() - t0
+    pngs = sorted(glob.glob(os.path.join(d, name + ".*.png")))
+    s["picture"] = pngs[-1] if pngs else ""
+    with open(summary, "w") as f:
+        json.dump(s, f, indent=1)
+    return s, time.time() - t0, False
+
+
+def q_plot(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    pts = sorted((float(s["meta"]["b"]), s["Q_end"]) for n, s in results.items() if n.startswith("A_"))
+    if not pts:
+        return False
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label="ours")
+    # the paper's statements as bounds
+    ax.plot([0.0], [0.003], "kv", label="paper: upper bound")
+    ax.plot([0.2, 0.4], [0.1, 0.1], "kv")
+    ax.plot([0.8, 1.2], [0.2, 0.5], "k^", label="paper: lower bound")
+    ax.set_yscale("log")
+    ax.set_xlabel("impact parameter b [m]")
+    ax.set_ylabel("Q = E_kin(end) / E_kin(start)")
+    ax.set_title("Series A: 20 m/s, Sigma0 = 600 Pa, T0 = 6000 Pa")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    return True
+
+
+def report(results, res, path, outdir):
+    docdir = os.path.dirname(os.path.abspath(path))
+    picdir = os.path.join(docdir, "results_" + res)
+    os.makedirs(picdir, exist_ok=True)
+    L = [f"# Collisions of porous ice agglomerates: results at `{res}` resolution", "",
+         "Generated by `scripts/campaign.py` from the runs of `examples/collisions/in.collision`;",
+         "outcome rules in `doc/collisions.md`. Times are after first contact.", ""]
+    if q_plot(results, os.path.join(picdir, "Q_vs_b.png")):
+        L += ["## Q against the impact parameter (series A)", "",
+              f"![Q vs b](results_{res}/Q_vs_b.png)", ""]
+    L += ["## Runs", "",
+          "| run | particles | Q(end) | outcome | remnants | ejecta (particles, mass %) | remnant density [kg/m^3] "
+          "| largest remnants: mass % / density / spin [rad/s] / speed [m/s] | relative speed [m/s] | "
+          "interpenetration | momentum drift | ang. mom. drift | wall [s] |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for n, s in results.items():
+        rem = "; ".join(f"{100 * r['mass_fraction']:.1f} / {r['rho_mean']:.0f} / {r['spin']:.2f} / {r['speed']:.2f}"
+                        for r in s["remnants"][:2])
+        L.append(f"| {n} | {s['particles']} | {s['Q_end']:.4f} | {s['outcome']} | {s['n_remnants']} | "
+                 f"{s['ejecta_particles']}, {100 * s['ejecta_mass_fraction']:.2f} | {s['rho_mean_remnants']:.1f} | "
+                 f"{rem} | {s['relative_speed']:.3f} | {s['interpenetration']:.3f} | "
+                 f"{s['momentum_drift']:.1e} | {s['angular_momentum_drift']:.1e} | {s.get('wall_seconds', 0):.0f} |")
+    L += ["", "## Pictures (density in g/cm^3, line of approach 30 degrees from vertical)", ""]
+    row = []
+    for n, s in results.items():
+        if s.get("picture") and os.path.exists(s["picture"]):
+            dst = os.path.join(picdir, n + ".png")
+            shutil.copyfile(s["picture"], dst)
+            row.append(f"| {n} | ![{n}](results_{res}/{n}.png) |")
+    if row:
+        L += ["| run | picture |", "|---|---|"] + row
+    L += ["", "## The paper's statements beside ours", "",
+          "| run | the paper | ours | agree? |", "|---|---|---|---|"]
+    for n, s in results.items():
+        if n in PAPER:
+            text, test = PAPER[n]
+            ours = (f"Q = {s['Q_end']:.4f}, {s['outcome']}, ejecta {s['ejecta_particles']}, "
+                    f"remnant density {s['rho_mean_remnants']:.0f} kg/m^3")
+            L.append(f"| {n} | {text} | {ours} | {'agree' if test(s) else 'differ'} |")
+    with open(path, "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--series", default="A,B,sirono")
+    ap.add_argument("--res", default="quick")
+    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--out")
+    ap.add_argument("--report")
+    ap.add_argument("--tend-scale", type=float, default=1.0)
+    ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
+    a = ap.parse_args()
+    names = list(SERIES) if a.series == "all" else a.series.split(",")
+    if "all" == a.series:
+        names.remove("test")
+    outdir = os.path.abspath(a.out or os.path.join(top, "runs", a.res))
+    cases = [c for n in names for c in SERIES[n]]
+    seen, results = set(), {}
+    for k, c in enumerate(cases):
+        if c["name"] in seen:
+            continue
+        seen.add(c["name"])
+        s, dt, cached = run(c, a.res, a.np, outdir, a.tend_scale, a.lmp)
+        results[c["name"]] = s
+        print(f"[{k + 1}/{len(cases)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
+              f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)
+    rep = a.report or os.path.join(top, "doc", "results.md" if a.res == "paper" else f"results_{a.res}.md")
+    report(results, a.res, rep, outdir)
+    print("wrote", rep)
+
+
+if __name__ == "__main__":
+    main()

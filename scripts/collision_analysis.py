@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""Fragment analysis and outcome of one collision run of examples/collisions.
+
+    scripts/collision_analysis.py <prefix> [--vimp 20] [--json out.json]
+
+Reads <prefix>.final.dump (per-atom state at the end, with the cluster id of
+LAMMPS compute cluster/atom at the kernel support), <prefix>.q.dat (Q(t),
+momentum, angular momentum) and <prefix>.meta (parameters) and prints a
+summary (JSON with --json).
+
+Outcome rules (doc/collisions.md):
+  remnants   clusters with at least 1 % of the total mass; smaller ones are ejecta
+  main piece of a body: the remnant holding most of that body's mass
+  fragmentation      ejecta > 10 % of the mass, or a body keeps < 50 % of its
+                     mass in its main piece
+  joined (both main pieces are one cluster):
+    undecided        the bodies' parts still move at more than 5 % of the
+                     impact speed relative to each other
+    sticking         the bodies interpenetrate: more than 5 % of the particles
+                     lie on the other body's side of the plane through the
+                     cluster's centre of mass normal to the line joining the
+                     two bodies' centres of mass
+    at rest, not sticking   otherwise (flattened bodies in contact, at rest)
+  separate main pieces:
+    at rest, not sticking   relative speed below 5 % of the impact speed
+    bouncing                otherwise
+"""
+import argparse
+import json
+import sys
+
+import numpy as np
+
+REMNANT = 0.01
+EJECTA_FRAG = 0.10
+KEEP_FRAG = 0.50
+MIX_STICK = 0.05
+REST_SPEED = 0.05
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.readlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[i].split()[2:]
+    data = np.loadtxt(lines[i + 1:], ndmin=2)
+    return {c: data[:, k] for k, c in enumerate(cols)}
+
+
+def body_stats(sel, m, x, v, rho):
+    mm = m[sel]
+    M = mm.sum()
+    xc = (mm[:, None] * x[sel]).sum(0) / M
+    vc = (mm[:, None] * v[sel]).sum(0) / M
+    r = x[sel] - xc
+    u = v[sel] - vc
+    L = (mm[:, None] * np.cross(r, u)).sum(0)
+    Ln = np.linalg.norm(L)
+    if Ln > 0:
+        n = L / Ln
+        I = (mm * ((r * r).sum(1) - (r @ n) ** 2)).sum()
+        omega = Ln / I if I > 0 else 0.0
+    else:
+        omega = 0.0
+    return dict(mass=M, n=int(sel.sum()), x=xc, v=vc, omega=omega,
+                rho_mean=float((mm * rho[sel]).sum() / M))
+
+
+def analyse(prefix, vimp):
+    d = read_dump(prefix + ".final.dump")
+    m, t = d["mass"], d["type"].astype(int)
+    x = np.stack([d["x"], d["y"], d["z"]], 1)
+    v = np.stack([d["vx"], d["vy"], d["vz"]], 1)
+    rho = d["c_s[1]"]
+    cl = d["c_cl"].astype(int)
+    if not (np.isfinite(x).all() and np.isfinite(v).all() and np.isfinite(rho).all()):
+        sys.exit(f"{prefix}: non-finite values in the final state")
+    Mtot = m.sum()
+    ids, inv = np.unique(cl, return_inverse=True)
+    cmass = np.bincount(inv, weights=m)
+    order = np.argsort(-cmass)
+    remnants = [ids[k] for k in order if cmass[k] >= REMNANT * Mtot]
+    ejecta = ~np.isin(cl, remnants)
+
+    out = dict(prefix=prefix, particles=int(len(m)), mass=float(Mtot))
+    rows = []
+    for cid in remnants[:6]:
+        sel = cl == cid
+        s = body_stats(sel, m, x, v, rho)
+        rows.append(dict(cluster=int(cid), mass_fraction=float(s["mass"] / Mtot), particles=s["n"],
+                         rho_mean=s["rho_mean"], spin=float(s["omega"]),
+                         speed=float(np.linalg.norm(s["v"])),
+                         from_body1=float(m[sel & (t == 1)].sum() / s["mass"]),
+                         x=s["x"].tolist(), v=s["v"].tolist()))
+    out["remnants"] = rows
+    out["n_remnants"] = len(remnants)
+    out["ejecta_particles"] = int(ejecta.sum())
+    out["ejecta_mass_fraction"] = float(m[ejecta].sum() / Mtot)
+    out["rho_mean_remnants"] = float((m[~ejecta] * rho[~ejecta]).sum() / m[~ejecta].sum())
+
+    # main piece of each body
+    main, keep = {}, {}
+    for b in (1, 2):
+        selb = t == b
+        Mb = m[selb].sum()
+        best = max(remnants, key=lambda c: m[selb & (cl == c)].sum()) if remnants else None
+        main[b] = best
+        keep[b] = float(m[selb & (cl == best)].sum() / Mb) if best is not None else 0.0
+    out["kept_in_main_piece"] = [keep[1], keep[2]]
+    joined = main[1] == main[2]
+    out["joined"] = bool(joined)
+    s1 = body_stats((t == 1) & (cl == main[1]), m, x, v, rho)
+    s2 = body_stats((t == 2) & (cl == main[2]), m, x, v, rho)
+    dv = s2["v"] - s1["v"]
+    dx = s2["x"] - s1["x"]
+    out["relative_speed"] = float(np.linalg.norm(dv))
+    out["separating"] = bool(dv @ dx > 0)
+    mix = 0.0
+    if joined:
+        sel = cl == main[1]
+        n = dx / np.linalg.norm(dx)
+        c = (m[sel][:, None] * x[sel]).sum(0) / m[sel].sum()
+        s = (x - c) @ n
+        wrong = sel & (((t == 1) & (s > 0)) | ((t == 2) & (s < 0)))
+        mix = float(wrong.sum() / sel.sum())
+    out["interpenetration"] = mix
+
+    if out["ejecta_mass_fraction"] > EJECTA_FRAG or min(keep.values()) < KEEP_FRAG:
+        label = "fragmentation"
+    elif joined and out["relative_speed"] >= REST_SPEED * vimp:
+        label = "undecided (in contact, still moving)"
+    elif joined:
+        label = "sticking" if mix > MIX_STICK else "at rest, not sticking"
+    else:
+        label = "at rest, not sticking" if out["relative_speed"] < REST_SPEED * vimp else "bouncing"
+    out["outcome"] = label
+
+    # Q and conservation from the time series
+    q = np.loadtxt(prefix + ".q.dat", ndmin=2)
+    with open(prefix + ".meta") as f:
+        w = f.read().split()
+    meta = dict(zip(w[0::2], w[1::2]))
+    p0 = float(meta["p0"])
+    out["meta"] = meta
+    tq, Q = q[:, 0], q[:, 1]
+    P = q[:, 2:5]
+    L = q[:, 5:8]
+    out["Q_end"] = float(Q[-1])
+    out["t_end"] = float(tq[-1])
+    after = tq >= 0.0
+    dQ = np.diff(Q[after])
+    out["Q_max_rise_after_contact"] = float(max(0.0, dQ.max())) if dQ.size else 0.0
+    out["momentum_drift"] = float(np.abs(P - P[0]).max() / p0)
+    Lscale = max(np.linalg.norm(L[0]), p0 * 1.0)
+    out["angular_momentum_drift"] = float(np.linalg.norm(L[-1] - L[0]) / Lscale)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("prefix")
+    ap.add_argument("--vimp", type=float, default=20.0)
+    ap.add_argument("--json")
+    a = ap.parse_args()
+    out = analyse(a.prefix, a.vimp)
+    text = json.dumps(out, indent=1)
+    if a.json:
+        with open(a.json, "w") as f:
+            f.write(text + "\n")
+    print(f"{a.prefix}: {out['outcome']}, Q = {out['Q_end']:.4g}, {out['n_remnants']} remnants, "
+          f"ejecta {out['ejecta_particles']} particles ({100 * out['ejecta_mass_fraction']:.2f} % of the mass), "
+          f"remnant density {out['rho_mean_remnants']:.1f} kg/m^3")
+
+
+if __name__ == "__main__":
+    main()
