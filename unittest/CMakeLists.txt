@@ -14,14 +14,17 @@ gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 # layer 2: in-process LAMMPS with the plugin loaded
 add_library(ssph_lammps_test_main STATIC lammps/main.cpp)
 target_link_libraries(ssph_lammps_test_main PUBLIC lammps GTest::gtest)
-add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps/test_porous.cpp)
+add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps/test_porous.cpp
+  lammps/test_collision.cpp)
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
-  SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials")
+  SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
+  SSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so" Eigen3::Eigen)
 set_target_properties(test_lammps PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_lammps ssphplugin)
-gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60
+  ENVIRONMENT "LAMMPS_POTENTIALS=${CMAKE_SOURCE_DIR}/potentials;OMP_NUM_THREADS=1")
 
 # layer 3: MPI runs (2 ranks)
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -38,3 +41,8 @@ add_test(NAME mpi.OneVsTwoRanks
 # Open MPI refuses to run as root (CI runs as root) unless told it may.
 set_tests_properties(mpi.OneVsTwoRanks PROPERTIES LABELS mpi TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+
+# the collision campaign on a tiny scene (Debian's python3 with numpy and matplotlib)
+add_test(NAME scripts.Campaign COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_campaign.py)
+set_tests_properties(scripts.Campaign PROPERTIES LABELS scripts TIMEOUT 300
+  ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")

@@ -1,0 +1,68 @@
+// A reduced head-on collision with the scene of examples/collisions.
+#include "ssph_lammps.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using ssph_test::Lmp;
+
+// Two 0.5 m spheres of the paper's ice (about 190 particles each at the quick
+// lattice) collide head-on at 20 m/s; 0.1 s after contact:
+// - Q decreases after contact: the kinetic energy goes into plastic work; a
+//   rise is allowed only at the level of the elastic energy that can flow
+//   back, Sigma/K ~ 1e-3 of the initial energy (bound 2e-3 per 20 steps);
+// - linear momentum is conserved to round-off (1e-12 of one body's momentum);
+// - nothing is NaN;
+// - the mean density of the remnant stays between rho0 and the density at
+//   which Sigma reaches the stagnation pressure rho0 vimp^2, which no part
+//   of the impact exceeds: rho0 (rho0 vimp^2 / Sigma0)^(1/6) = 201 kg/m^3.
+TEST(Collision, ReducedHeadOn)
+{
+  const std::string name = "ssph_test_collision";
+  {
+    Lmp l;
+    l.cmd("variable res index quick\nvariable R1 index 0.5\nvariable R2 index 0.5\n"
+          "variable vimp index 20.0\nvariable b index 0.0\nvariable tend index 0.1\n"
+          "variable name index " + name + "\ninclude " SSPH_EXAMPLES "/collisions/in.collision");
+  }
+  std::ifstream in(name + ".q.dat");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::vector<double> t, Q, rho;
+  double pmax = 0.0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    double v[9];
+    for (double &x : v) s >> x;
+    for (double x : v) ASSERT_TRUE(std::isfinite(x));
+    t.push_back(v[0]);
+    Q.push_back(v[1]);
+    rho.push_back(v[8]);
+    pmax = std::max(pmax, std::sqrt(v[2] * v[2] + v[3] * v[3] + v[4] * v[4]));
+  }
+  std::ifstream meta(name + ".meta");
+  std::string key;
+  double p0 = 0.0;
+  meta >> key >> p0;
+  ASSERT_EQ(key, "p0");
+  ASSERT_GT(Q.size(), 20u);
+  double rise = 0.0;
+  for (std::size_t k = 1; k < Q.size(); k++)
+    if (t[k - 1] >= 0.0) rise = std::max(rise, Q[k] - Q[k - 1]);
+  std::printf("reduced head-on: Q(end) %.4f, largest rise of Q after contact %.2g, momentum drift %.2g, "
+              "mean density %.1f\n", Q.back(), rise, pmax / p0, rho.back());
+  EXPECT_LT(Q.back(), 0.5);
+  EXPECT_LT(rise, 2e-3);
+  EXPECT_LT(pmax / p0, 1e-12);
+  EXPECT_GT(rho.back(), 100.0);
+  EXPECT_LT(rho.back(), 100.0 * std::pow(100.0 * 400.0 / 600.0, 1.0 / 6.0));
+  for (const char *ext : {".q.dat", ".meta", ".final.dump"}) std::remove((name + ext).c_str());
+  std::system(("rm -f " + name + ".*.png").c_str());
+}
