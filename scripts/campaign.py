@@ -3,6 +3,7 @@
 
     scripts/campaign.py [--series A,B,sirono,beyond,convergence|all] [--res quick|paper|fine]
                         [--np 2] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
+                        [--reanalyse]
 
 Each run is examples/collisions/in.collision with the series' parameters,
 on --np MPI ranks (mpirun), followed by scripts/collision_analysis.py.  A
@@ -61,13 +62,20 @@ PAPER = {
 }
 
 
-def run(case, res, np_, outdir, tend_scale, lmp):
+def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False):
     name = case["name"]
     d = os.path.join(outdir, name)
     summary = os.path.join(d, name + ".json")
     if os.path.exists(summary):
         with open(summary) as f:
-            return json.load(f), 0.0, True
+            s = json.load(f)
+        if reanalyse:    # the rules changed: analyse the stored end state again
+            keep = {k: s[k] for k in ("wall_seconds", "picture") if k in s}
+            s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
+            s.update(keep)
+            with open(summary, "w") as f:
+                json.dump(s, f, indent=1)
+        return s, 0.0, True
     os.makedirs(d, exist_ok=True)
     args = []
     if np_ > 1:
@@ -168,6 +176,7 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--report")
     ap.add_argument("--tend-scale", type=float, default=1.0)
+    ap.add_argument("--reanalyse", action="store_true", help="analyse finished runs again")
     ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
     a = ap.parse_args()
     names = list(SERIES) if a.series == "all" else a.series.split(",")
@@ -180,7 +189,7 @@ def main():
         if c["name"] in seen:
             continue
         seen.add(c["name"])
-        s, dt, cached = run(c, a.res, a.np, outdir, a.tend_scale, a.lmp)
+        s, dt, cached = run(c, a.res, a.np, outdir, a.tend_scale, a.lmp, a.reanalyse)
         results[c["name"]] = s
         print(f"[{k + 1}/{len(cases)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
               f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)

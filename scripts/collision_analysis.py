@@ -14,8 +14,8 @@ Outcome rules (doc/collisions.md):
   fragmentation      ejecta > 10 % of the mass, or a body keeps < 50 % of its
                      mass in its main piece
   joined (both main pieces are one cluster):
-    undecided        the bodies' parts still move at more than 5 % of the
-                     impact speed relative to each other
+    undecided        the bodies' parts still close or separate at more than
+                     5 % of the impact speed along the line of their centres
     sticking         the bodies interpenetrate: more than 5 % of the particles
                      lie on the other body's side of the plane through the
                      cluster's centre of mass normal to the line joining the
@@ -114,6 +114,9 @@ def analyse(prefix, vimp):
     dv = s2["v"] - s1["v"]
     dx = s2["x"] - s1["x"]
     out["relative_speed"] = float(np.linalg.norm(dv))
+    # along the line of centres: what separates or closes (rotation of a
+    # joined body moves its parts sideways, not apart)
+    out["radial_relative_speed"] = float(dv @ dx / np.linalg.norm(dx))
     out["separating"] = bool(dv @ dx > 0)
     mix = 0.0
     if joined:
@@ -127,7 +130,7 @@ def analyse(prefix, vimp):
 
     if out["ejecta_mass_fraction"] > EJECTA_FRAG or min(keep.values()) < KEEP_FRAG:
         label = "fragmentation"
-    elif joined and out["relative_speed"] >= REST_SPEED * vimp:
+    elif joined and abs(out["radial_relative_speed"]) >= REST_SPEED * vimp:
         label = "undecided (in contact, still moving)"
     elif joined:
         label = "sticking" if mix > MIX_STICK else "at rest, not sticking"
