@@ -36,29 +36,61 @@ SERIES = {
 }
 SERIES["convergence"] = [SERIES["A"][0], SERIES["A"][3]]
 
-# The paper's statements (REFERENCE.md section 2; paper sections 4.1, 4.2)
+# The paper's statements (REFERENCE.md section 2; paper sections 4.1, 4.2),
+# one row per aspect: (aspect, the paper's words, test of our summary)
+def _restitution(s):
+    return s["relative_speed"] / float(s["meta"]["vimp"])
+
+
+NO_COMPACTION = ("density", "remnant density about the initial 100 kg/m^3 (no compaction)",
+                 lambda s: abs(s["rho_mean_remnants"] - 100.0) < 10.0)
 PAPER = {
-    "A_b0.0": ("Q < 0.003; flattened discs at rest, a few particles fly off; no compaction",
-               lambda s: s["Q_end"] < 0.003 and s["outcome"] != "bouncing"),
-    "A_b0.2": ("Q < 0.1; discs rotating slowly",
-               lambda s: s["Q_end"] < 0.1),
-    "A_b0.4": ("Q < 0.1; strongly prolate, small pieces quarried out",
-               lambda s: s["Q_end"] < 0.1),
-    "A_b0.8": ("Q > 0.2; two rotating half-spheres plus small fragments",
-               lambda s: s["Q_end"] > 0.2 and not s["joined"]),
-    "A_b1.2": ("Q > 0.5; two rotating half-spheres, faster than for b = 0.8",
-               lambda s: s["Q_end"] > 0.5 and not s["joined"]),
-    "B_ice": ("two half-spheres, relative velocity vanishing, no particles pulled out",
-              lambda s: s["relative_speed"] < 0.5 and s["ejecta_particles"] == 0),
-    "B_ice_600_600": ("sticks into a disc-like body, many particles ejected",
-                      lambda s: s["outcome"] == "sticking" and s["ejecta_particles"] > 0),
-    "B_ice_6000_6000": ("sticks, elongated body, few particles lost",
-                        lambda s: s["outcome"] == "sticking"),
-    "B_ice_60000_6000": ("bounces, flattened only at contact",
-                         lambda s: s["outcome"] == "bouncing"),
-    "B_ice_60000_60000": ("nearly elastic rebound",
-                          lambda s: s["outcome"] == "bouncing" and s["Q_end"] > 0.5),
-    "sirono_3to10": ("perfect sticking (Sirono 2004)", lambda s: s["outcome"] == "sticking"),
+    "A_b0.0": [("Q", "Q < 0.003", lambda s: s["Q_end"] < 0.003),
+               ("outcome", "flattened discs at rest that do not penetrate; a few particles fly off",
+                lambda s: s["outcome"] == "at rest, not sticking"),
+               NO_COMPACTION],
+    "A_b0.2": [("Q", "Q < 0.1", lambda s: s["Q_end"] < 0.1),
+               ("outcome", "flattened discs, rotating slowly", lambda s: s["remnants"][0]["spin"] > 0.0),
+               NO_COMPACTION],
+    "A_b0.4": [("Q", "Q < 0.1", lambda s: s["Q_end"] < 0.1),
+               ("outcome", "strongly prolate, small pieces quarried out", lambda s: s["ejecta_particles"] > 0),
+               NO_COMPACTION],
+    "A_b0.8": [("Q", "Q > 0.2", lambda s: s["Q_end"] > 0.2),
+               ("outcome", "two rotating half-spheres plus small fragments", lambda s: not s["joined"]),
+               NO_COMPACTION],
+    "A_b1.2": [("Q", "Q > 0.5", lambda s: s["Q_end"] > 0.5),
+               ("outcome", "two rotating half-spheres, faster than for b = 0.8", lambda s: not s["joined"]),
+               NO_COMPACTION],
+    "B_ice": [("outcome", "two half-spheres, relative velocity vanishing, no particles pulled out",
+               lambda s: s["relative_speed"] < 0.5 and s["ejecta_particles"] == 0), NO_COMPACTION],
+    "B_ice_600_600": [("outcome", "sticks into a disc-like body, many particles ejected",
+                       lambda s: s["outcome"] == "sticking" and s["ejecta_particles"] > 0), NO_COMPACTION],
+    "B_ice_6000_6000": [("outcome", "sticks, elongated body, few particles lost",
+                         lambda s: s["outcome"] == "sticking"), NO_COMPACTION],
+    "B_ice_60000_6000": [("outcome", "bounces, flattened only at contact, losing some particles",
+                          lambda s: s["outcome"] == "bouncing"), NO_COMPACTION],
+    "B_ice_60000_60000": [("outcome", "nearly elastic rebound (we test: restitution > 0.8)",
+                           lambda s: s["outcome"] == "bouncing" and _restitution(s) > 0.8), NO_COMPACTION],
+    "sirono_3to10": [("outcome", "perfect sticking (Sirono 2004)", lambda s: s["outcome"] == "sticking")],
+}
+
+# What we found when a row differs (doc/collisions.md, "Where we differ")
+REASONS = {
+    "density": "the Sirono EOS as specified caps p at Sigma(rho): wherever the impact pressure exceeds "
+               "Sigma0 = 600 Pa the agglomerate compacts; a planar shock (p = rho0 u^2 rho/(rho - rho0) "
+               "= Sigma(rho)) gives rho = 183 kg/m^3 at u = 10 m/s per body (series A) and 152 at 5 m/s "
+               "(series B). Head-on, quick resolution, the mean density is insensitive to the "
+               "viscosity switch (quick: 166 with AV off), h (166 at h = 1.6 nn), the correction mode (165) "
+               "and the von Mises form (158 radial); only standard AV lowers it (147)",
+    "A_b0.0/outcome": "SPH bodies in contact act as one body; ours interpenetrate (11 % of the particles "
+                      "across the mid-plane), i.e. they merge",
+    "A_b0.4/outcome": "no ejecta: the joined, compacted remnant holds together",
+    "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
+                      "separating into half-spheres; tied to the compaction (stronger compacted material)",
+    "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction",
+    "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46): part of the energy stays in "
+                                 "elastic ringing of the bodies (Q counts only kinetic energy), part is "
+                                 "dissipated; to investigate (viscosity, the rates scheme's energy error)",
 }
 
 
@@ -150,6 +182,12 @@ def report(results, res, path, outdir):
     L += ["", "## Pictures (density in g/cm^3, line of approach 30 degrees from vertical)", ""]
     row = []
     for n, s in results.items():
+        # keep the small files of each run beside the report: picture, summary, Q(t), log
+        d = os.path.dirname(s["prefix"])
+        for ext in (".json", ".q.dat", ".meta", ".log"):
+            src = os.path.join(d, n + ext)
+            if os.path.exists(src):
+                shutil.copyfile(src, os.path.join(picdir, n + ext))
         if s.get("picture") and os.path.exists(s["picture"]):
             dst = os.path.join(picdir, n + ".png")
             shutil.copyfile(s["picture"], dst)
@@ -157,13 +195,16 @@ def report(results, res, path, outdir):
     if row:
         L += ["| run | picture |", "|---|---|"] + row
     L += ["", "## The paper's statements beside ours", "",
-          "| run | the paper | ours | agree? |", "|---|---|---|---|"]
+          "| run | aspect | the paper | ours | agree? | where we differ |", "|---|---|---|---|---|---|"]
     for n, s in results.items():
-        if n in PAPER:
-            text, test = PAPER[n]
-            ours = (f"Q = {s['Q_end']:.4f}, {s['outcome']}, ejecta {s['ejecta_particles']}, "
-                    f"remnant density {s['rho_mean_remnants']:.0f} kg/m^3")
-            L.append(f"| {n} | {text} | {ours} | {'agree' if test(s) else 'differ'} |")
+        for aspect, text, test in PAPER.get(n, []):
+            ours = {"Q": f"Q = {s['Q_end']:.4f}",
+                    "density": f"{s['rho_mean_remnants']:.0f} kg/m^3",
+                    "outcome": f"{s['outcome']}; {s['n_remnants']} remnants, ejecta {s['ejecta_particles']} "
+                               f"particles, restitution {_restitution(s):.2f}"}[aspect]
+            ok = test(s)
+            why = "" if ok else REASONS.get(f"{n}/{aspect}", REASONS.get(aspect, "to investigate"))
+            L.append(f"| {n} | {aspect} | {text} | {ours} | {'agree' if ok else 'differ'} | {why} |")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
 
