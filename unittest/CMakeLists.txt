@@ -23,8 +23,7 @@ target_compile_definitions(test_lammps PRIVATE
 target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so" Eigen3::Eigen)
 set_target_properties(test_lammps PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_lammps ssphplugin)
-gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60
-  ENVIRONMENT "LAMMPS_POTENTIALS=${CMAKE_SOURCE_DIR}/potentials;OMP_NUM_THREADS=1")
+gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60)
 
 # layer 3: MPI runs (2 ranks)
 find_package(MPI REQUIRED COMPONENTS CXX)

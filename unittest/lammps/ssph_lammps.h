@@ -11,6 +11,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -22,6 +23,9 @@ class Lmp {
  public:
   explicit Lmp(MPI_Comm comm = MPI_COMM_WORLD, bool echo = false)
   {
+    // scripts name material files as LAMMPS users do ("ice.ssph"): find them
+    // in the package's potentials/ folder
+    setenv("LAMMPS_POTENTIALS", SSPH_POTENTIALS, 0);
     std::vector<const char *> args = {"ssph_test", "-log", "none", "-nocite"};
     if (!echo) {
       args.push_back("-screen");
