@@ -194,6 +194,20 @@ def report(results, res, path, outdir):
             row.append(f"| {n} | ![{n}](results_{res}/{n}.png) |")
     if row:
         L += ["| run | picture |", "|---|---|"] + row
+    # how Q and the outcome change with resolution (runs kept beside the reports)
+    conv = []
+    for n in ("A_b0.0", "A_b0.8"):
+        for r in ("quick", "paper", "fine"):
+            f = os.path.join(docdir, "results_" + r, n + ".json")
+            if os.path.exists(f):
+                with open(f) as fh:
+                    c = json.load(fh)
+                conv.append(f"| {n} | {r} | {c['particles']} | {c['Q_end']:.4f} | {c['outcome']} | "
+                            f"{c['rho_mean_remnants']:.1f} | {c['n_remnants']} | {c['ejecta_particles']} |")
+    if conv:
+        L += ["", "## Resolution: quick, paper, fine", "",
+              "| run | resolution | particles | Q(end) | outcome | remnant density | remnants | ejecta |",
+              "|---|---|---|---|---|---|---|---|"] + conv
     L += ["", "## The paper's statements beside ours", "",
           "| run | aspect | the paper | ours | agree? | where we differ |", "|---|---|---|---|---|---|"]
     for n, s in results.items():
