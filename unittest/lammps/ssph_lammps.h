@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -76,6 +77,23 @@ class Lmp {
 
   LAMMPS_NS::LAMMPS *lmp;
 };
+
+// Two spheres of radius R on an fcc lattice of constant a (types 1 and 2,
+// groups left and right, mass of rho0 = 100 per site), the right one offset
+// by (dy, dz), moving at +-(vx, vy): the geometry of the collision tests.
+inline std::string two_spheres(double a, double R, double vx, double vy, double dy = 0.0, double dz = 0.0)
+{
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
+                "region s1 sphere %.17g 0 0 %g units box\nregion s2 sphere %.17g %g %g %g units box\n"
+                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
+                "group left type 1\ngroup right type 2\n"
+                "velocity left set %g %g 0 units box\nvelocity right set %g %g 0 units box\n",
+                a, -R - 0.6 * a, R, R + 0.6 * a, dy, dz, R, 100.0 * a * a * a / 4.0, vx, vy, -vx, -vy);
+  return buf;
+}
 
 // max |a - b| / max |a|
 inline double max_rel_diff(const std::vector<double> &a, const std::vector<double> &b)

@@ -65,21 +65,15 @@ TEST(Plugin, RegistersStyles)
 TEST(Elastic, MomentumConservedInCollision)
 {
   Lmp l;
-  const double a = 0.25, R = 0.5;
+  const double a = 0.25;
   char buf[1024];
   std::snprintf(buf, sizeof(buf),
-                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
-                "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0.2 0.1 %g units box\n"
-                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
-                "group left type 1\ngroup right type 2\n"
-                "velocity left set 10 1 0 units box\nvelocity right set -10 -1 0 units box\n"
                 "pair_style ssph viscosity standard\n"
                 "pair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
                 "neighbor 0.05 bin\nneigh_modify every 1 delay 0 check yes\n"
                 "fix state all ssph\ntimestep 5e-4\n",
-                a, -R - 0.6 * a, R, R + 0.6 * a, R, 100.0 * a * a * a / 4.0, MAT.c_str(),
-                1.3 * a / std::sqrt(2.0));
+                MAT.c_str(), 1.3 * a / std::sqrt(2.0));
+  l.cmd(ssph_test::two_spheres(a, 0.5, 10, 1, 0.2, 0.1));
   l.cmd(buf);
   const double m = mass_of(l);
   auto momentum = [&](const std::vector<double> &v, double *p) {
@@ -209,7 +203,7 @@ TEST(Elastic, SpinningSphereAngularMomentum)
     std::printf("spinning sphere, correction %-10s: |dL|/|L| = %.3g after %ld steps\n", modes[m],
                 drift[m], (long) l.lmp->update->ntimestep);
   }
-  // measured: off ~1, rates 3.6e-5, consistent ~1e-5 (see the note)
+  // measured: off 1.24, rates 4.0e-5, consistent 2.0e-4
   EXPECT_LT(drift[1], 1e-3);
   EXPECT_LT(drift[2], 1e-3);
   EXPECT_GT(drift[0], 100.0 * drift[1]);
@@ -219,8 +213,8 @@ TEST(Elastic, SpinningSphereAngularMomentum)
 // of two elastic spheres that collide and ring freely, without artificial
 // viscosity.  "off" and "consistent" pair the stress power with the force
 // work, so only the time discretisation error remains (measured 0.3 % and
-// 0.6 % after 2000 steps); "rates" (the paper's) feeds a corrected strain
-// rate to S but not to the force and gains energy (measured +9 %).  Bounds:
+// 1.0 % after 2000 steps); "rates" (the paper's) feeds a corrected strain
+// rate to S but not to the force and gains energy (measured +10.6 %).  Bounds:
 // 2 % for the consistent forms, and "rates" gains more than 3 %.
 TEST(Elastic, EnergyOfFreeRinging)
 {
@@ -228,23 +222,17 @@ TEST(Elastic, EnergyOfFreeRinging)
   double gain[3];
   for (int m = 0; m < 3; m++) {
     Lmp l;
-    const double a = 0.15, R = 0.5;
+    const double a = 0.15;
     char buf[2048];
     std::snprintf(buf, sizeof(buf),
-                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-                  "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
-                  "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0 0 %g units box\n"
-                  "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
-                  "group left type 1\ngroup right type 2\n"
-                  "velocity left set 5 0 0 units box\nvelocity right set -5 0 0 units box\n"
                   "pair_style ssph correction %s viscosity off\n"
                   "pair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
                   "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
                   "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
                   "compute s all ssph/atom energy\ncompute eel all reduce sum c_s\n"
                   "variable etot equal ke+c_eel\nthermo_style custom step ke v_etot\nrun 0 post no\n",
-                  a, -R - 0.5 * a, R, R + 0.5 * a, R, 100.0 * a * a * a / 4.0, modes[m], MAT.c_str(),
-                  1.3 * a / std::sqrt(2.0), 0.2 * a);
+                  modes[m], MAT.c_str(), 1.3 * a / std::sqrt(2.0), 0.2 * a);
+    l.cmd(ssph_test::two_spheres(a, 0.5, 5, 0));
     l.cmd(buf);
     const double e0 = l.variable("etot");
     l.cmd("run 2000 post no");
@@ -377,17 +365,7 @@ namespace {
 // Two elastic spheres in oblique contact, with the adaptive time step.
 std::string collision_scene()
 {
-  const double a = 0.2, R = 0.4;
-  char buf[1500];
-  std::snprintf(buf, sizeof(buf),
-                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
-                "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0.15 0.05 %g units box\n"
-                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
-                "group left type 1\ngroup right type 2\n"
-                "velocity left set 10 1 0 units box\nvelocity right set -10 -1 0 units box\n",
-                a, -R - 0.6 * a, R, R + 0.6 * a, R, 100.0 * a * a * a / 4.0);
-  return buf;
+  return ssph_test::two_spheres(0.2, 0.4, 10, 1, 0.15, 0.05);
 }
 
 std::string collision_styles()

@@ -22,32 +22,25 @@ const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
 // atoms migrate between ranks and interact through ghosts.
 std::string scene(int nsteps)
 {
-  const double a = 0.16, R = 0.4;
-  char buf[2048];
+  const double a = 0.16;
+  char buf[1024];
   std::snprintf(buf, sizeof(buf),
-                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-                "processors * 1 1\n"
-                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
-                "region s1 sphere %g 0 0 %g units box\nregion s2 sphere %g 0.15 0.05 %g units box\n"
-                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
-                "group left type 1\ngroup right type 2\n"
-                "velocity left set 15 1 0 units box\nvelocity right set -15 -1 0 units box\n"
                 "pair_style ssph\npair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
                 "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
                 "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
                 "compute s all ssph/atom rho sxx syy szz sxy sxz syz\n"
                 "run %d post no\n",
-                a, -R - 0.6 * a, R, R + 0.6 * a, R, 100.0 * a * a * a / 4.0, MAT.c_str(),
-                1.3 * a / std::sqrt(2.0), nsteps);
-  return buf;
+                MAT.c_str(), 1.3 * a / std::sqrt(2.0), nsteps);
+  // "processors" must come before the box exists
+  return "processors * 1 1\n" + ssph_test::two_spheres(a, 0.4, 15, 1, 0.15, 0.05) + buf;
 }
-
 
 }    // namespace
 
 // 1 vs 2 ranks differ only in the order of the neighbour sums (round-off,
 // ~1e-16 per operation) which the dynamics amplifies over the 300 steps of
-// contact; the measured difference is ~1e-13.  A missing ghost update or a
+// contact; the measured difference is 1e-13 to 1e-11 (it depends chaotically
+// on the scene).  A missing ghost update or a
 // lost reverse-communicated term shows up at 1e-3 or more, so 1e-9 separates.
 TEST(MPI, OneVsTwoRanks)
 {
