@@ -88,9 +88,9 @@ REASONS = {
     "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
                       "separating into half-spheres; tied to the compaction (stronger compacted material)",
     "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction",
-    "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46): part of the energy stays in "
-                                 "elastic ringing of the bodies (Q counts only kinetic energy), part is "
-                                 "dissipated; to investigate (viscosity, the rates scheme's energy error)",
+    "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46): at quick resolution AV off changes "
+                                 "nothing, correction consistent raises Q from 0.29 to 0.51: the energy "
+                                 "error of the paper's rates-only correction dissipates",
 }
 
 
