@@ -18,6 +18,7 @@
 #include "fix_ssph_vonmises.h"
 #include "pair_ssph.h"
 #include "physics/sirono.h"
+#include "physics/yield.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -92,9 +93,7 @@ double ComputeSSPHAtom::value(int q, int i) const
     case SYZ: return s[5];
     case VONMISES: {
       // sqrt(3 J2), J2 = 1/2 S:S
-      const double ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
-          2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-      return std::sqrt(1.5 * ss);
+      return std::sqrt(3.0 * ssph::second_invariant(s));
     }
     case NNEIGH: return fix->nneigh[i];
     case CORRECTED: return fix->corrected[i];
@@ -104,8 +103,7 @@ double ComputeSSPHAtom::value(int q, int i) const
     case ENERGY: {
       const auto *mat = pair->material(atom->type[i]);
       if (!mat) return 0.0;
-      const double ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
-          2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+      const double ss = 2.0 * ssph::second_invariant(s);    // S:S
       const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
       return m * mat->specific_elastic_energy(fix->rho[i], fix->eos[i], ss);
     }

@@ -20,7 +20,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), nmax_store(0), nfallback_local(0),
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), nmax_store(0),
     rho(nullptr), S(nullptr), eos(nullptr), fsave(nullptr), vsave(nullptr), saved(nullptr), w(nullptr),
     hd(nullptr), xprev(nullptr), fstress(nullptr), pressure(nullptr), cs(nullptr), cl(nullptr),
     drho(nullptr), dS(nullptr), nneigh(nullptr), corrected(nullptr)

@@ -61,7 +61,6 @@ class FixSSPH : public Fix {
   double dtv, dtf;
   double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
   int nmax_store;
-  int nfallback_local;    // atoms whose correction tensor fell back (last step)
 
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)

@@ -10,6 +10,7 @@
 #include "fix_ssph_vonmises.h"
 #include "physics/correction.h"
 #include "physics/hooke.h"
+#include "physics/voigt.h"
 #include "physics/yield.h"
 
 #include "atom.h"
@@ -368,19 +369,19 @@ void PairSSPH::update_state()
   const double dt = fix->dt_step;
   fix->dt_step = 0.0;    // a second evaluation in the same step must not advance again
   double srmax = 0.0;
-  int nfall = 0;
 
   for (int i = 0; i < nlocal; i++) {
     const ssph::Material *mat = material(type[i]);
     if (!mat) continue;
-    double r = fix->rho[i];
+    // G and B carry the weight 1/rho_i of the density the sums were taken with
+    const double r_sum = fix->rho[i];
     const Eigen::Matrix3d Gm =
-        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(G[i]) / r;
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(G[i]) / r_sum;
     const double div = Gm.trace();
+    double r = r_sum;
     if (dt > 0.0) {
-      const double rnew = r * std::exp(-dt * div);
-      fix->drho[i] = (rnew - r) / dt;
-      r = fix->rho[i] = rnew;
+      r = fix->rho[i] = r_sum * std::exp(-dt * div);
+      fix->drho[i] = (r - r_sum) / dt;
     } else {
       fix->drho[i] = -r * div;
     }
@@ -399,35 +400,21 @@ void PairSSPH::update_state()
     if (mat->has_strength()) {
       Eigen::Matrix3d L = Gm;
       if (correction != Correction::OFF) {
-        const double *b = B[i];
-        Eigen::Matrix3d Bm;
-        Bm << b[0], b[3], b[4], b[3], b[1], b[5], b[4], b[5], b[2];
-        Bm /= fix->rho[i];
-        const auto res = ssph::correction_tensor(Bm, dim, correction_limit);
+        const auto res = ssph::correction_tensor(ssph::sym_from6(B[i]) / r_sum, dim, correction_limit);
         if (res.corrected) {
           L = Gm * res.C;
           if (correction == Correction::CONSISTENT) C = res.C;
           fix->corrected[i] = 1;
-        } else {
-          nfall++;
         }
       }
-      Eigen::Matrix3d Sm;
-      Sm << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
-      Eigen::Matrix3d rate;
+      const Eigen::Matrix3d Sold = ssph::sym_from6(s);
       if (dt > 0.0) {
-        const Eigen::Matrix3d Snew = ssph::jaumann_stress_update(L, Sm, mu, dt);
-        s[0] = Snew(0, 0); s[1] = Snew(1, 1); s[2] = Snew(2, 2);
-        s[3] = Snew(0, 1); s[4] = Snew(0, 2); s[5] = Snew(1, 2);
+        ssph::sym_to6(ssph::jaumann_stress_update(L, Sold, mu, dt), s);
         if (plastic && (atom->mask[i] & plastic->groupbit)) limit_stress(i, s, r, mu, *mat);
-        Eigen::Matrix3d Sl;
-        Sl << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
-        rate = (Sl - Sm) / dt;
+        ssph::sym_to6((ssph::sym_from6(s) - Sold) / dt, ds);
       } else {
-        rate = ssph::jaumann_stress_rate(L, Sm, mu);
+        ssph::sym_to6(ssph::jaumann_stress_rate(L, Sold, mu), ds);
       }
-      ds[0] = rate(0, 0); ds[1] = rate(1, 1); ds[2] = rate(2, 2);
-      ds[3] = rate(0, 1); ds[4] = rate(0, 2); ds[5] = rate(1, 2);
       const double sr = (0.5 * (L + L.transpose())).norm();
       if (sr > srmax) srmax = sr;
     } else {
@@ -439,14 +426,11 @@ void PairSSPH::update_state()
     fix->cl[i] = std::sqrt(c * c + 4.0 * mu / (3.0 * r));
     // force stress F = (S C^T - p I)/rho^2: the momentum equation is
     // f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
-    const double ir2 = 1.0 / (r * r);
-    Eigen::Matrix3d Sm;
-    Sm << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
-    Eigen::Matrix3d F = (Sm * C.transpose() - p * Eigen::Matrix3d::Identity()) * ir2;
+    const Eigen::Matrix3d F =
+        (ssph::sym_from6(s) * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix->fstress[i]) = F;
   }
   strain_rate_max = srmax;
-  fix->nfallback_local = nfall;
 }
 
 // von Mises: S -> f S with the yield stress of the material at density r;

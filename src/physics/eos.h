@@ -3,7 +3,8 @@
 //   murnaghan:  p = K0/n ((rho/rho0)^n - 1),        c^2 = (K0/rho0) (rho/rho0)^(n-1)
 // (murnaghan_n must differ from 1)
 // The porous Sirono EOS plugs into the same interface; per-particle history
-// (e.g. the reference density rho0') lives in `state` (nstate() values).
+// (e.g. the reference density rho0') lives in `state` (at most
+// max_eos_state values, stored by fix ssph).
 #pragma once
 
 #include <cmath>
@@ -17,8 +18,6 @@ constexpr int max_eos_state = 2;
 class Eos {
  public:
   virtual ~Eos() = default;
-  // Number of per-particle history values this EOS keeps.
-  virtual int nstate() const { return 0; }
   // Initial history for a particle at the reference density.
   virtual void init_state(double * /*state*/) const {}
   // Pressure p and bulk sound speed c at density rho.  May update `state`.

@@ -49,7 +49,7 @@ class SironoEos final : public Eos {
  public:
   explicit SironoEos(const SironoParams &q) : q_(q), c_(q.K0 / std::pow(q.rho0, q.g)) {}
 
-  int nstate() const override { return 2; }    // rho0', branch of the last evaluation
+  // state: rho0', branch of the last evaluation (max_eos_state = 2)
   void init_state(double *state) const override
   {
     state[0] = q_.rho0;
