@@ -5,6 +5,7 @@
 #include "fix_ssph.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -29,6 +30,12 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
 
   time_integrate = 1;
   restart_peratom = 1;
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 1;
+  energy_local[0] = energy_local[1] = 0.0;
   create_attribute = 1;
 
   FixSSPH::grow_arrays(atom->nmax);
@@ -308,4 +315,32 @@ double FixSSPH::memory_usage()
 {
   return (double) atom->nmax * (1 + 6 + ssph::max_eos_state + 3 + 3 + 3 + 3 + 3 + 9 + 4 + 6) * sizeof(double) +
       (double) atom->nmax * 3 * sizeof(int);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSSPH::compute_vector(int n)
+{
+  double all = 0.0;
+  MPI_Allreduce(&energy_local[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+// the global sums go to rank 0's share on reading
+void FixSSPH::write_restart(FILE *fp)
+{
+  double all[2];
+  MPI_Allreduce(energy_local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(all, sizeof(double), 2, fp);
+  }
+}
+
+void FixSSPH::restart(char *buf)
+{
+  const auto *all = reinterpret_cast<double *>(buf);
+  energy_local[0] = comm->me == 0 ? all[0] : 0.0;
+  energy_local[1] = comm->me == 0 ? all[1] : 0.0;
 }

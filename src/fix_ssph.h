@@ -53,6 +53,9 @@ class FixSSPH : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
   double memory_usage() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   int pack_state(int i, double *buf) const;
   int unpack_state(int i, const double *buf);
@@ -61,6 +64,11 @@ class FixSSPH : public Fix {
   double dtv, dtf;
   double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
   int nmax_store;
+  // energy bookkeeping of this rank since the fix was defined (the pair adds
+  // to it): [0] heat from the artificial viscosity, [1] work done by the
+  // artificial stress.  Global vector f_ID[1], f_ID[2] = sums over ranks, so
+  // that KE + elastic energy + heat - work is the conserved total.
+  double energy_local[2];
 
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)

@@ -8,6 +8,7 @@
 
 #include "fix_ssph.h"
 #include "fix_ssph_vonmises.h"
+#include "physics/artificial_stress.h"
 #include "physics/correction.h"
 #include "physics/hooke.h"
 #include "physics/voigt.h"
@@ -33,14 +34,15 @@ using namespace LAMMPS_NS;
 
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
-    hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr), nmax(0), G(nullptr), B(nullptr),
-    fix(nullptr), plastic(nullptr), dt_cfl(0.0), strain_rate_max(0.0), comm_stage(0)
+    as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
+    inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), R(nullptr),
+    fix(nullptr), plastic(nullptr), dt_cfl(0.0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;
   one_coeff = 1;
   manybody_flag = 1;
-  comm_forward = 12;    // max of the two stages (7 and 12)
+  comm_forward = 18;    // max of the two stages (7 and 12, + 6 with artificial stress)
   comm_reverse = 16;
 }
 
@@ -48,12 +50,14 @@ PairSSPH::~PairSSPH()
 {
   memory->destroy(G);
   memory->destroy(B);
+  memory->destroy(R);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(hij);
     memory->destroy(alpha_ij);
     memory->destroy(beta_ij);
+    memory->destroy(inv_wdp_ij);
   }
 }
 
@@ -66,6 +70,7 @@ void PairSSPH::allocate()
   memory->create(hij, n, n, "pair:hij");
   memory->create(alpha_ij, n, n, "pair:alpha_ij");
   memory->create(beta_ij, n, n, "pair:beta_ij");
+  memory->create(inv_wdp_ij, n, n, "pair:inv_wdp_ij");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) setflag[i][j] = 0;
 }
@@ -73,6 +78,7 @@ void PairSSPH::allocate()
 /* ----------------------------------------------------------------------
    pair_style ssph [correction off|rates|consistent] [correction_limit L]
                    [viscosity switched|standard|off]
+                   [artificial_stress off | artificial_stress eps n dp]
 ------------------------------------------------------------------------- */
 
 void PairSSPH::settings(int narg, char **arg)
@@ -80,6 +86,7 @@ void PairSSPH::settings(int narg, char **arg)
   correction = Correction::RATES;
   correction_limit = 5.0;
   av_mode = ssph::ViscosityMode::SWITCHED;
+  as_eps = 0.0;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -104,6 +111,22 @@ void PairSSPH::settings(int narg, char **arg)
       else
         error->all(FLERR, iarg + 1,
                    "Unknown pair style ssph viscosity mode {} (switched, standard, off)", mode);
+    } else if (key == "artificial_stress") {
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        as_eps = 0.0;
+      } else {
+        if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "pair_style ssph artificial_stress", error);
+        as_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        as_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+        as_dp = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (!(as_eps > 0.0))
+          error->all(FLERR, iarg + 1, "Pair style ssph artificial_stress eps must be > 0 (or use off)");
+        if (as_n < 1 || as_n > 16)
+          error->all(FLERR, iarg + 2, "Pair style ssph artificial_stress exponent n must be in 1..16");
+        if (!(as_dp > 0.0))
+          error->all(FLERR, iarg + 3, "Pair style ssph artificial_stress spacing dp must be > 0");
+        iarg += 2;
+      }
     } else {
       error->all(FLERR, iarg, "Unknown pair style ssph keyword {}", key);
     }
@@ -220,6 +243,14 @@ double PairSSPH::init_one(int i, int j)
   beta_ij[i][j] = beta_ij[j][i] = 0.5 * (mi.av_beta + mj.av_beta);
   const int n = atom->ntypes + 1;
   kernel[i * n + j] = kernel[j * n + i] = ssph::CubicSpline(domain->dimension, hij[i][j]);
+  if (as_eps > 0.0) {
+    const double wdp = kernel[i * n + j].w(as_dp);
+    if (!(wdp > 0.0))
+      error->all(FLERR, Error::NOLASTLINE,
+                 "Pair style ssph artificial_stress spacing {} lies outside the kernel support {} "
+                 "of types {} {}", as_dp, 2.0 * hij[i][j], i, j);
+    inv_wdp_ij[i][j] = inv_wdp_ij[j][i] = 1.0 / wdp;
+  }
   return 2.0 * hij[i][j];
 }
 
@@ -229,10 +260,11 @@ void PairSSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  if (atom->nmax > nmax) {
+  if (atom->nmax > nmax || (as_eps > 0.0 && !R)) {
     nmax = atom->nmax;
     memory->grow(G, nmax, 9, "pair:G");
     memory->grow(B, nmax, 6, "pair:B");
+    if (as_eps > 0.0) memory->grow(R, nmax, 6, "pair:R");
   }
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -272,8 +304,13 @@ void PairSSPH::compute(int eflag, int vflag)
   comm_stage = 1;
   comm->forward_comm(this);
   dt_cfl = std::numeric_limits<double>::max();
-  if (force->newton_pair) force_pass<1>();
-  else force_pass<0>();
+  if (as_eps > 0.0) {
+    if (force->newton_pair) force_pass<1, 1>();
+    else force_pass<0, 1>();
+  } else {
+    if (force->newton_pair) force_pass<1, 0>();
+    else force_pass<0, 0>();
+  }
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -368,11 +405,16 @@ void PairSSPH::update_state()
   int *type = atom->type;
   const double dt = fix->dt_step;
   fix->dt_step = 0.0;    // a second evaluation in the same step must not advance again
+  dt_work = dt;
   double srmax = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     const ssph::Material *mat = material(type[i]);
-    if (!mat) continue;
+    if (!mat) {
+      if (as_eps > 0.0)
+        for (int k = 0; k < 6; k++) R[i][k] = 0.0;
+      continue;
+    }
     // G and B carry the weight 1/rho_i of the density the sums were taken with
     const double r_sum = fix->rho[i];
     const Eigen::Matrix3d Gm =
@@ -429,6 +471,10 @@ void PairSSPH::update_state()
     const Eigen::Matrix3d F =
         (ssph::sym_from6(s) * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix->fstress[i]) = F;
+    if (as_eps > 0.0) {
+      const Eigen::Matrix3d sigma = ssph::sym_from6(s) - p * Eigen::Matrix3d::Identity();
+      ssph::sym_to6(ssph::artificial_stress(sigma, r, as_eps, dim), R[i]);
+    }
   }
   strain_rate_max = srmax;
 }
@@ -449,7 +495,7 @@ void PairSSPH::limit_stress(int i, double *s, double r, double mu, const ssph::M
   }
 }
 
-template <int NEWTON> void PairSSPH::force_pass()
+template <int NEWTON, int ART> void PairSSPH::force_pass()
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -465,6 +511,10 @@ template <int NEWTON> void PairSSPH::force_pass()
   double **fs = fix->fstress;
   double **w = fix->w;
   double dtmin = dt_cfl;
+  // energy bookkeeping over the step (velocities w of the step): heat of the
+  // viscosity, sum m_i m_j Pi_ij v_ij . grad_i W >= 0, and the power of the
+  // artificial stress forces, sum f_ij . v_ij
+  double heat = 0.0, wart = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -513,7 +563,23 @@ template <int NEWTON> void PairSSPH::force_pass()
       t[0] -= pi_ij;
       t[4] -= pi_ij;
       t[8] -= pi_ij;
+      if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp)
+        const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(r),
+                                                         inv_wdp_ij[itype][jtype], as_n);
+        const double *Ri = R[i], *Rj = R[j];
+        const double a[6] = {fn * (Ri[0] + Rj[0]), fn * (Ri[1] + Rj[1]), fn * (Ri[2] + Rj[2]),
+                             fn * (Ri[3] + Rj[3]), fn * (Ri[4] + Rj[4]), fn * (Ri[5] + Rj[5])};
+        t[0] += a[0]; t[4] += a[1]; t[8] += a[2];
+        t[1] += a[3]; t[3] += a[3];
+        t[2] += a[4]; t[6] += a[4];
+        t[5] += a[5]; t[7] += a[5];
+        const double dvx = wxi - w[j][0], dvy = wyi - w[j][1], dvz = wzi - w[j][2];
+        wart += mi * (rmass ? rmass[j] : mass[jtype]) *
+            (dvx * (a[0] * gx + a[3] * gy + a[4] * gz) + dvy * (a[3] * gx + a[1] * gy + a[5] * gz) +
+             dvz * (a[4] * gx + a[5] * gy + a[2] * gz));
+      }
       const double mm = mi * (rmass ? rmass[j] : mass[jtype]);
+      if (pi_ij != 0.0) heat += mm * pi_ij * dwr * vdotx;
       const double fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
       const double fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
       const double fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);
@@ -536,6 +602,8 @@ template <int NEWTON> void PairSSPH::force_pass()
     f[i][2] += fzi;
   }
   dt_cfl = dtmin;
+  fix->energy_local[0] += dt_work * heat;
+  fix->energy_local[1] += dt_work * wart;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -553,6 +621,8 @@ int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
       buf[m++] = fix->cs[j];
       buf[m++] = fix->cl[j];
       for (int k = 0; k < 9; k++) buf[m++] = fix->fstress[j][k];
+      if (as_eps > 0.0)
+        for (int k = 0; k < 6; k++) buf[m++] = R[j][k];
     }
   }
   return m;
@@ -570,6 +640,8 @@ void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
       fix->cs[i] = buf[m++];
       fix->cl[i] = buf[m++];
       for (int k = 0; k < 9; k++) fix->fstress[i][k] = buf[m++];
+      if (as_eps > 0.0)
+        for (int k = 0; k < 6; k++) R[i][k] = buf[m++];
     }
   }
 }
@@ -610,5 +682,5 @@ void *PairSSPH::extract(const char *str, int &dim)
 
 double PairSSPH::memory_usage()
 {
-  return (double) nmax * 15 * sizeof(double);
+  return (double) nmax * (as_eps > 0.0 ? 21 : 15) * sizeof(double);
 }

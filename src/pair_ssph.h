@@ -52,6 +52,9 @@ class PairSSPH : public Pair {
   enum class Correction { OFF, RATES, CONSISTENT } correction;
   double correction_limit;       // eigenvalues of B must lie in [1/limit, limit]
   ssph::ViscosityMode av_mode;
+  // artificial stress (Monaghan 2000): off unless eps > 0
+  double as_eps, as_dp;
+  int as_n;
 
   // materials and per-type data
   std::string matfile;
@@ -60,11 +63,13 @@ class PairSSPH : public Pair {
   std::vector<double> htype;         // smoothing length per type
   std::vector<ssph::CubicSpline> kernel;    // per type pair, h_ij = (h_i + h_j)/2
   double **hij, **alpha_ij, **beta_ij;
+  double **inv_wdp_ij;    // 1 / W(dp) of the pair's kernel (artificial stress)
 
   // per-atom work arrays (owned + ghost)
   int nmax;
   double **G;    // sum_j V_j (w_j - w_i) (x) grad_i W_ij   (row-major 3x3)
   double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
+  double **R;    // artificial stress R_i (symmetric, as B), only with as_eps > 0
 
   class FixSSPH *fix;
   class FixSSPHVonMises *plastic;    // nullptr: no plasticity (elastic materials)
@@ -72,6 +77,7 @@ class PairSSPH : public Pair {
   // time-step limits of the last evaluation (this rank)
   double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
   double strain_rate_max;    // max |eps_dot| (Frobenius)
+  double dt_work;            // step of the last state update, for the energy bookkeeping
 
   int comm_stage;    // which forward communication: 0 gradient pass, 1 force pass
 
@@ -79,7 +85,7 @@ class PairSSPH : public Pair {
   template <int NEWTON, int CORR> void gradient_pass();
   void update_state();
   void limit_stress(int i, double *s, double r, double mu, const ssph::Material &mat);
-  template <int NEWTON> void force_pass();
+  template <int NEWTON, int ART> void force_pass();
 };
 
 }    // namespace LAMMPS_NS

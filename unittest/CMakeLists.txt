@@ -7,7 +7,8 @@ add_executable(test_physics
   physics/test_correction.cpp
   physics/test_hooke.cpp
   physics/test_eos_material.cpp
-  physics/test_sirono.cpp)
+  physics/test_sirono.cpp
+  physics/test_artificial_stress.cpp)
 target_link_libraries(test_physics PRIVATE ssph_physics GTest::gtest_main)
 gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 
@@ -15,7 +16,8 @@ gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 add_library(ssph_lammps_test_main STATIC lammps/main.cpp)
 target_link_libraries(ssph_lammps_test_main PUBLIC lammps GTest::gtest)
 add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps/test_porous.cpp
-  lammps/test_collision.cpp)
+  lammps/test_collision.cpp
+  lammps/test_validation.cpp)
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"

@@ -1,0 +1,361 @@
+#!/usr/bin/python3
+"""Run the validation scenes and write doc/validation.md.
+
+    scripts/validation.py [--only rings,plate,rod,waves,spin,smd] [--quick]
+                          [--out runs/validation] [--report doc/validation.md]
+
+Each case is an example script of examples/ (ours) or of the LAMMPS tree /
+bench (SMD) run on one core; a case whose output exists is not run again
+(delete its folder to redo it).  Progress: one line per case.  --quick runs
+coarser versions (for the test of this script), not the report's.
+The reference values are those of ../shared/REFERENCE.md section 3.
+"""
+import argparse
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.dirname(here)
+EX = os.path.join(top, "examples")
+
+# reference values
+PLATE_PERIOD = 2 * np.pi / np.sqrt(2e6 * 0.02 ** 2 * (1.875 / 0.2) ** 4 / (12 * 1000 * (1 - 0.3975 ** 2)))
+E_AL, Y_AL, RHO_AL = 70e9, 3e8, 2700.0
+K_AL, MU_AL = E_AL / (3 * (1 - 2 * 0.3)), E_AL / (2 * (1 + 0.3))
+C_P = np.sqrt((K_AL + 4 * MU_AL / 3) / RHO_AL)
+C_BAR = np.sqrt(E_AL / RHO_AL)
+
+AS_RINGS = "artificial_stress 0.3 4 {dx}"
+
+
+def cases(quick):
+    """name -> (group, script, variables, label)"""
+    C = {}
+    rdx = 0.15 if quick else 0.075
+    nsteps = 4000 if quick else 8000
+    rings = [("rates", "switched", 0, "the paper's scheme: rates, switched viscosity"),
+             ("consistent", "switched", 0, "consistent, switched viscosity"),
+             ("off", "standard", 0, "off, standard viscosity"),
+             ("off", "switched", 0.3, "off, switched viscosity, artificial stress"),
+             ("consistent", "standard", 0.3, "consistent, standard viscosity, artificial stress"),
+             ("off", "standard", 0.3, "off, standard viscosity, artificial stress"),
+             ("rates", "standard", 0.3, "rates, standard viscosity, artificial stress")]
+    for corr, av, eps, label in rings:
+        n = f"rings_{corr}_{av}" + ("_as" if eps else "")
+        C[n] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d"),
+                dict(corr=corr, av=av, aseps=eps, dx=rdx, nsteps=nsteps), label)
+    pdx = [0.004] if quick else [0.004, 0.002, 0.001]
+    for dx in pdx:
+        for vf in ((0.05,) if quick or dx == 0.001 else (0.05, 0.01)):
+            n = f"plate_dx{dx}_vf{vf}"
+            C[n] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
+                    dict(dx=dx, vf=vf, tend=0.3 if quick else 0.6, corr="consistent", av="standard", aseps=0.3),
+                    f"H/dx = {round(0.02 / dx)}, V_f = {vf}")
+    if not quick:
+        C["plate_dx0.002_vf0.05_noas"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
+                                          dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=0),
+                                          "H/dx = 10, V_f = 0.05, no artificial stress")
+    for n_, corr in ([(4, "consistent")] if quick else [(4, "consistent"), (6, "consistent"), (8, "consistent"),
+                                                        (6, "rates")]):
+        n = f"rod_n{n_}_{corr}"
+        C[n] = ("rod", os.path.join(EX, "rod_tension", "in.rod_tension"),
+                dict(n=n_, len=10 * n_, corr=corr, av="standard", aseps=0.3),
+                f"{n_} particles across, correction {corr}, artificial stress")
+    if not quick:
+        C["rod_n6_consistent_noas"] = ("rod", os.path.join(EX, "rod_tension", "in.rod_tension"),
+                                       dict(n=6, len=60, corr="consistent", av="standard", aseps=0),
+                                       "6 particles across, correction consistent, no artificial stress")
+    for kind in ("p", "bar"):
+        for corr in ("off", "rates", "consistent"):
+            C[f"wave_{kind}_{corr}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves"),
+                                        dict(kind=kind, corr=corr, n=4), f"{kind} wave, correction {corr}")
+    for corr in ("off", "rates", "consistent"):
+        C[f"spin_{corr}"] = ("spin", os.path.join(EX, "rotating_body", "in.rotating_body"), dict(corr=corr),
+                             f"correction {corr}")
+    return C
+
+
+def run_case(name, script, var, outdir, lmp):
+    d = os.path.join(outdir, name)
+    done = os.path.join(d, "done")
+    if os.path.exists(done):
+        return d, 0.0, True
+    if os.path.isdir(d):
+        shutil.rmtree(d)
+    os.makedirs(d)
+    args = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none", "-var", "name", name]
+    for k, v in var.items():
+        args += ["-var", k, str(v)]
+    t0 = time.time()
+    r = subprocess.run(args, cwd=d, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    if r.returncode != 0:
+        sys.exit(f"case {name} failed (see {d}/log.lammps)")
+    wall = time.time() - t0
+    with open(done, "w") as f:
+        f.write(f"{wall}\n")
+    return d, wall, False
+
+
+def loop_stats(d):
+    """particle-steps per second of the run from its log"""
+    steps = atoms = secs = None
+    for line in open(os.path.join(d, "log.lammps")):
+        if line.startswith("Loop time of"):
+            w = line.split()
+            secs, steps, atoms = float(w[3]), int(w[8]), int(w[11])
+    return steps, atoms, secs
+
+
+# ---------------------------------------------------------------- analyses
+
+def analyse_rings(d, name):
+    e = np.loadtxt(os.path.join(d, name + ".e.dat"))
+    t, et = e[:, 0], e[:, 5]
+    drift = (et - et[0]) / et[0]
+    s = dict(t_end=t[-1], vrel=e[-1, 6], restitution=e[-1, 6] / 0.118, clusters=(int(e[-1, 7]), int(e[-1, 8])),
+             energy_drift_end=drift[-1], energy_drift_max=drift[np.argmax(np.abs(drift))],
+             heat_fraction=e[-1, 3] / et[0], rho_range=(e[-1, 9], e[-1, 10]))
+    s["separated"] = bool(s["vrel"] > 0.0)
+    s["intact"] = s["clusters"] == (1, 1)
+    s["blew_up"] = bool(np.max(np.abs(drift)) > 1.0)
+    return s
+
+
+def analyse_plate(d, name):
+    a = np.loadtxt(os.path.join(d, name + ".tip.dat"))
+    t, y, v, e = a[:, 0], a[:, 1], a[:, 2], a[:, 3]
+    # extrema of the deflection = sign changes of the tip velocity; keep those
+    # at least a quarter period apart (particle-scale noise)
+    sgn = np.sign(v)
+    idx = np.where(sgn[:-1] * sgn[1:] < 0)[0]
+    tc = t[idx] - v[idx] * (t[idx + 1] - t[idx]) / (v[idx + 1] - v[idx])
+    keep = []
+    for x in tc:
+        if not keep or x - keep[-1] > 0.25 * PLATE_PERIOD:
+            keep.append(x)
+    half = np.diff(keep)
+    s = dict(extrema=list(map(float, keep)), amplitude=float(np.max(np.abs(y))),
+             energy_drift_max=float(np.max(np.abs(e - e[0])) / e[0]))
+    s["period"] = float(2 * np.mean(half)) if len(half) else float("nan")
+    s["period_rel"] = s["period"] / PLATE_PERIOD - 1
+    return s
+
+
+def analyse_rod(d, name):
+    a = np.loadtxt(os.path.join(d, name + ".ss.dat"))
+    eps, sig, vm, fa = a[:, 0], a[:, 1], a[:, 2], -a[:, 3]
+    ey = Y_AL / E_AL
+    el = (eps > 0.1 * ey) & (eps < 0.6 * ey)
+    s = {}
+    for key, y in (("grip", fa), ("particles", sig)):
+        s[f"E_{key}"] = float(np.polyfit(eps[el], y[el], 1)[0]) if el.sum() > 3 else float("nan")
+    pl = eps > 1.5 * ey
+    s["plateau_grip"] = float(np.mean(fa[pl])) if pl.sum() else float("nan")
+    s["plateau_particles"] = float(np.mean(sig[pl])) if pl.sum() else float("nan")
+    s["plateau_vm"] = float(np.mean(vm[pl])) if pl.sum() else float("nan")
+    s["strain_end"] = float(eps[-1])
+    return s
+
+
+def analyse_wave(d, name, kind):
+    a = np.loadtxt(os.path.join(d, name + ".dat"))
+    dx = 0.002
+    m = (a[:, 0] > 60 * dx / C_P) & (a[:, 0] <= 120 * dx / C_P)
+    c = float(np.polyfit(a[m, 0], a[m, 1], 1)[0])
+    ref = C_P if kind == "p" else C_BAR
+    return dict(speed=c, reference=float(ref), rel=c / ref - 1)
+
+
+def analyse_spin(d, name):
+    a = np.loadtxt(os.path.join(d, name + ".dat"))
+    return dict(dL=float(abs(a[-1, 1] - a[0, 1]) / abs(a[0, 1])), KE_change=float(a[-1, 2] / a[0, 2] - 1))
+
+
+# ---------------------------------------------------------------- report
+
+def plots(results, outdir, picdir):
+    rel = os.path.basename(picdir)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    made = {}
+    rings = [n for n in results if results[n]["group"] == "rings"]
+    if rings:
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for n in rings:
+            e = np.loadtxt(os.path.join(outdir, n, n + ".e.dat"))
+            ax.plot(e[:, 0], e[:, 5] / e[0, 5], label=results[n]["label"])
+        ax.set_ylim(0.5, 2.0)
+        ax.set_xlabel("time")
+        ax.set_ylabel("total energy / initial (incl. heat)")
+        ax.set_title("2D rubber rings: energy")
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(picdir, "rings_energy.png"), dpi=110)
+        made["rings"] = rel + "/rings_energy.png"
+    plates = [n for n in results if results[n]["group"] == "plate"]
+    if plates:
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for n in plates:
+            a = np.loadtxt(os.path.join(outdir, n, n + ".tip.dat"))
+            amp = results[n]["amplitude"]
+            ax.plot(a[:, 0], a[:, 1] / amp, label=results[n]["label"], lw=1)
+        t = np.linspace(0, 0.6, 400)
+        ax.plot(t, np.sin(2 * np.pi * t / PLATE_PERIOD), "k--", label=f"analytic period {PLATE_PERIOD:.4f} s")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("tip deflection / its maximum")
+        ax.set_title("Oscillating plate (Gray et al. 2001)")
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(picdir, "plate_tip.png"), dpi=110)
+        made["plate"] = rel + "/plate_tip.png"
+    rods = [n for n in results if results[n]["group"] == "rod"]
+    if rods:
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for n in rods:
+            a = np.loadtxt(os.path.join(outdir, n, n + ".ss.dat"))
+            ax.plot(100 * a[:, 0], -a[:, 3] / 1e6, lw=1, label=results[n]["label"] + " (grip force/area)")
+        e = np.linspace(0, 1.2, 100)
+        ax.plot(e, np.minimum(E_AL * e / 100, Y_AL) / 1e6, "k--", label="E eps, then Y")
+        ax.set_xlabel("gauge strain [%]")
+        ax.set_ylabel("axial stress [MPa]")
+        ax.set_title("Rod in tension, von Mises (radial return)")
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(picdir, "rod_stress_strain.png"), dpi=110)
+        made["rod"] = rel + "/rod_stress_strain.png"
+    return made
+
+
+def report(results, path, outdir):
+    picdir = os.path.splitext(os.path.abspath(path))[0]
+    rel = os.path.basename(picdir)
+    os.makedirs(picdir, exist_ok=True)
+    figs = plots(results, outdir, picdir)
+    R = lambda g: [(n, s) for n, s in results.items() if s["group"] == g]  # noqa: E731
+    L = ["# Validation: the standard solid-SPH tests", "",
+         "Generated by `scripts/validation.py` (each scene an example of `examples/`, one core).",
+         "References: `../shared/REFERENCE.md` section 3. Tolerances are stated per table; the notes say",
+         "what each rests on.", ""]
+    if R("rings"):
+        L += ["## Colliding rubber rings (2D)", "",
+              "Inner radius 3, outer 4, speeds +-0.059, rho = 1, K = 1, mu = 0.22, spacing "
+              f"{results[R('rings')[0][0]]['var']['dx']}. Pass: the rings separate (relative velocity > 0) "
+              "intact (one cluster each, cutoff 1.5 dx) and the total energy (kinetic + elastic + viscous heat "
+              "- work of the artificial stress) stays within 2 %.", "",
+              "| variant | separated | restitution | clusters (ring 1, 2) | energy drift end / max | "
+              "heat / E0 | pass | particle-steps/s |", "|---|---|---|---|---|---|---|---|"]
+        for n, s in R("rings"):
+            ok = s["separated"] and s["intact"] and abs(s["energy_drift_max"]) < 0.02
+            L.append(f"| {s['label']} | {'yes' if s['separated'] else 'no'} | {s['restitution']:.2f} | "
+                     f"{s['clusters'][0]}, {s['clusters'][1]} | {100 * s['energy_drift_end']:+.2f} % / "
+                     f"{100 * s['energy_drift_max']:+.1f} % | {s['heat_fraction']:.3f} | "
+                     f"{'pass' if ok else 'FAIL'} | {s['pss']:.3g} |")
+        if "rings" in figs:
+            L += ["", f"![rings energy]({figs['rings']})", ""]
+        L += ["| variant | last picture (density, blue 0.95 .. red 1.05) |", "|---|---|"]
+        for n, s in R("rings"):
+            if s.get("picture"):
+                L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
+        L.append("")
+    if R("plate"):
+        L += ["## Oscillating plate (Gray et al. 2001)", "",
+              f"Analytic period (thin plate, small amplitude) {PLATE_PERIOD:.4f} s. Correction consistent, "
+              "standard viscosity, artificial stress 0.3 (the plate's tension side is unstable otherwise). "
+              "Tolerance: 5 % at the finest resolution.", "",
+              "| run | period [s] | vs analytic | max tip deflection [m] | energy change (max) | particle-steps/s |",
+              "|---|---|---|---|---|---|"]
+        for n, s in R("plate"):
+            L.append(f"| {s['label']} | {s['period']:.4f} | {100 * s['period_rel']:+.1f} % | {s['amplitude']:.4f} | "
+                     f"{100 * s['energy_drift_max']:.1f} % | {s['pss']:.3g} |")
+        if "plate" in figs:
+            L += ["", f"![plate tip]({figs['plate']})", ""]
+    if R("rod"):
+        L += ["## Rod in tension, elastic then plastic", "",
+              f"Aluminium-like metal, E = {E_AL / 1e9:.0f} GPa, Y = {Y_AL / 1e6:.0f} MPa, rod 0.1 m long, "
+              "pulled at both ends (strain rate 10 /s, quasi-static), fix ssph/vonmises form radial. "
+              "Stress from the grip force over the area and as the mean of S_xx - p over the gauge "
+              "section (middle fifth); strain from two marker planes of the gauge. Tolerance: 10 % on E, "
+              "3 % on the plateau.", "",
+              "| run | E from grip force [GPa] | E from particle stress [GPa] | plateau, grip [MPa] | "
+              "plateau, particles [MPa] | sqrt(3 J2) plateau [MPa] | gauge strain at end |",
+              "|---|---|---|---|---|---|---|"]
+        for n, s in R("rod"):
+            L.append(f"| {s['label']} | {s['E_grip'] / 1e9:.1f} ({100 * (s['E_grip'] / E_AL - 1):+.0f} %) | "
+                     f"{s['E_particles'] / 1e9:.1f} ({100 * (s['E_particles'] / E_AL - 1):+.0f} %) | "
+                     f"{s['plateau_grip'] / 1e6:.0f} | {s['plateau_particles'] / 1e6:.0f} | "
+                     f"{s['plateau_vm'] / 1e6:.0f} | {100 * s['strain_end']:.2f} % |")
+        if "rod" in figs:
+            L += ["", f"![rod]({figs['rod']})", ""]
+    if R("waves"):
+        L += ["## Wave speeds", "",
+              f"P wave (periodic cross-section, uniaxial strain) c_L = {C_P:.1f} m/s; bar wave (free "
+              f"lateral surfaces, 4 x 4 particles) c_0 = {C_BAR:.1f} m/s. Centroid of v_x^2 of the "
+              "right-going half. Tolerance: 3 % (P), 5 % (bar).", "",
+              "| wave | correction | speed [m/s] | reference [m/s] | difference |", "|---|---|---|---|---|"]
+        for n, s in R("waves"):
+            L.append(f"| {s['var']['kind']} | {s['var']['corr']} | {s['speed']:.1f} | {s['reference']:.1f} | "
+                     f"{100 * s['rel']:+.2f} % |")
+        L.append("")
+    if R("spin"):
+        L += ["## Freely rotating body", "",
+              "Elastic sphere of radius 0.5 m (the paper's ice at phi = 1), omega = 10 /s, one revolution.", "",
+              "| correction | abs(dL_z) / L_z | KE change |", "|---|---|---|"]
+        for n, s in R("spin"):
+            L.append(f"| {s['var']['corr']} | {s['dL']:.2e} | {100 * s['KE_change']:+.2f} % |")
+        L.append("")
+    with open(path, "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", default="rings,plate,rod,waves,spin")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out")
+    ap.add_argument("--report")
+    ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
+    a = ap.parse_args()
+    groups = a.only.split(",")
+    outdir = os.path.abspath(a.out or os.path.join(top, "runs", "validation" + ("_quick" if a.quick else "")))
+    C = {n: c for n, c in cases(a.quick).items() if c[0] in groups}
+    results = {}
+    for k, (n, (group, script, var, label)) in enumerate(C.items()):
+        d, wall, cached = run_case(n, script, var, outdir, a.lmp)
+        if group == "rings":
+            s = analyse_rings(d, n)
+        elif group == "plate":
+            s = analyse_plate(d, n)
+        elif group == "rod":
+            s = analyse_rod(d, n)
+        elif group == "waves":
+            s = analyse_wave(d, n, var["kind"])
+        else:
+            s = analyse_spin(d, n)
+        steps, atoms, secs = loop_stats(d)
+        s.update(group=group, label=label, var=var, pss=steps * atoms / secs if secs else float("nan"))
+        pngs = sorted(glob.glob(os.path.join(d, n + ".*.png")))
+        s["picture"] = pngs[-1] if pngs else ""
+        results[n] = s
+        print(f"[{k + 1}/{len(C)}] {n:34s} {'(cached) ' if cached else ''}{wall:.0f} s", flush=True)
+    rep = a.report or os.path.join(top, "doc", "validation_quick.md" if a.quick else "validation.md")
+    picdir = os.path.splitext(os.path.abspath(rep))[0]
+    os.makedirs(picdir, exist_ok=True)
+    for n, s in results.items():
+        if s["picture"]:
+            shutil.copyfile(s["picture"], os.path.join(picdir, n + ".png"))
+    with open(os.path.join(picdir, "summary.json"), "w") as f:
+        json.dump(results, f, indent=1)
+    report(results, rep, outdir)
+    print("wrote", rep)
+
+
+if __name__ == "__main__":
+    main()

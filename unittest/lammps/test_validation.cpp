@@ -1,0 +1,269 @@
+// In-process LAMMPS tests of the validation scenes (doc/validation.md): the
+// tensile instability and the artificial stress, the rubber rings, the
+// oscillating plate, the rod in tension and the bar wave.
+#include "ssph_lammps.h"
+
+#include "modify.h"
+#include "fix_ssph.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using ssph_test::Lmp;
+
+namespace {
+
+// Smallest distance between two particles of a periodic square box of side L
+double min_pair_distance(const std::vector<double> &x, double L)
+{
+  double dmin = 1e300;
+  const std::size_t n = x.size() / 3;
+  for (std::size_t i = 0; i < n; i++)
+    for (std::size_t j = i + 1; j < n; j++) {
+      double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1];
+      dx -= L * std::round(dx / L);
+      dy -= L * std::round(dy / L);
+      dmin = std::min(dmin, std::sqrt(dx * dx + dy * dy));
+    }
+  return dmin;
+}
+
+struct LatticeResult {
+  double dmin;          // smallest pair distance / spacing
+  double rho_min, rho_max;
+  double e0, e1;        // total energy (KE + elastic + heat - work) at start and end
+};
+
+// A periodic 2D square lattice (spacing 0.1, h = 1.3 dx, 400 particles) of
+// the rings' rubber under uniform isotropic stress: density rho (0.9: tension
+// p = -0.1 K), jittered by up to 2 % of the spacing, run for nsteps.
+LatticeResult stressed_lattice(const std::string &pair_options, int nsteps, double rho)
+{
+  const double dx = 0.1;
+  const int n = 20;
+  Lmp l;
+  char buf[2048];
+  std::snprintf(buf, sizeof(buf),
+                "units lj\ndimension 2\nboundary p p p\natom_style atomic\natom_modify map array\n"
+                "lattice sq %g\nregion box block 0 %d 0 %d -0.5 0.5\ncreate_box 1 box\n"
+                "create_atoms 1 box\nmass 1 %.17g\n"
+                "pair_style ssph %s\npair_coeff * * rubber.ssph rubber h %.17g\n"
+                "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\nfix 2d all enforce2d\n"
+                "compute s all ssph/atom energy rho\ncompute e all reduce sum c_s[1]\n"
+                "compute rmin all reduce min c_s[2]\ncompute rmax all reduce max c_s[2]\n"
+                "compute ke all ke\nvariable et equal c_ke+c_e+f_state[1]-f_state[2]\n"
+                "variable rmn equal c_rmin\nvariable rmx equal c_rmax\n"
+                "thermo_style custom step v_et c_rmin c_rmax\nrun 0 post no\n",
+                1.0 / (dx * dx), n, n, dx * dx, pair_options.c_str(), 1.3 * dx, 0.3 * dx);
+  l.cmd(buf);
+  auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(l.lmp->modify->get_fix_by_id("state"));
+  for (int i = 0; i < l.lmp->atom->nlocal; i++) fix->rho[i] = rho;
+  l.cmd("displace_atoms all random 0.002 0.002 0 4711 units box\nrun 0 post no");
+  LatticeResult r;
+  r.e0 = l.variable("et");
+  l.cmd("run " + std::to_string(nsteps) + " post no");
+  r.e1 = l.variable("et");
+  r.dmin = min_pair_distance(l.gather("x", 3), n * dx) / dx;
+  r.rho_min = l.variable("rmn");
+  r.rho_max = l.variable("rmx");
+  return r;
+}
+
+// Rows of a whitespace table written by fix print (comment lines skipped).
+std::vector<std::vector<double>> read_table(const std::string &file)
+{
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::vector<double> r;
+    double v;
+    while (ss >> v) r.push_back(v);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// Runs an example script of examples/ in this instance with the given
+// "variable ... index ..." lines; the outputs are named after `name`.
+void run_example(const std::string &script, const std::string &name, const std::string &vars)
+{
+  Lmp l;
+  l.cmd(vars + "\nvariable name index " + name + "\ninclude " SSPH_EXAMPLES "/" + script);
+}
+
+void remove_outputs(const std::string &name)
+{
+  std::system(("rm -f " + name + ".*").c_str());
+}
+
+}    // namespace
+
+// The tensile instability and its remedy.  Bounds on measured values:
+// without a remedy the particles pair up (smallest distance 0.03 of the
+// spacing after 1000 steps; 1 - 2 % jitter at the start gives 0.96); with the
+// artificial stress and the standard viscosity the lattice keeps its spacing
+// (0.98) and its tension (density 0.898 .. 0.909), and the energy budget
+// (with the viscous heat) closes; with the artificial stress but no
+// viscosity the energy grows (x3 by step 1000): the documented failure mode.
+TEST(Validation, TensileLattice)
+{
+  const auto plain = stressed_lattice("correction off viscosity off", 1000, 0.9);
+  const auto cured = stressed_lattice("correction off viscosity standard artificial_stress 0.3 4 0.1", 1000, 0.9);
+  const auto undamped = stressed_lattice("correction off viscosity off artificial_stress 0.3 4 0.1", 1000, 0.9);
+  const auto rest = stressed_lattice("correction off viscosity off", 1000, 1.0);
+  std::printf("tensile lattice, 1000 steps: smallest distance / dx: plain %.3f, artificial stress + "
+              "viscosity %.3f (rho %.4f .. %.4f, energy %.6g -> %.6g), without viscosity %.3f (energy %.3g -> "
+              "%.3g), unstressed %.3f\n",
+              plain.dmin, cured.dmin, cured.rho_min, cured.rho_max, cured.e0, cured.e1, undamped.dmin,
+              undamped.e0, undamped.e1, rest.dmin);
+  EXPECT_LT(plain.dmin, 0.3);
+  EXPECT_GT(rest.dmin, 0.9);
+  EXPECT_GT(cured.dmin, 0.85);
+  EXPECT_GT(cured.rho_min, 0.88);
+  EXPECT_LT(cured.rho_max, 0.92);
+  EXPECT_LT(std::fabs(cured.e1 - cured.e0) / cured.e0, 0.02);
+  EXPECT_GT(undamped.e1 / undamped.e0, 2.0);
+}
+
+// The 2D rubber rings at half the paper's resolution (dx = 0.15, 1972
+// particles, 4000 steps, t = 200).  The example's default (correction off,
+// standard viscosity, artificial stress 0.3) separates the rings intact
+// (measured: restitution 0.78, one cluster each, energy budget -0.25 %);
+// without artificial stress (here: consistent, switched viscosity, energy
+// conserved to 1.7 %) the stretched parts break off (7 clusters each).
+TEST(Validation, RubberRings)
+{
+  const std::string base = "variable dx index 0.15\nvariable nsteps index 4000";
+  run_example("rubber_rings_2d/in.rubber_rings_2d", "ssph_test_rings", base);
+  auto e = read_table("ssph_test_rings.e.dat");
+  ASSERT_GT(e.size(), 10u);
+  const auto &first = e.front(), &last = e.back();
+  double drift = 0.0;
+  for (const auto &r : e) drift = std::max(drift, std::fabs(r[5] - first[5]) / first[5]);
+  std::printf("rubber rings (artificial stress): restitution %.3f, clusters %g %g, energy drift %.3g, heat %.3g\n",
+              last[6] / 0.118, last[7], last[8], drift, last[3] / first[5]);
+  EXPECT_GT(last[6] / 0.118, 0.6);
+  EXPECT_EQ(last[7], 1.0);
+  EXPECT_EQ(last[8], 1.0);
+  EXPECT_LT(drift, 0.02);
+  EXPECT_GT(last[3], 0.0);    // the viscous heat is tallied
+
+  run_example("rubber_rings_2d/in.rubber_rings_2d", "ssph_test_rings_plain",
+              base + "\nvariable corr index consistent\nvariable av index switched\nvariable aseps index 0");
+  e = read_table("ssph_test_rings_plain.e.dat");
+  ASSERT_GT(e.size(), 10u);
+  std::printf("rubber rings (no remedy): clusters %g %g\n", e.back()[7], e.back()[8]);
+  EXPECT_GT(e.back()[7] + e.back()[8], 4.0);
+  EXPECT_EQ(e.back()[3], 0.0);    // the switched viscosity never acts at these speeds
+  remove_outputs("ssph_test_rings");
+  remove_outputs("ssph_test_rings_plain");
+}
+
+// The oscillating plate of Gray et al. (2001) at H/dx = 5 (250 free
+// particles), one period.  Thin-plate theory gives 0.2541 s; this coarse
+// plate swings slower, measured 0.3106 s (+22 %; H/dx = 10: +5.7 %, see
+// doc/validation.md for the convergence).  The bound (0.29 .. 0.33 s) rests
+// on that measurement; a wrong modulus by 10 % would move it by 5 %.  The
+// total energy (with heat) is kept to 0.1 % (bound 2 %).
+TEST(Validation, OscillatingPlate)
+{
+  run_example("oscillating_plate/in.oscillating_plate", "ssph_test_plate",
+              "variable dx index 0.004\nvariable tend index 0.3");
+  const auto a = read_table("ssph_test_plate.tip.dat");
+  ASSERT_GT(a.size(), 100u);
+  // extrema of the deflection: sign changes of the tip velocity
+  std::vector<double> tc;
+  double emax = 0.0;
+  for (std::size_t k = 1; k < a.size(); k++) {
+    emax = std::max(emax, std::fabs(a[k][3] - a[0][3]) / a[0][3]);
+    if (a[k - 1][2] * a[k][2] < 0.0) {
+      const double t = a[k - 1][0] - a[k - 1][2] * (a[k][0] - a[k - 1][0]) / (a[k][2] - a[k - 1][2]);
+      if (tc.empty() || t - tc.back() > 0.06) tc.push_back(t);
+    }
+  }
+  ASSERT_GE(tc.size(), 2u);
+  const double period = 2.0 * (tc[1] - tc[0]);
+  std::printf("oscillating plate, H/dx = 5: period %.4f s (analytic 0.2541), energy change %.3g\n", period, emax);
+  EXPECT_GT(period, 0.29);
+  EXPECT_LT(period, 0.33);
+  EXPECT_LT(emax, 0.02);
+  remove_outputs("ssph_test_plate");
+}
+
+// A rod (4 x 4 x 40 particles) of the elastic-perfectly-plastic metal pulled
+// quasi-statically past yield.  Measured: elastic slope of the grip force
+// per area against the gauge strain 63 GPa (E = 70 GPa: -10 %, the thin
+// rod's surface deficit), plateau 305 MPa (Y = 300 MPa: +1.7 %), sqrt(3 J2)
+// on the plateau 300 MPa.  Bounds: slope within 15 % of E, plateau within
+// 3 % of Y, sqrt(3 J2) within 0.5 % of Y (radial return is exact).
+TEST(Validation, RodTension)
+{
+  run_example("rod_tension/in.rod_tension", "ssph_test_rod", "variable n index 4\nvariable len index 40");
+  const auto a = read_table("ssph_test_rod.ss.dat");
+  ASSERT_GT(a.size(), 100u);
+  const double E = 70e9, Y = 3e8, ey = Y / E;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0, plateau = 0, vm = 0, np = 0;
+  for (const auto &r : a) {
+    const double eps = r[0], sig = -r[3];
+    if (eps > 0.1 * ey && eps < 0.6 * ey) {
+      sx += eps; sy += sig; sxx += eps * eps; sxy += eps * sig; n++;
+    }
+    if (eps > 1.5 * ey) {
+      plateau += sig; vm += r[2]; np++;
+    }
+  }
+  ASSERT_GT(n, 3);
+  ASSERT_GT(np, 3);
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  plateau /= np;
+  vm /= np;
+  std::printf("rod in tension: slope %.4g GPa, plateau %.4g MPa, sqrt(3 J2) %.4g MPa\n", slope / 1e9,
+              plateau / 1e6, vm / 1e6);
+  EXPECT_NEAR(slope / E, 1.0, 0.15);
+  EXPECT_NEAR(plateau / Y, 1.0, 0.03);
+  EXPECT_NEAR(vm / Y, 1.0, 0.005);
+  remove_outputs("ssph_test_rod");
+}
+
+// Bar wave: a long pulse in a free rod of 4 x 4 particles travels at
+// sqrt(E/rho) = 5091.8 m/s, slower than the P wave (5907.6).  Measured with
+// correction consistent -4.3 % (the P wave of the same lattice is -1.6 %, the
+// rest is the thin rod's surface), with rates -13 %.  Bounds: consistent
+// within 6 %; rates slower than consistent (the documented deficit).
+TEST(Validation, BarWaveSpeed)
+{
+  double c[2];
+  const char *modes[2] = {"consistent", "rates"};
+  for (int m = 0; m < 2; m++) {
+    const std::string name = std::string("ssph_test_bar_") + modes[m];
+    run_example("elastic_waves/in.elastic_waves", name,
+                std::string("variable kind index bar\nvariable corr index ") + modes[m]);
+    const auto a = read_table(name + ".dat");
+    ASSERT_GT(a.size(), 10u);
+    // least-squares slope of the centroid over the second half of the run
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+    const double t1 = 60 * 0.002 / 5907.6, t2 = 120 * 0.002 / 5907.6;
+    for (const auto &r : a)
+      if (r[0] > t1 && r[0] <= t2) {
+        sx += r[0]; sy += r[1]; sxx += r[0] * r[0]; sxy += r[0] * r[1]; n++;
+      }
+    ASSERT_GT(n, 3);
+    c[m] = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    remove_outputs(name);
+  }
+  std::printf("bar wave: consistent %.1f m/s, rates %.1f m/s (sqrt(E/rho) = 5091.8)\n", c[0], c[1]);
+  EXPECT_NEAR(c[0] / 5091.8, 1.0, 0.06);
+  EXPECT_LT(c[1], c[0]);
+}
