@@ -3,13 +3,16 @@
 
     scripts/campaign.py [--series A,B,sirono,beyond,convergence|all] [--res quick|paper|fine]
                         [--np 2] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
-                        [--reanalyse]
+                        [--reanalyse] [--restart-every N]
 
 Each run is examples/collisions/in.collision with the series' parameters,
 on --np MPI ranks (mpirun), followed by scripts/collision_analysis.py.  A
 run whose summary exists is not run again (delete its folder to redo it).
 Progress: one line per run.  The report holds the Q-vs-b plot, the picture
 table, the fragment table and the paper's statements beside ours.
+With --restart-every N (default 500 steps at fine resolution, else 0) a run
+writes restart files; an interrupted run (restart files, no summary) is
+resumed from the newest one when the campaign is called again.
 """
 import argparse
 import glob
@@ -94,7 +97,7 @@ REASONS = {
 }
 
 
-def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False):
+def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=0):
     name = case["name"]
     d = os.path.join(outdir, name)
     summary = os.path.join(d, name + ".json")
@@ -109,13 +112,20 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False):
                 json.dump(s, f, indent=1)
         return s, 0.0, True
     os.makedirs(d, exist_ok=True)
+    # an interrupted run continues from its newest restart file
+    restarts = sorted(glob.glob(os.path.join(d, name + ".restart.*")), key=os.path.getmtime, reverse=True)
+    resume = restarts[0] if restarts and os.path.exists(os.path.join(d, name + ".ke0")) else None
     args = []
     if np_ > 1:
         args = ["mpirun", "-np", str(np_), "--oversubscribe"]
         if os.geteuid() == 0:
             args.append("--allow-run-as-root")
     args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"),
-             "-log", name + ".log", "-screen", "none", "-var", "name", name, "-var", "res", res]
+             "-log", name + (".resume.log" if resume else ".log"), "-screen", "none", "-var", "name", name,
+             "-var", "res", res, "-var", "restart_every", str(restart_every)]
+    if resume:
+        args += ["-var", "resume", os.path.basename(resume)]
+        print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
     for k in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2"):
         if k in case:
             args += ["-var", k, str(case[k])]
@@ -131,6 +141,8 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False):
     s["picture"] = pngs[-1] if pngs else ""
     with open(summary, "w") as f:
         json.dump(s, f, indent=1)
+    for f in glob.glob(os.path.join(d, name + ".restart.*")):    # large; the run is complete
+        os.remove(f)
     return s, time.time() - t0, False
 
 
@@ -232,6 +244,7 @@ def main():
     ap.add_argument("--report")
     ap.add_argument("--tend-scale", type=float, default=1.0)
     ap.add_argument("--reanalyse", action="store_true", help="analyse finished runs again")
+    ap.add_argument("--restart-every", type=int, help="steps between restart files (default: 500 at fine, else 0)")
     ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
     a = ap.parse_args()
     names = list(SERIES) if a.series == "all" else a.series.split(",")
@@ -244,7 +257,8 @@ def main():
         if c["name"] in seen:
             continue
         seen.add(c["name"])
-        s, dt, cached = run(c, a.res, a.np, outdir, a.tend_scale, a.lmp, a.reanalyse)
+        every = a.restart_every if a.restart_every is not None else (500 if a.res == "fine" else 0)
+        s, dt, cached = run(c, a.res, a.np, outdir, a.tend_scale, a.lmp, a.reanalyse, every)
         results[c["name"]] = s
         print(f"[{k + 1}/{len(cases)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
               f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)

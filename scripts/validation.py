@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """Run the validation scenes and write doc/validation.md.
 
-    scripts/validation.py [--only rings,plate,rod,waves,spin,smd] [--quick]
+    scripts/validation.py [--only rings,plate,rod,waves,spin,washers,spheres] [--quick]
                           [--out runs/validation] [--report doc/validation.md]
 
 Each case is an example script of examples/ (ours) or of the LAMMPS tree /
 bench (SMD) run on one core; a case whose output exists is not run again
 (delete its folder to redo it).  Progress: one line per case.  --quick runs
-coarser versions (for the test of this script), not the report's.
+coarser versions (for the test of this script) and writes its report beside
+the runs, not into doc/.
 The reference values are those of ../shared/REFERENCE.md section 3.
 """
 import argparse
@@ -51,6 +52,8 @@ def cases(quick):
         n = f"rings_{corr}_{av}" + ("_as" if eps else "")
         C[n] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d"),
                 dict(corr=corr, av=av, aseps=eps, dx=rdx, nsteps=nsteps), label)
+    C["rings_smd"] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d_smd"),
+                      dict(dx=rdx, nsteps=2 * nsteps), "SMD smd/tlsph + smd/hertz contact")
     pdx = [0.004] if quick else [0.004, 0.002, 0.001]
     for dx in pdx:
         for vf in ((0.05,) if quick or dx == 0.001 else (0.05, 0.01)):
@@ -58,6 +61,10 @@ def cases(quick):
             C[n] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
                     dict(dx=dx, vf=vf, tend=0.3 if quick else 0.6, corr="consistent", av="standard", aseps=0.3),
                     f"H/dx = {round(0.02 / dx)}, V_f = {vf}")
+    for dx in ([0.004] if quick else [0.004, 0.002, 0.001]):
+        C[f"plate_smd_dx{dx}"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate_smd"),
+                                  dict(dx=dx, vf=0.05, tend=0.3 if quick else 0.6),
+                                  f"SMD smd/tlsph, H/dx = {round(0.02 / dx)}, V_f = 0.05")
     if not quick:
         C["plate_dx0.002_vf0.05_noas"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
                                           dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=0),
@@ -68,6 +75,9 @@ def cases(quick):
         C[n] = ("rod", os.path.join(EX, "rod_tension", "in.rod_tension"),
                 dict(n=n_, len=10 * n_, corr=corr, av="standard", aseps=0.3),
                 f"{n_} particles across, correction {corr}, artificial stress")
+    for n_ in ([4] if quick else [4, 6]):
+        C[f"rod_smd_n{n_}"] = ("rod", os.path.join(EX, "rod_tension", "in.rod_tension_smd"), dict(n=n_, len=10 * n_),
+                               f"SMD smd/tlsph, {n_} particles across")
     if not quick:
         C["rod_n6_consistent_noas"] = ("rod", os.path.join(EX, "rod_tension", "in.rod_tension"),
                                        dict(n=6, len=60, corr="consistent", av="standard", aseps=0),
@@ -76,10 +86,47 @@ def cases(quick):
         for corr in ("off", "rates", "consistent"):
             C[f"wave_{kind}_{corr}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves"),
                                         dict(kind=kind, corr=corr, n=4), f"{kind} wave, correction {corr}")
+        C[f"wave_smd_{kind}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves_smd"),
+                                 dict(kind=kind, n=4, corr="SMD smd/tlsph"), f"{kind} wave, SMD smd/tlsph")
+    data = os.path.join(lammps_source(), "examples", "PACKAGES", "machdyn", "rubber_rings_3d",
+                        "washer_hex_adjusted.data")
+    for corr, av, eps, label in (("rates", "switched", 0, "ssph: rates, switched viscosity (paper)"),
+                                 ("consistent", "switched", 0, "ssph: consistent, switched viscosity"),
+                                 ("off", "standard", 0.3, "ssph: off, standard viscosity, artificial stress"),
+                                 ("consistent", "standard", 0.3,
+                                  "ssph: consistent, standard viscosity, artificial stress")):
+        n = f"washers_{corr}_{av}" + ("_as" if eps else "")
+        C[n] = ("washers", os.path.join(EX, "rubber_rings_3d", "in.rubber_rings_3d"),
+                dict(data=data, corr=corr, av=av, aseps=eps, tend=0.35 if quick else 0.7), label)
+    C["washers_smd"] = ("washers", os.path.join(EX, "rubber_rings_3d", "in.rubber_rings_3d_smd"),
+                        dict(data=data, tend=0.35 if quick else 0.7), "SMD smd/tlsph + smd/hertz (its example)")
+    tsph = 0.01 if quick else 0.1
+    for corr in ("rates", "consistent"):
+        C[f"spheres_{corr}"] = ("spheres", os.path.join(EX, "plastic_spheres", "in.plastic_spheres"),
+                                dict(corr=corr, tend=tsph), f"ssph: {corr}, switched viscosity")
+    for corr in ("GRADIENT_CORRECTION", "NO_GRADIENT_CORRECTION"):
+        C[f"spheres_smd_{corr.lower()}"] = ("spheres", os.path.join(EX, "plastic_spheres", "in.plastic_spheres_smd"),
+                                            dict(corr=corr, tend=tsph), f"SMD smd/ulsph *{corr}")
     for corr in ("off", "rates", "consistent"):
         C[f"spin_{corr}"] = ("spin", os.path.join(EX, "rotating_body", "in.rotating_body"), dict(corr=corr),
-                             f"correction {corr}")
+                             f"ssph, correction {corr}")
+    for model, label in (("ulsph_corr", "SMD smd/ulsph *GRADIENT_CORRECTION"),
+                         ("ulsph_nocorr", "SMD smd/ulsph *NO_GRADIENT_CORRECTION"), ("tlsph", "SMD smd/tlsph")):
+        C[f"spin_smd_{model}"] = ("spin", os.path.join(EX, "rotating_body", "in.rotating_body_smd"),
+                                  dict(model=model), label)
     return C
+
+
+def lammps_source():
+    """the LAMMPS source tree the set-up unpacked (its examples hold SMD's data)"""
+    if os.environ.get("LAMMPS_SOURCE_DIR"):
+        return os.environ["LAMMPS_SOURCE_DIR"]
+    env = os.path.join(os.path.expanduser("~"), ".cache", "ssph", "lammps.env")
+    if os.path.exists(env):
+        for line in open(env):
+            if line.startswith("LAMMPS_SOURCE_DIR="):
+                return line.split("=", 1)[1].strip()
+    return ""
 
 
 def run_case(name, script, var, outdir, lmp):
@@ -94,7 +141,9 @@ def run_case(name, script, var, outdir, lmp):
     for k, v in var.items():
         args += ["-var", k, str(v)]
     t0 = time.time()
-    r = subprocess.run(args, cwd=d, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    with open(os.path.join(d, "screen.out"), "w") as out:    # MACHDYN prints to stdout
+        r = subprocess.run(args, cwd=d, env=dict(os.environ, OMP_NUM_THREADS="1"), stdout=out,
+                           stderr=subprocess.STDOUT)
     if r.returncode != 0:
         sys.exit(f"case {name} failed (see {d}/log.lammps)")
     wall = time.time() - t0
@@ -171,6 +220,19 @@ def analyse_wave(d, name, kind):
     c = float(np.polyfit(a[m, 0], a[m, 1], 1)[0])
     ref = C_P if kind == "p" else C_BAR
     return dict(speed=c, reference=float(ref), rel=c / ref - 1)
+
+
+def analyse_body_pair(d, name, p0, vcol):
+    """two bodies: energy budget, relative velocity, momentum drift (columns:
+    time ke ... etot(5) ... px, L, vrel at vcol)"""
+    e = np.loadtxt(os.path.join(d, name + ".e.dat"))
+    et = e[:, 5]
+    drift = (et - et[0]) / et[0]
+    pcol = 7 if vcol == 6 else 6
+    return dict(t_end=float(e[-1, 0]), steps_end=None, energy_drift_end=float(drift[-1]),
+                energy_drift_max=float(drift[np.argmax(np.abs(drift))]), vrel=float(e[-1, vcol]),
+                momentum_drift=float(np.max(np.abs(e[:, pcol])) / p0),
+                angmom_drift=float(np.max(np.abs(e[:, pcol + 1] - e[0, pcol + 1]))))
 
 
 def analyse_spin(d, name):
@@ -299,25 +361,91 @@ def report(results, path, outdir):
               f"P wave (periodic cross-section, uniaxial strain) c_L = {C_P:.1f} m/s; bar wave (free "
               f"lateral surfaces, 4 x 4 particles) c_0 = {C_BAR:.1f} m/s. Centroid of v_x^2 of the "
               "right-going half. Tolerance: 3 % (P), 5 % (bar).", "",
-              "| wave | correction | speed [m/s] | reference [m/s] | difference |", "|---|---|---|---|---|"]
+              "| wave | variant | speed [m/s] | reference [m/s] | difference |", "|---|---|---|---|---|"]
         for n, s in R("waves"):
             L.append(f"| {s['var']['kind']} | {s['var']['corr']} | {s['speed']:.1f} | {s['reference']:.1f} | "
                      f"{100 * s['rel']:+.2f} % |")
         L.append("")
+    if R("washers"):
+        L += ["## Side by side with SMD: MACHDYN's rubber_rings_3d washers", "",
+              "The 960 particles of MACHDYN's example data file (read with atom_style smd by both), its "
+              "material (E = 1 GPa, nu = 0.3, rho = 2000 kg/m^3, the second washer elastic-plastic with "
+              "Y = 0.051 GPa; units GPa/mm/ms), +-100 mm/ms, to t = "
+              f"{results[R('washers')[0][0]]['var']['tend']} ms. SMD: its own example (smd/tlsph, total "
+              "Lagrangian, hourglass control, smd/hertz contact between the washers). Ours: pair ssph "
+              "(updated Lagrangian; the washers interact through the SPH sums), h = 1.3 (V)^(1/3). "
+              "Energy: kinetic + elastic + plastic work (+ heat - artificial work); SMD: kinetic + "
+              "contact + internal.", "",
+              "| variant | energy drift end / max | restitution | momentum drift (of one washer's) | "
+              "steps | particle-steps/s | wall [s] |", "|---|---|---|---|---|---|---|"]
+        for n, s in R("washers"):
+            L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
+                     f"{s['restitution']:.2f} | {s['momentum_drift']:.1e} | {s['steps']} | {s['pss']:.3g} | "
+                     f"{s['secs']:.1f} |")
+        L += ["", "| variant | last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1) |", "|---|---|"]
+        for n, s in R("washers"):
+            if s.get("picture"):
+                L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
+        L.append("")
+    if R("spheres"):
+        L += ["## Side by side with SMD: elastic-plastic spheres of the paper's size", "",
+              "Two spheres of radius 1 m on the paper's lattice (fcc 0.1134 m, 23 028 particles), "
+              "the paper's ice at phi = 1 without porosity (rho0 = 100, K = 6e5 Pa, mu = 3e5 Pa) with a "
+              "von Mises yield stress of 1549 Pa, head-on at 2 x 10 m/s, kernel support 2.5 l0 for both, "
+              f"to t = {results[R('spheres')[0][0]]['var']['tend']} s. Each code with its own adaptive "
+              "step (ssph/adjust_dt 0.3, smd/adjust_dt 0.1) and viscosity (ours switched, SMD's Q1 = 1 "
+              "on every approaching pair). One core; the other core was busy (ratios, not absolute "
+              "speeds, carry over; bench/ssph_vs_smd has the clean ones).", "",
+              "| variant | energy drift end / max | relative velocity [m/s] | momentum drift | "
+              "ang. mom. change [kg m^2/s] | steps | particle-steps/s | wall [s] |",
+              "|---|---|---|---|---|---|---|---|"]
+        for n, s in R("spheres"):
+            L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
+                     f"{s['vrel']:.2f} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
+                     f"{s['pss']:.3g} | {s['secs']:.1f} |")
+        L += ["", "| variant | final picture (density, g/cm^3, blue 0.08 .. red 0.14) |", "|---|---|"]
+        for n, s in R("spheres"):
+            if s.get("picture"):
+                L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
+        L.append("")
     if R("spin"):
         L += ["## Freely rotating body", "",
               "Elastic sphere of radius 0.5 m (the paper's ice at phi = 1), omega = 10 /s, one revolution.", "",
-              "| correction | abs(dL_z) / L_z | KE change |", "|---|---|---|"]
+              "| variant | abs(dL_z) / L_z | KE change | steps | particle-steps/s |", "|---|---|---|---|---|"]
         for n, s in R("spin"):
-            L.append(f"| {s['var']['corr']} | {s['dL']:.2e} | {100 * s['KE_change']:+.2f} % |")
+            L.append(f"| {s['label']} | {s['dL']:.2e} | {100 * s['KE_change']:+.2f} % | {s['steps']} | "
+                     f"{s['pss']:.3g} |")
         L.append("")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
 
 
+# the run whose log and last picture each example keeps (full campaign only)
+KEEP = {"rings_off_standard_as": ("rubber_rings_2d", "rubber_rings_2d"),
+        "rings_smd": ("rubber_rings_2d", "rubber_rings_2d_smd"),
+        "plate_dx0.002_vf0.05": ("oscillating_plate", "oscillating_plate"),
+        "rod_n6_consistent": ("rod_tension", "rod_tension"),
+        "wave_bar_consistent": ("elastic_waves", "elastic_waves"),
+        "spin_rates": ("rotating_body", "rotating_body"),
+        "washers_consistent_standard_as": ("rubber_rings_3d", "rubber_rings_3d"),
+        "washers_smd": ("rubber_rings_3d", "rubber_rings_3d_smd"),
+        "spheres_rates": ("plastic_spheres", "plastic_spheres"),
+        "spheres_smd_gradient_correction": ("plastic_spheres", "plastic_spheres_smd")}
+
+
+def keep_example_outputs(results, outdir):
+    for n, (folder, stem) in KEEP.items():
+        if n not in results:
+            continue
+        dst = os.path.join(EX, folder)
+        shutil.copyfile(os.path.join(outdir, n, "log.lammps"), os.path.join(dst, "log." + stem))
+        if results[n]["picture"]:
+            shutil.copyfile(results[n]["picture"], os.path.join(dst, stem + ".png"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--only", default="rings,plate,rod,waves,spin")
+    ap.add_argument("--only", default="rings,plate,rod,waves,spin,washers,spheres")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out")
     ap.add_argument("--report")
@@ -337,15 +465,26 @@ def main():
             s = analyse_rod(d, n)
         elif group == "waves":
             s = analyse_wave(d, n, var["kind"])
+        elif group == "washers":
+            # p0: one washer's momentum, 0.00234108 kg x 100 mm/ms
+            s = analyse_body_pair(d, n, 0.00234108 * 100.0, vcol=6)
+            s["restitution"] = s["vrel"] / 200.0
+        elif group == "spheres":
+            # p0: one sphere's momentum, 11514 particles x 100 a^3/4 x 10 m/s
+            s = analyse_body_pair(d, n, 11514 * 100.0 * 0.1134 ** 3 / 4.0 * 10.0, vcol=8)
+            s["restitution"] = s["vrel"] / 20.0
         else:
             s = analyse_spin(d, n)
         steps, atoms, secs = loop_stats(d)
-        s.update(group=group, label=label, var=var, pss=steps * atoms / secs if secs else float("nan"))
+        s.update(group=group, label=label, var=var, steps=steps, secs=secs,
+                 pss=steps * atoms / secs if secs else float("nan"))
         pngs = sorted(glob.glob(os.path.join(d, n + ".*.png")))
         s["picture"] = pngs[-1] if pngs else ""
         results[n] = s
         print(f"[{k + 1}/{len(C)}] {n:34s} {'(cached) ' if cached else ''}{wall:.0f} s", flush=True)
-    rep = a.report or os.path.join(top, "doc", "validation_quick.md" if a.quick else "validation.md")
+    # the quick report stays beside its runs: the repository keeps the full one
+    rep = a.report or (os.path.join(outdir, "validation_quick.md") if a.quick else
+                       os.path.join(top, "doc", "validation.md"))
     picdir = os.path.splitext(os.path.abspath(rep))[0]
     os.makedirs(picdir, exist_ok=True)
     for n, s in results.items():
@@ -354,6 +493,8 @@ def main():
     with open(os.path.join(picdir, "summary.json"), "w") as f:
         json.dump(results, f, indent=1)
     report(results, rep, outdir)
+    if not a.quick:
+        keep_example_outputs(results, outdir)
     print("wrote", rep)
 
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -65,4 +66,53 @@ TEST(Collision, ReducedHeadOn)
   EXPECT_LT(rho.back(), 100.0 * std::pow(100.0 * 400.0 / 600.0, 1.0 / 6.0));
   for (const char *ext : {".q.dat", ".meta", ".final.dump"}) std::remove((name + ext).c_str());
   std::system(("rm -f " + name + ".*.png").c_str());
+}
+
+// A collision run continued from a restart file (the campaign resumes long
+// runs so) gives the same Q(t) as the uninterrupted run: the restart keeps
+// the SPH state, the adaptive step and the reference energy (<name>.ke0).
+// Measured: identical to all 15 printed digits; bound 1e-12 relative.
+TEST(Collision, ResumeFromRestart)
+{
+  const std::string vars = "variable res index quick\nvariable R1 index 0.5\nvariable R2 index 0.5\n"
+                           "variable vimp index 20.0\nvariable b index 0.0\n";
+  auto last_row = [](const std::string &file) {
+    std::ifstream in(file);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') last = line;
+    std::istringstream s(last);
+    std::vector<double> v;
+    double x;
+    while (s >> x) v.push_back(x);
+    return v;
+  };
+  {
+    Lmp l;
+    l.cmd(vars + "variable tend index 0.04\nvariable restart_every index 50\nvariable name index ssph_test_rs\n"
+          "include " SSPH_EXAMPLES "/collisions/in.collision");
+  }
+  // the end of a run also writes a restart file: the newer of the two
+  namespace fs = std::filesystem;
+  const std::string newest = fs::last_write_time("ssph_test_rs.restart.1") >
+          fs::last_write_time("ssph_test_rs.restart.2") ? "ssph_test_rs.restart.1" : "ssph_test_rs.restart.2";
+  {
+    Lmp l;
+    l.cmd(vars + "variable tend index 0.08\nvariable name index ssph_test_rs\n"
+          "variable resume index " + newest + "\n"
+          "include " SSPH_EXAMPLES "/collisions/in.collision");
+  }
+  {
+    Lmp l;
+    l.cmd(vars + "variable tend index 0.08\nvariable name index ssph_test_straight\n"
+          "include " SSPH_EXAMPLES "/collisions/in.collision");
+  }
+  const auto a = last_row("ssph_test_rs.q.dat"), b = last_row("ssph_test_straight.q.dat");
+  ASSERT_EQ(a.size(), 9u);
+  ASSERT_EQ(b.size(), 9u);
+  std::printf("resumed vs straight at t = %.4f: Q %.15g vs %.15g, rho %.15g vs %.15g\n", a[0], a[1], b[1], a[8], b[8]);
+  EXPECT_DOUBLE_EQ(a[0], b[0]);
+  EXPECT_NEAR(a[1] / b[1], 1.0, 1e-12);
+  EXPECT_NEAR(a[8] / b[8], 1.0, 1e-12);
+  std::system("rm -f ssph_test_rs.* ssph_test_straight.*");
 }
