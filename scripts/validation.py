@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run the validation scenes and write doc/validation.md.
 
-    scripts/validation.py [--only rings,plate,rod,waves,spin,washers,spheres] [--quick]
+    scripts/validation.py [--only rings,plate,rod,waves,spin,washers,spheres] [--quick] [--match REGEX]
                           [--out runs/validation] [--report doc/validation.md]
 
 Each case is an example script of examples/ (ours) or of the LAMMPS tree /
@@ -15,6 +15,7 @@ import argparse
 import glob
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -52,6 +53,11 @@ def cases(quick):
         n = f"rings_{corr}_{av}" + ("_as" if eps else "")
         C[n] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d"),
                 dict(corr=corr, av=av, aseps=eps, dx=rdx, nsteps=nsteps), label)
+    for mat, alpha in (("rubber_a03", 0.3), ("rubber_a01", 0.1)):
+        C[f"rings_off_standard_as_{mat}"] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d"),
+                                             dict(corr="off", av="standard", aseps=0.3, dx=rdx, nsteps=nsteps,
+                                                  mat=mat),
+                                             f"off, standard viscosity alpha = {alpha}, artificial stress")
     C["rings_smd"] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d_smd"),
                       dict(dx=rdx, nsteps=2 * nsteps), "SMD smd/tlsph + smd/hertz contact")
     pdx = [0.004] if quick else [0.004, 0.002, 0.001]
@@ -296,6 +302,73 @@ def plots(results, outdir, picdir):
     return made
 
 
+def findings(r):
+    """The summary at the top of the report: each line from the measured values."""
+    g = lambda n, k, f="{:.3g}": (f.format(r[n][k]) if n in r else "n/a")  # noqa: E731
+    pct = lambda n, k: (f"{100 * r[n][k]:+.1f} %" if n in r else "n/a")  # noqa: E731
+    L = ["## Findings", ""]
+    if "rings_off_standard_as" in r:
+        L.append(
+            "* **Tensile instability and artificial stress.** Without a remedy the stretched parts of the 2D "
+            f"rings clump and break: the paper's scheme (rates, switched viscosity) ends in "
+            f"{g('rings_rates_switched', 'clusters', '{}')} pieces with the energy up "
+            f"{pct('rings_rates_switched', 'energy_drift_max')}; `consistent` conserves energy "
+            f"({pct('rings_consistent_switched', 'energy_drift_max')}) but breaks too "
+            f"({g('rings_consistent_switched', 'clusters', '{}')}); viscosity alone does not help "
+            f"({g('rings_off_standard', 'clusters', '{}')}). The artificial stress (eps 0.3, n 4) cures it only "
+            "together with a viscosity that acts at subsonic speeds: it is not energy-conserving, and with the "
+            "paper's switched viscosity (inactive at these speeds) it pumps energy into particle-scale modes "
+            f"({pct('rings_off_switched_as', 'energy_drift_max')}). With the standard viscosity (alpha = 1) the "
+            f"rings bounce (restitution {g('rings_off_standard_as', 'restitution', '{:.2f}')}) and separate "
+            f"intact, the energy budget with the viscous heat closing to "
+            f"{pct('rings_off_standard_as', 'energy_drift_end')}; the heat is "
+            f"{g('rings_off_standard_as', 'heat_fraction', '{:.0%}')} of the initial energy, the price of "
+            "the cure. The same holds on a uniformly stretched lattice (unittest `Validation.TensileLattice`).")
+    if "plate_dx0.002_vf0.05" in r:
+        seq = ", ".join(f"{r[n]['label'].split(',')[0]}: {100 * r[n]['period_rel']:+.1f} %"
+                        for n in r if n.startswith("plate_dx") and n.endswith("vf0.05"))
+        L.append(f"* **Oscillating plate.** The period converges to the analytic one ({seq}); the plate's "
+                 "tension side needs the artificial stress (without it the coarse plate breaks at the clamp).")
+    if "rod_n6_consistent" in r:
+        L.append(f"* **Rod in tension.** The axial stress follows E eps and then stays at Y: plateau "
+                 f"{g('rod_n6_consistent', 'plateau_grip', '{:.3g}')} Pa from the grip force (Y = 3e8), "
+                 f"sqrt(3 J2) = {g('rod_n6_consistent', 'plateau_vm', '{:.4g}')} Pa; the elastic slope of thin "
+                 "rods is low by the SPH surface deficit of the force sum (4, 6, 8 particles across: see the "
+                 "table) and converges with the number across.")
+    if "wave_bar_consistent" in r:
+        L.append(f"* **Waves.** P wave {pct('wave_p_rates', 'rel')} (lattice dispersion at h = 1.3 dx, the same "
+                 f"for every mode); bar wave {pct('wave_bar_consistent', 'rel')} with `consistent`, "
+                 f"{pct('wave_bar_rates', 'rel')} with the paper's `rates`, {pct('wave_bar_off', 'rel')} "
+                 "uncorrected: a free surface sees too little of the uncorrected force sum; `consistent` "
+                 "corrects its deviatoric part.")
+    if "spin_rates" in r:
+        L.append(f"* **Rotation.** One revolution of a free elastic sphere: abs(dL)/L = "
+                 f"{g('spin_rates', 'dL', '{:.1e}')} (rates), {g('spin_consistent', 'dL', '{:.1e}')} "
+                 f"(consistent), {g('spin_off', 'dL', '{:.2f}')} without correction (and "
+                 f"{pct('spin_off', 'KE_change')} kinetic energy).")
+    if "washers_smd" in r or "spheres_smd_gradient_correction" in r:
+        L.append(
+            "* **Where SMD is better, and why.** MACHDYN's total-Lagrangian smd/tlsph keeps each particle's "
+            "reference neighbours: it has no tensile instability and no neighbour changes, its gradients are "
+            "exact for linear fields in the reference configuration, and its washers meet through an explicit "
+            "contact force. It is better on every scene it can run: rings and washers conserve energy to "
+            f"{pct('rings_smd', 'energy_drift_max')} / {pct('washers_smd', 'energy_drift_max')} "
+            f"(ours, best variant: {pct('rings_off_standard_as', 'energy_drift_max')} / "
+            f"{pct('washers_consistent_standard_as', 'energy_drift_max')}), the washers rebound with "
+            f"restitution {g('washers_smd', 'restitution', '{:.2f}')} (ours at most "
+            f"{max([r[n]['restitution'] for n in r if n.startswith('washers_') and n != 'washers_smd'] or [0]):.2f}: "
+            "updated-Lagrangian SPH bodies in contact interact through the kernel sums and partly stick), the "
+            f"plate's coarse period is {pct('plate_smd_dx0.004', 'period_rel')} (ours "
+            f"{pct('plate_dx0.004_vf0.05', 'period_rel')}), the waves {pct('wave_smd_p', 'rel')} / "
+            f"{pct('wave_smd_bar', 'rel')}, the rod's slope exact. Its smd/ulsph (updated Lagrangian, like "
+            f"ours) keeps angular momentum exactly with its gradient correction ({g('spin_smd_ulsph_corr', 'dL', '{:.1e}')}). "
+            "What TLSPH cannot do is what the paper needs: large deformation with changing neighbours, "
+            "fragmentation, compaction of a porous body, and (no reference neighbours across a periodic "
+            "face) periodic domains. Per particle-step ours is faster in every pairing (tables).")
+    L.append("")
+    return L
+
+
 def report(results, path, outdir):
     picdir = os.path.splitext(os.path.abspath(path))[0]
     rel = os.path.basename(picdir)
@@ -306,6 +379,7 @@ def report(results, path, outdir):
          "Generated by `scripts/validation.py` (each scene an example of `examples/`, one core).",
          "References: `../shared/REFERENCE.md` section 3. Tolerances are stated per table; the notes say",
          "what each rests on.", ""]
+    L += findings(results)
     if R("rings"):
         L += ["## Colliding rubber rings (2D)", "",
               "Inner radius 3, outer 4, speeds +-0.059, rho = 1, K = 1, mu = 0.22, spacing "
@@ -447,13 +521,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="rings,plate,rod,waves,spin,washers,spheres")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--match", help="run only the cases whose name matches this regular expression "
+                                    "(and report only those)")
     ap.add_argument("--out")
     ap.add_argument("--report")
     ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
     a = ap.parse_args()
     groups = a.only.split(",")
     outdir = os.path.abspath(a.out or os.path.join(top, "runs", "validation" + ("_quick" if a.quick else "")))
-    C = {n: c for n, c in cases(a.quick).items() if c[0] in groups}
+    C = {n: c for n, c in cases(a.quick).items() if c[0] in groups and (not a.match or re.search(a.match, n))}
     results = {}
     for k, (n, (group, script, var, label)) in enumerate(C.items()):
         d, wall, cached = run_case(n, script, var, outdir, a.lmp)

@@ -40,6 +40,16 @@ TEST(Errors, PairStyleKeywords)
   EXPECT_ERROR("pair_style ssph viscosity loud", "Unknown pair style ssph viscosity mode loud");
   EXPECT_ERROR("pair_style ssph correction maybe", "Unknown pair style ssph correction mode maybe");
   EXPECT_ERROR("pair_style ssph correction_limit 0.5", "correction_limit must be > 1");
+  EXPECT_ERROR("pair_style ssph artificial_stress 0.3 4",
+               "Illegal pair_style ssph artificial_stress command: missing argument");
+  EXPECT_ERROR("pair_style ssph artificial_stress -0.3 4 0.1", "artificial_stress eps must be > 0 (or use off)");
+  EXPECT_ERROR("pair_style ssph artificial_stress 0.3 0 0.1", "exponent n must be in 1..16");
+  EXPECT_ERROR("pair_style ssph artificial_stress 0.3 4.5 0.1", "Expected integer");
+  EXPECT_ERROR("pair_style ssph artificial_stress 0.3 4 0", "spacing dp must be > 0");
+  // the spacing must lie inside the kernel support 2h, or W(dp) = 0
+  EXPECT_ERROR("pair_style ssph artificial_stress 0.3 4 0.5\npair_coeff * * " + MAT +
+                   " ice_elastic ice_elastic h 0.1\nfix s all ssph\nrun 0",
+               "artificial_stress spacing 0.5 lies outside the kernel support 0.2");
 }
 
 TEST(Errors, PairCoeff)

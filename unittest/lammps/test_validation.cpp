@@ -267,3 +267,50 @@ TEST(Validation, BarWaveSpeed)
   EXPECT_NEAR(c[0] / 5091.8, 1.0, 0.06);
   EXPECT_LT(c[1], c[0]);
 }
+
+// The energy bookkeeping of fix ssph (viscous heat f_state[1], work of the
+// artificial stress f_state[2]) goes through restart files: 100 steps +
+// write_restart + read_restart + 100 steps give the totals of 200 steps.
+// Measured: equal to 1e-15; bound 1e-10 (the summation order changes).
+TEST(Validation, EnergyBookkeepingRestarts)
+{
+  const std::string file = "ssph_test_energy_restart.bin";
+  const std::string styles =
+      "pair_style ssph correction off viscosity standard artificial_stress 0.3 4 0.1\n"
+      "pair_coeff * * rubber.ssph rubber h 0.13\nneighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
+      "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\nfix 2d all enforce2d\n"
+      "variable heat equal f_state[1]\nvariable wart equal f_state[2]\nthermo_style custom step v_heat v_wart\n";
+  const std::string scene = "units lj\ndimension 2\nboundary p p p\natom_style atomic\natom_modify map array\n"
+                            "lattice sq 100\nregion box block 0 20 0 20 -0.5 0.5\ncreate_box 1 box\n"
+                            "create_atoms 1 box\nmass 1 0.01\n";
+  auto stretch = [](Lmp &l) {
+    auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(l.lmp->modify->get_fix_by_id("state"));
+    for (int i = 0; i < l.lmp->atom->nlocal; i++) fix->rho[i] = 0.9;
+    l.cmd("displace_atoms all random 0.002 0.002 0 4711 units box");
+  };
+  double heat_ref, wart_ref;
+  {
+    Lmp l;
+    l.cmd(scene + styles + "run 0 post no");
+    stretch(l);
+    l.cmd("run 200 post no");
+    heat_ref = l.variable("heat");
+    wart_ref = l.variable("wart");
+  }
+  {
+    Lmp l;
+    l.cmd(scene + styles + "run 0 post no");
+    stretch(l);
+    l.cmd("run 100 post no\nwrite_restart " + file);
+  }
+  Lmp l;
+  l.cmd("read_restart " + file + "\n" + styles + "run 100 post no");
+  const double heat = l.variable("heat"), wart = l.variable("wart");
+  std::printf("energy bookkeeping through a restart: heat %.15g vs %.15g, work %.15g vs %.15g\n", heat, heat_ref,
+              wart, wart_ref);
+  EXPECT_GT(heat_ref, 0.0);
+  EXPECT_NE(wart_ref, 0.0);
+  EXPECT_NEAR(heat / heat_ref, 1.0, 1e-10);
+  EXPECT_NEAR(wart / wart_ref, 1.0, 1e-10);
+  std::remove(file.c_str());
+}
