@@ -574,12 +574,14 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
         t[2] += a[4]; t[6] += a[4];
         t[5] += a[5]; t[7] += a[5];
         const double dvx = wxi - w[j][0], dvy = wyi - w[j][1], dvz = wzi - w[j][2];
-        wart += mi * (rmass ? rmass[j] : mass[jtype]) *
+        wart += ((NEWTON || j < nlocal) ? 1.0 : 0.5) * mi * (rmass ? rmass[j] : mass[jtype]) *
             (dvx * (a[0] * gx + a[3] * gy + a[4] * gz) + dvy * (a[3] * gx + a[1] * gy + a[5] * gz) +
              dvz * (a[4] * gx + a[5] * gy + a[2] * gz));
       }
       const double mm = mi * (rmass ? rmass[j] : mass[jtype]);
-      if (pi_ij != 0.0) heat += mm * pi_ij * dwr * vdotx;
+      // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
+      const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
+      if (pi_ij != 0.0) heat += share * mm * pi_ij * dwr * vdotx;
       const double fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
       const double fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
       const double fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);

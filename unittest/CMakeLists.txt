@@ -38,7 +38,7 @@ set_target_properties(test_mpi PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_mpi ssphplugin)
 add_test(NAME mpi.OneVsTwoRanks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
-          $<TARGET_FILE:test_mpi> --gtest_filter=MPI.OneVsTwoRanks)
+          $<TARGET_FILE:test_mpi> --gtest_filter=MPI.*)
 # Open MPI refuses to run as root (CI runs as root) unless told it may.
 set_tests_properties(mpi.OneVsTwoRanks PROPERTIES LABELS mpi TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")

@@ -20,17 +20,17 @@ const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
 
 // Two elastic spheres collide across the processor boundary at x = 0, so
 // atoms migrate between ranks and interact through ghosts.
-std::string scene(int nsteps)
+std::string scene(int nsteps, const std::string &options = "")
 {
   const double a = 0.16;
   char buf[1024];
   std::snprintf(buf, sizeof(buf),
-                "pair_style ssph\npair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
+                "pair_style ssph %s\npair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
                 "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
                 "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
                 "compute s all ssph/atom rho sxx syy szz sxy sxz syz\n"
                 "run %d post no\n",
-                MAT.c_str(), 1.3 * a / std::sqrt(2.0), nsteps);
+                options.c_str(), MAT.c_str(), 1.3 * a / std::sqrt(2.0), nsteps);
   // "processors" must come before the box exists
   return "processors * 1 1\n" + ssph_test::two_spheres(a, 0.4, 15, 1, 0.15, 0.05) + buf;
 }
@@ -82,4 +82,43 @@ TEST(MPI, OneVsTwoRanks)
   EXPECT_LT(diff[1], 1e-9);
   EXPECT_LT(diff[2], 1e-9);
   EXPECT_LT(diff[3], 1e-9);
+}
+
+// The artificial stress (its R_i travel to the ghosts) and the energy
+// bookkeeping (pairs across the rank boundary counted once, also with
+// newton off): the same scene with viscosity standard and artificial stress,
+// newton off, 1 vs 2 ranks.  Bound as above for x; the heat and the work of
+// the artificial stress agree to 1e-9 (measured 1.5e-15 and 1.4e-13; with
+// the pairs across the boundary counted on both ranks the heat is 25 % off).
+TEST(MPI, ArtificialStressAndEnergyBookkeeping)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::string lines = "newton off\n" +
+      scene(200, "viscosity standard artificial_stress 0.3 4 0.1131") +
+      "variable heat equal f_state[1]\nvariable wart equal f_state[2]\nrun 0 post no\n";
+  std::vector<double> x2;
+  double e2[2];
+  {
+    Lmp l(MPI_COMM_WORLD);
+    l.cmd(lines);
+    x2 = l.gather("x", 3);
+    e2[0] = l.variable("heat");
+    e2[1] = l.variable("wart");
+  }
+  double diff[3] = {0, 0, 0};
+  if (me == 0) {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(lines);
+    diff[0] = max_rel_diff(x2, l.gather("x", 3));
+    diff[1] = std::fabs(l.variable("heat") - e2[0]) / std::fabs(e2[0]);
+    diff[2] = std::fabs(l.variable("wart") - e2[1]) / std::fabs(e2[1]);
+    std::printf("artificial stress, newton off, 1 vs 2 ranks: x %.3g, heat %.3g (%.6g), work %.3g (%.6g)\n",
+                diff[0], diff[1], e2[0], diff[2], e2[1]);
+  }
+  MPI_Bcast(diff, 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_GT(e2[0], 0.0);
+  EXPECT_LT(diff[0], 1e-9);
+  EXPECT_LT(diff[1], 1e-9);
+  EXPECT_LT(diff[2], 1e-9);
 }
