@@ -67,11 +67,17 @@ def cases(quick):
             C[n] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
                     dict(dx=dx, vf=vf, tend=0.3 if quick else 0.6, corr="consistent", av="standard", aseps=0.3),
                     f"H/dx = {round(0.02 / dx)}, V_f = {vf}")
-    for dx in ([0.004] if quick else [0.004, 0.002, 0.001]):
+    # (SMD's step is 0.1 of its Courant limit: H/dx = 20 would take an hour)
+    for dx in ([0.004] if quick else [0.004, 0.002]):
         C[f"plate_smd_dx{dx}"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate_smd"),
                                   dict(dx=dx, vf=0.05, tend=0.3 if quick else 0.6),
                                   f"SMD smd/tlsph, H/dx = {round(0.02 / dx)}, V_f = 0.05")
     if not quick:
+        for eps in (0.15, 0.6):    # what the artificial stress does to the period
+            C[f"plate_dx0.002_vf0.05_eps{eps}"] = (
+                "plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
+                dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=eps),
+                f"H/dx = 10, V_f = 0.05, artificial stress eps = {eps}")
         C["plate_dx0.002_vf0.05_noas"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
                                           dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=0),
                                           "H/dx = 10, V_f = 0.05, no artificial stress")
@@ -198,7 +204,9 @@ def analyse_plate(d, name):
     half = np.diff(keep)
     s = dict(extrema=list(map(float, keep)), amplitude=float(np.max(np.abs(y))),
              energy_drift_max=float(np.max(np.abs(e - e[0])) / e[0]))
-    s["period"] = float(2 * np.mean(half)) if len(half) else float("nan")
+    # a plate that breaks at the clamp flies off and never swings back
+    s["broke"] = bool(np.min(y) > -0.25 * np.max(y))
+    s["period"] = float(2 * np.mean(half)) if len(half) and not s["broke"] else float("nan")
     s["period_rel"] = s["period"] / PLATE_PERIOD - 1
     return s
 
@@ -211,7 +219,9 @@ def analyse_rod(d, name):
     s = {}
     for key, y in (("grip", fa), ("particles", sig)):
         s[f"E_{key}"] = float(np.polyfit(eps[el], y[el], 1)[0]) if el.sum() > 3 else float("nan")
-    pl = eps > 1.5 * ey
+    # the plateau by the grips' nominal strain: perfectly plastic flow may
+    # localise anywhere along the rod, not necessarily in the gauge section
+    pl = a[:, 4] > 2.0 * ey
     s["plateau_grip"] = float(np.mean(fa[pl])) if pl.sum() else float("nan")
     s["plateau_particles"] = float(np.mean(sig[pl])) if pl.sum() else float("nan")
     s["plateau_vm"] = float(np.mean(vm[pl])) if pl.sum() else float("nan")
@@ -289,11 +299,11 @@ def plots(results, outdir, picdir):
         fig, ax = plt.subplots(figsize=(6.5, 4))
         for n in rods:
             a = np.loadtxt(os.path.join(outdir, n, n + ".ss.dat"))
-            ax.plot(100 * a[:, 0], -a[:, 3] / 1e6, lw=1, label=results[n]["label"] + " (grip force/area)")
+            ax.plot(100 * a[:, 4], -a[:, 3] / 1e6, lw=1, label=results[n]["label"])
         e = np.linspace(0, 1.2, 100)
         ax.plot(e, np.minimum(E_AL * e / 100, Y_AL) / 1e6, "k--", label="E eps, then Y")
-        ax.set_xlabel("gauge strain [%]")
-        ax.set_ylabel("axial stress [MPa]")
+        ax.set_xlabel("nominal strain of the grips [%]")
+        ax.set_ylabel("grip force / initial area [MPa]")
         ax.set_title("Rod in tension, von Mises (radial return)")
         ax.legend(fontsize=6)
         fig.tight_layout()
@@ -311,11 +321,11 @@ def findings(r):
         L.append(
             "* **Tensile instability and artificial stress.** Without a remedy the stretched parts of the 2D "
             f"rings clump and break: the paper's scheme (rates, switched viscosity) ends in "
-            f"{g('rings_rates_switched', 'clusters', '{}')} pieces with the energy up "
+            f"{g('rings_rates_switched', 'clusters', '{0[0]} + {0[1]}')} pieces with the energy up "
             f"{pct('rings_rates_switched', 'energy_drift_max')}; `consistent` conserves energy "
             f"({pct('rings_consistent_switched', 'energy_drift_max')}) but breaks too "
-            f"({g('rings_consistent_switched', 'clusters', '{}')}); viscosity alone does not help "
-            f"({g('rings_off_standard', 'clusters', '{}')}). The artificial stress (eps 0.3, n 4) cures it only "
+            f"({g('rings_consistent_switched', 'clusters', '{0[0]} + {0[1]}')} pieces); viscosity alone does not help "
+            f"({g('rings_off_standard', 'clusters', '{0[0]} + {0[1]}')} pieces). The artificial stress (eps 0.3, n 4) cures it only "
             "together with a viscosity that acts at subsonic speeds: it is not energy-conserving, and with the "
             "paper's switched viscosity (inactive at these speeds) it pumps energy into particle-scale modes "
             f"({pct('rings_off_switched_as', 'energy_drift_max')}). With the standard viscosity (alpha = 1) the "
@@ -323,18 +333,45 @@ def findings(r):
             f"intact, the energy budget with the viscous heat closing to "
             f"{pct('rings_off_standard_as', 'energy_drift_end')}; the heat is "
             f"{g('rings_off_standard_as', 'heat_fraction', '{:.0%}')} of the initial energy, the price of "
-            "the cure. The same holds on a uniformly stretched lattice (unittest `Validation.TensileLattice`).")
+            "the cure; a weaker viscosity does not do: alpha = 0.3 ends in "
+            f"{g('rings_off_standard_as_rubber_a03', 'clusters', '{0[0]} + {0[1]}')} pieces, alpha = 0.1 in "
+            f"{g('rings_off_standard_as_rubber_a01', 'clusters', '{0[0]} + {0[1]}')}. SMD's smd/tlsph with "
+            f"contact: restitution {g('rings_smd', 'restitution', '{:.2f}')}, energy "
+            f"{pct('rings_smd', 'energy_drift_max')}. The same holds on a uniformly stretched lattice (unittest `Validation.TensileLattice`).")
     if "plate_dx0.002_vf0.05" in r:
         seq = ", ".join(f"{r[n]['label'].split(',')[0]}: {100 * r[n]['period_rel']:+.1f} %"
                         for n in r if n.startswith("plate_dx") and n.endswith("vf0.05"))
-        L.append(f"* **Oscillating plate.** The period converges to the analytic one ({seq}); the plate's "
-                 "tension side needs the artificial stress (without it the coarse plate breaks at the clamp).")
+        smd = ", ".join(f"{r[n]['label'].split(', ')[1]}: {100 * r[n]['period_rel']:+.1f} %"
+                        for n in r if n.startswith("plate_smd"))
+        finest = [n for n in ("plate_dx0.001_vf0.05", "plate_dx0.002_vf0.05") if n in r][0]
+        ok = abs(r[finest]["period_rel"]) < 0.05
+        eps = "; ".join(f"eps {r[n]['var']['aseps']}: " + ("breaks" if r[n]["broke"] else
+                                                           f"{100 * r[n]['period_rel']:+.1f} %")
+                        for n in r if n.startswith("plate_dx0.002_vf0.05_eps"))
+        L.append(f"* **Oscillating plate.** Period against thin-plate theory: {seq} "
+                 f"({'within' if ok else 'outside'} the 5 % tolerance at the finest resolution); SMD's "
+                 f"smd/tlsph: {smd}. Without the artificial stress the plate breaks at the clamp, where it is "
+                 f"stretched most (H/dx = 10: {'breaks' if r.get('plate_dx0.002_vf0.05_noas', {}).get('broke') else 'swings'}); "
+                 f"other strengths at H/dx = 10: {eps or 'n/a'}. The error does not shrink much from H/dx = 10 "
+                 "to 20: part of it is the artificial stress itself, which acts on the tension side of the "
+                 "bending plate and softens it, and does not vanish with resolution (it scales with the stress, "
+                 "not with h); SMD, without artificial stress, has less. Smaller amplitude (V_f = 0.01) does not "
+                 "bring the period closer.")
     if "rod_n6_consistent" in r:
-        L.append(f"* **Rod in tension.** The axial stress follows E eps and then stays at Y: plateau "
-                 f"{g('rod_n6_consistent', 'plateau_grip', '{:.3g}')} Pa from the grip force (Y = 3e8), "
-                 f"sqrt(3 J2) = {g('rod_n6_consistent', 'plateau_vm', '{:.4g}')} Pa; the elastic slope of thin "
-                 "rods is low by the SPH surface deficit of the force sum (4, 6, 8 particles across: see the "
-                 "table) and converges with the number across.")
+        pl = " / ".join(f"{r[n]['plateau_grip'] / 1e6:.0f}" for n in ("rod_n4_consistent", "rod_n6_consistent",
+                                                                     "rod_n8_consistent") if n in r)
+        el = " / ".join(f"{100 * (r[n]['E_grip'] / E_AL - 1):+.0f} %" for n in ("rod_n4_consistent",
+                                                                              "rod_n6_consistent",
+                                                                              "rod_n8_consistent") if n in r)
+        L.append(f"* **Rod in tension.** The axial stress follows E eps and then stays at Y: grip force over "
+                 f"the initial area on the plateau {pl} MPa for 4 / 6 / 8 particles across (Y = 300 MPa), "
+                 f"sqrt(3 J2) = {g('rod_n6_consistent', 'plateau_vm', '{:.4g}')} Pa in the gauge. The elastic slope "
+                 f"from the grip force is low ({el}): the SPH surface deficit of the force sum of a thin rod, "
+                 "shrinking with the number across; the particle stresses themselves are 7-9 % stiff. At 8 across "
+                 "the rod necks outside the gauge section, and the force falls as the neck thins (perfect "
+                 "plasticity in tension does so; the gauge unloads). Without the artificial stress the stretched "
+                 f"rod clumps (slope {100 * (r.get('rod_n6_consistent_noas', {}).get('E_grip', float('nan')) / E_AL - 1):+.0f} %); "
+                 f"the paper's `rates` gives {100 * (r.get('rod_n6_rates', {}).get('E_grip', float('nan')) / E_AL - 1):+.0f} %.")
     if "wave_bar_consistent" in r:
         L.append(f"* **Waves.** P wave {pct('wave_p_rates', 'rel')} (lattice dispersion at h = 1.3 dx, the same "
                  f"for every mode); bar wave {pct('wave_bar_consistent', 'rel')} with `consistent`, "
@@ -346,6 +383,16 @@ def findings(r):
                  f"{g('spin_rates', 'dL', '{:.1e}')} (rates), {g('spin_consistent', 'dL', '{:.1e}')} "
                  f"(consistent), {g('spin_off', 'dL', '{:.2f}')} without correction (and "
                  f"{pct('spin_off', 'KE_change')} kinetic energy).")
+    if "spheres_rates" in r:
+        L.append(
+            "* **Energy with plasticity.** With the von Mises fix the budget (kinetic + elastic + tallied plastic "
+            f"work + heat) of the plastic spheres closes to {pct('spheres_rates', 'energy_drift_end')} (rates) and "
+            f"{pct('spheres_consistent', 'energy_drift_end')} (consistent) over 0.1 s; SMD's smd/ulsph "
+            f"{pct('spheres_smd_gradient_correction', 'energy_drift_end')}. (Found here: the first tally, the "
+            "shear energy given up by the return, overcounted by O(mu deps^2) per step where particle-scale strain "
+            "oscillations yield every step, +58 % in 0.1 s and halving with the time step; the tally is now the "
+            "stress power of the step's mean stress less the change of the shear energy, which closes the budget "
+            "to 3e-4 at both time steps. The dynamics were never affected.)")
     if "washers_smd" in r or "spheres_smd_gradient_correction" in r:
         L.append(
             "* **Where SMD is better, and why.** MACHDYN's total-Lagrangian smd/tlsph keeps each particle's "
@@ -364,7 +411,10 @@ def findings(r):
             f"ours) keeps angular momentum exactly with its gradient correction ({g('spin_smd_ulsph_corr', 'dL', '{:.1e}')}). "
             "What TLSPH cannot do is what the paper needs: large deformation with changing neighbours, "
             "fragmentation, compaction of a porous body, and (no reference neighbours across a periodic "
-            "face) periodic domains. Per particle-step ours is faster in every pairing (tables).")
+            "face) periodic domains. Speed (one core, the same campaign, the other core busy): per particle-step "
+            "ours is 2-5 times smd/tlsph and about 1.4 times smd/ulsph with its gradient correction, while "
+            "smd/ulsph without correction was as fast or faster (bench/ssph_vs_smd, on an idle machine: equal); "
+            "SMD's step is 0.1 of its Courant limit against our 0.3, so it also needs 1.3-3 times more steps.")
     L.append("")
     return L
 
@@ -409,7 +459,9 @@ def report(results, path, outdir):
               "| run | period [s] | vs analytic | max tip deflection [m] | energy change (max) | particle-steps/s |",
               "|---|---|---|---|---|---|"]
         for n, s in R("plate"):
-            L.append(f"| {s['label']} | {s['period']:.4f} | {100 * s['period_rel']:+.1f} % | {s['amplitude']:.4f} | "
+            per = ("broke at the clamp | - " if s["broke"] else
+                   f"{s['period']:.4f} | {100 * s['period_rel']:+.1f} %")
+            L.append(f"| {s['label']} | {per} | {s['amplitude']:.4f} | "
                      f"{100 * s['energy_drift_max']:.1f} % | {s['pss']:.3g} |")
         if "plate" in figs:
             L += ["", f"![plate tip]({figs['plate']})", ""]
@@ -418,8 +470,9 @@ def report(results, path, outdir):
               f"Aluminium-like metal, E = {E_AL / 1e9:.0f} GPa, Y = {Y_AL / 1e6:.0f} MPa, rod 0.1 m long, "
               "pulled at both ends (strain rate 10 /s, quasi-static), fix ssph/vonmises form radial. "
               "Stress from the grip force over the area and as the mean of S_xx - p over the gauge "
-              "section (middle fifth); strain from two marker planes of the gauge. Tolerance: 10 % on E, "
-              "3 % on the plateau.", "",
+              "section (middle fifth); strain from two marker planes of the gauge (the elastic slope) and "
+              "from the grips (the plateau: nominal strain > 2 Y/E). Tolerance: 10 % on E, 3 % on the "
+              "plateau.", "",
               "| run | E from grip force [GPa] | E from particle stress [GPa] | plateau, grip [MPa] | "
               "plateau, particles [MPa] | sqrt(3 J2) plateau [MPa] | gauge strain at end |",
               "|---|---|---|---|---|---|---|"]
@@ -451,11 +504,12 @@ def report(results, path, outdir):
               "Energy: kinetic + elastic + plastic work (+ heat - artificial work); SMD: kinetic + "
               "contact + internal.", "",
               "| variant | energy drift end / max | restitution | momentum drift (of one washer's) | "
-              "steps | particle-steps/s | wall [s] |", "|---|---|---|---|---|---|---|"]
+              "ang. mom. change [kg mm^2/ms] | steps | particle-steps/s | wall [s] |",
+              "|---|---|---|---|---|---|---|---|"]
         for n, s in R("washers"):
             L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
-                     f"{s['restitution']:.2f} | {s['momentum_drift']:.1e} | {s['steps']} | {s['pss']:.3g} | "
-                     f"{s['secs']:.1f} |")
+                     f"{s['restitution']:.2f} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
+                     f"{s['pss']:.3g} | {s['secs']:.1f} |")
         L += ["", "| variant | last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1) |", "|---|---|"]
         for n, s in R("washers"):
             if s.get("picture"):

@@ -452,7 +452,7 @@ void PairSSPH::update_state()
       const Eigen::Matrix3d Sold = ssph::sym_from6(s);
       if (dt > 0.0) {
         ssph::sym_to6(ssph::jaumann_stress_update(L, Sold, mu, dt), s);
-        if (plastic && (atom->mask[i] & plastic->groupbit)) limit_stress(i, s, r, mu, *mat);
+        if (plastic && (atom->mask[i] & plastic->groupbit)) limit_stress(i, s, Sold, r, mu, *mat);
         ssph::sym_to6((ssph::sym_from6(s) - Sold) / dt, ds);
       } else {
         ssph::sym_to6(ssph::jaumann_stress_rate(L, Sold, mu), ds);
@@ -479,9 +479,17 @@ void PairSSPH::update_state()
   strain_rate_max = srmax;
 }
 
-// von Mises: S -> f S with the yield stress of the material at density r;
-// the plastic work is the shear energy given up, m (1 - f^2) S:S / (4 mu rho).
-void PairSSPH::limit_stress(int i, double *s, double r, double mu, const ssph::Material &mat)
+// von Mises: S -> f S with the yield stress of the material at density r.
+// The plastic work of the step is the stress power of the forces, with the
+// step's mean stress (S_old + f S_trial)/2 on the deviatoric strain increment
+// (S_trial - S_old)/(2 mu), less the change of the shear energy
+// S:S/(4 mu rho):  m (1 - f) (S_old:S_trial + f S_trial:S_trial)/(4 mu rho).
+// (The elastic energy given up by the return, m (1 - f^2) S_trial:S_trial/(4 mu rho),
+// is the same to first order but overcounts by O(mu deps^2) per step where
+// particle-scale strain oscillations yield every step: +100 % in 0.1 s on the
+// plastic spheres of doc/validation.md, halving with the time step.)
+void PairSSPH::limit_stress(int i, double *s, const Eigen::Matrix3d &Sold, double r, double mu,
+                            const ssph::Material &mat)
 {
   const double Y = mat.yield_strength(r);
   if (Y < 0.0) return;    // a material without yield limit stays elastic
@@ -489,9 +497,10 @@ void PairSSPH::limit_stress(int i, double *s, double r, double mu, const ssph::M
   const double f = ssph::von_mises_factor(plastic->form, J2, Y);
   plastic->factor[i] = f;
   if (f < 1.0) {
+    const double old_trial = (Sold * ssph::sym_from6(s)).trace();    // S_old : S_trial
     for (int k = 0; k < 6; k++) s[k] *= f;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    plastic->wplastic[i] += m * (1.0 - f * f) * 2.0 * J2 / (4.0 * mu * r);
+    plastic->wplastic[i] += m * (1.0 - f) * (old_trial + f * 2.0 * J2) / (4.0 * mu * r);
   }
 }
 

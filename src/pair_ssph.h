@@ -13,6 +13,8 @@ PairStyle(ssph,PairSSPH);
 
 #include "pair.h"
 
+#include <Eigen/Dense>
+
 #include "physics/kernel.h"
 #include "physics/material.h"
 #include "physics/viscosity.h"
@@ -84,7 +86,7 @@ class PairSSPH : public Pair {
   void allocate();
   template <int NEWTON, int CORR> void gradient_pass();
   void update_state();
-  void limit_stress(int i, double *s, double r, double mu, const ssph::Material &mat);
+  void limit_stress(int i, double *s, const Eigen::Matrix3d &Sold, double r, double mu, const ssph::Material &mat);
   template <int NEWTON, int ART> void force_pass();
 };
 

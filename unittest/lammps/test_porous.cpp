@@ -149,6 +149,14 @@ TEST(Porous, PureShearYieldsAtY)
         under_interior = std::max(under_interior, 1.0 - vm / Y);
         if (s[6 * i + 3] < 1.0) nyield++;
         EXPECT_GT(s[6 * i + 4], 0.0) << "plastic work";
+        // steady flow from t_y = Y/(sqrt(3) 2 mu eps_dot) = 1.4907e-3 s on: the plastic work is the
+        // stress power 2 Y eps_dot/sqrt(3) per volume (measured to 1e-4; the yield onset falls
+        // inside a step of 1e-5 s: bound 1 %)
+        if (std::string(form) == "radial") {
+          const double Y0 = 1549.1933, ty = Y0 / (std::sqrt(3.0) * 2.0 * 3.0e5);
+          const double expect = 2.0 * Y0 / std::sqrt(3.0) * (3.0e-3 - ty) * 0.0125 / 100.0;
+          EXPECT_NEAR(s[6 * i + 4] / expect, 1.0, 0.01);
+        }
       }
     }
     std::printf("pure shear (%s): Hooke error %.2g, max sqrt(3J2)/Y - 1 = %.2g, interior max "

@@ -220,7 +220,7 @@ TEST(Validation, RodTension)
     if (eps > 0.1 * ey && eps < 0.6 * ey) {
       sx += eps; sy += sig; sxx += eps * eps; sxy += eps * sig; n++;
     }
-    if (eps > 1.5 * ey) {
+    if (r[4] > 2.0 * ey) {    // the grips' nominal strain: the flow may localise outside the gauge
       plateau += sig; vm += r[2]; np++;
     }
   }
@@ -313,4 +313,31 @@ TEST(Validation, EnergyBookkeepingRestarts)
   EXPECT_NEAR(heat / heat_ref, 1.0, 1e-10);
   EXPECT_NEAR(wart / wart_ref, 1.0, 1e-10);
   std::remove(file.c_str());
+}
+
+// The energy budget with plasticity: two elastic-plastic spheres (the
+// paper's ice at phi = 1 with Y = 1549 Pa, fcc 0.2 m, radius 0.4 m) collide
+// at 2 x 10 m/s; kinetic + elastic energy + plastic work stays constant.
+// Measured: 3e-4 on the full-size scene (doc/validation.md).  The bound, 1 %,
+// is far below the +220 % of the earlier tally here (the shear energy given
+// up by the return, measured by putting it back), which overcounted
+// particle-scale yielding.
+TEST(Validation, PlasticEnergyBudget)
+{
+  Lmp l;
+  l.cmd(ssph_test::two_spheres(0.2, 0.4, 10, 0));
+  l.cmd("pair_style ssph correction consistent\npair_coeff * * ice.ssph ice_plastic ice_plastic h 0.1838\n"
+        "neighbor 0.04 bin\nneigh_modify every 1 delay 0 check yes\n"
+        "fix state all ssph\nfix yield all ssph/vonmises form radial\nfix dt all ssph/adjust_dt 0.3\n"
+        "compute s all ssph/atom energy wplastic\ncompute eel all reduce sum c_s[1]\n"
+        "compute wpl all reduce sum c_s[2]\ncompute ke all ke\n"
+        "variable etot equal c_ke+c_eel+c_wpl+f_state[1]-f_state[2]\nvariable wp equal c_wpl\n"
+        "variable kin equal c_ke\nthermo_style custom step v_etot\nrun 0 post no");
+  const double e0 = l.variable("etot");
+  l.cmd("run 300 post no");
+  const double e1 = l.variable("etot"), wp = l.variable("wp"), ke = l.variable("kin");
+  std::printf("plastic energy budget: %.6g -> %.6g (%.2g), plastic work %.4g, kinetic %.4g\n", e0, e1,
+              (e1 - e0) / e0, wp, ke);
+  EXPECT_GT(wp, 0.01 * e0);    // the spheres did yield
+  EXPECT_LT(std::fabs(e1 - e0) / e0, 0.01);
 }

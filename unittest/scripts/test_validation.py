@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The validation campaign on its quick wave and rotation cases: runs, analyses, reports."""
+"""The validation campaign on five of its cases (ours and SMD's): runs, analyses, reports."""
 import json
 import os
 import subprocess
@@ -14,18 +14,19 @@ class Validation(unittest.TestCase):
     def test_waves_and_spin(self):
         with tempfile.TemporaryDirectory() as d:
             cmd = [sys.executable, os.path.join(top, "scripts", "validation.py"), "--quick", "--only", "waves,spin",
+                   "--match", "^(wave_p_rates|wave_bar_consistent|wave_smd_bar|spin_off|spin_rates)$",
                    "--out", d, "--report", os.path.join(d, "v.md"), "--lmp", os.environ["SSPH_LMP"]]
             r = subprocess.run(cmd, capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-            self.assertIn("spin_smd_tlsph", r.stdout)
+            self.assertIn("[5/5] spin_rates", r.stdout)
             with open(os.path.join(d, "v", "summary.json")) as f:
                 s = json.load(f)
-            # measured (doc/validation.md): P wave -1.6 .. -1.8 % for every mode (lattice
-            # dispersion), bar wave -4.3 % with consistent; the spin keeps L to 2e-4 with
-            # the correction and loses it without (|dL|/L = 1.24)
-            for corr in ("off", "rates", "consistent"):
-                self.assertLess(abs(s[f"wave_p_{corr}"]["rel"]), 0.03)
+            # measured (doc/validation.md): P wave -1.7 % (lattice dispersion), bar wave
+            # -4.3 % with consistent and -0.8 % with SMD's smd/tlsph; the spin keeps L to
+            # 6e-5 with the correction and loses it without (|dL|/L = 1.24)
+            self.assertLess(abs(s["wave_p_rates"]["rel"]), 0.03)
             self.assertLess(abs(s["wave_bar_consistent"]["rel"]), 0.06)
+            self.assertLess(abs(s["wave_smd_bar"]["rel"]), 0.02)
             self.assertLess(s["spin_rates"]["dL"], 1e-3)
             self.assertGreater(s["spin_off"]["dL"], 0.1)
             with open(os.path.join(d, "v.md")) as f:
