@@ -394,6 +394,8 @@ def findings(r):
             "stress power of the step's mean stress less the change of the shear energy, which closes the budget "
             "to 3e-4 at both time steps. The dynamics were never affected.)")
     if "washers_smd" in r or "spheres_smd_gradient_correction" in r:
+        ours_w = [n for n in r if n.startswith("washers_") and n != "washers_smd"]
+        best_washer = min(ours_w, key=lambda n: abs(r[n]["energy_drift_max"])) if ours_w else "n/a"
         L.append(
             "* **Where SMD is better, and why.** MACHDYN's total-Lagrangian smd/tlsph keeps each particle's "
             "reference neighbours: it has no tensile instability and no neighbour changes, its gradients are "
@@ -401,7 +403,7 @@ def findings(r):
             "contact force. It is better on every scene it can run: rings and washers conserve energy to "
             f"{pct('rings_smd', 'energy_drift_max')} / {pct('washers_smd', 'energy_drift_max')} "
             f"(ours, best variant: {pct('rings_off_standard_as', 'energy_drift_max')} / "
-            f"{pct('washers_consistent_standard_as', 'energy_drift_max')}), the washers rebound with "
+            f"{pct(best_washer, 'energy_drift_max')}), the washers rebound with "
             f"restitution {g('washers_smd', 'restitution', '{:.2f}')} (ours at most "
             f"{max([r[n]['restitution'] for n in r if n.startswith('washers_') and n != 'washers_smd'] or [0]):.2f}: "
             "updated-Lagrangian SPH bodies in contact interact through the kernel sums and partly stick), the "
