@@ -264,20 +264,25 @@ def plots(results, outdir, picdir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     made = {}
-    rings = [n for n in results if results[n]["group"] == "rings"]
-    if rings:
+    # total energy (column 5 of every <name>.e.dat) against time, per group
+    for group, title, xlabel, ylim in (("rings", "2D rubber rings: energy", "time", (0.5, 2.0)),
+                                       ("washers", "rubber_rings_3d washers: energy", "time [ms]", (0.8, 1.5)),
+                                       ("spheres", "plastic spheres: energy", "time [s]", (0.9, 1.1))):
+        members = [n for n in results if results[n]["group"] == group]
+        if not members:
+            continue
         fig, ax = plt.subplots(figsize=(6.5, 4))
-        for n in rings:
+        for n in members:
             e = np.loadtxt(os.path.join(outdir, n, n + ".e.dat"))
             ax.plot(e[:, 0], e[:, 5] / e[0, 5], label=results[n]["label"])
-        ax.set_ylim(0.5, 2.0)
-        ax.set_xlabel("time")
-        ax.set_ylabel("total energy / initial (incl. heat)")
-        ax.set_title("2D rubber rings: energy")
+        ax.set_ylim(*ylim)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("total energy / initial (incl. heat, plastic work)")
+        ax.set_title(title)
         ax.legend(fontsize=6)
         fig.tight_layout()
-        fig.savefig(os.path.join(picdir, "rings_energy.png"), dpi=110)
-        made["rings"] = rel + "/rings_energy.png"
+        fig.savefig(os.path.join(picdir, group + "_energy.png"), dpi=110)
+        made[group] = rel + "/" + group + "_energy.png"
     plates = [n for n in results if results[n]["group"] == "plate"]
     if plates:
         fig, ax = plt.subplots(figsize=(6.5, 4))
@@ -452,7 +457,10 @@ def report(results, path, outdir):
                      f"{'pass' if ok else 'FAIL'} | {s['pss']:.3g} |")
         if "rings" in figs:
             L += ["", f"![rings energy]({figs['rings']})", ""]
-        L += ["| variant | last picture (density, blue 0.95 .. red 1.05) |", "|---|---|"]
+        L += ["Side by side at the end (density, blue 0.95 .. red 1.05): ours (off, standard viscosity, artificial "
+              "stress) | SMD smd/tlsph", "", "| ours | SMD |", "|---|---|",
+              f"| ![ours]({rel}/rings_off_standard_as.png) | ![SMD]({rel}/rings_smd.png) |", "",
+              "| variant | last picture |", "|---|---|"]
         for n, s in R("rings"):
             if s.get("picture"):
                 L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
@@ -516,6 +524,12 @@ def report(results, path, outdir):
             L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
                      f"{s['restitution']:.2f} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
                      f"{s['pss']:.3g} | {s['secs']:.1f} |")
+        if "washers" in figs:
+            L += ["", f"![washers energy]({figs['washers']})"]
+        L += ["", "Side by side at the end: ours (off, standard viscosity, artificial stress) | SMD. SMD's "
+              "plastic washer (right) is squashed into a crescent; ours meet through their overlapping kernels "
+              "(support 3.5 mm), softly and over a wider zone, and stay round.", "", "| ours | SMD |", "|---|---|",
+              f"| ![ours]({rel}/washers_off_standard_as.png) | ![SMD]({rel}/washers_smd.png) |"]
         L += ["", "| variant | last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1) |", "|---|---|"]
         for n, s in R("washers"):
             if s.get("picture"):
@@ -537,6 +551,11 @@ def report(results, path, outdir):
             L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
                      f"{s['vrel']:.2f} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
                      f"{s['pss']:.3g} | {s['secs']:.1f} |")
+        if "spheres" in figs:
+            L += ["", f"![spheres energy]({figs['spheres']})"]
+        L += ["", "Side by side at the end: ours (rates) | SMD smd/ulsph *GRADIENT_CORRECTION", "",
+              "| ours | SMD |", "|---|---|",
+              f"| ![ours]({rel}/spheres_rates.png) | ![SMD]({rel}/spheres_smd_gradient_correction.png) |"]
         L += ["", "| variant | final picture (density, g/cm^3, blue 0.08 .. red 0.14) |", "|---|---|"]
         for n, s in R("spheres"):
             if s.get("picture"):
