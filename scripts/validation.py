@@ -526,9 +526,10 @@ def report(results, path, outdir):
                      f"{s['pss']:.3g} | {s['secs']:.1f} |")
         if "washers" in figs:
             L += ["", f"![washers energy]({figs['washers']})"]
-        L += ["", "Side by side at the end: ours (off, standard viscosity, artificial stress) | SMD. SMD's "
-              "plastic washer (right) is squashed into a crescent; ours meet through their overlapping kernels "
-              "(support 3.5 mm), softly and over a wider zone, and stay round.", "", "| ours | SMD |", "|---|---|",
+        L += ["", "Side by side at the end: ours (off, standard viscosity, artificial stress) | SMD. "
+              "Both squash the plastic washer (right) into a crescent of about the same shape; ours leaves "
+              "particle-scale density noise (+-10 %) in the elastic washer, which SMD's keeps on its lattice, "
+              "and separates more slowly (our washers meet through their overlapping kernels, support 3.5 mm).", "", "| ours | SMD |", "|---|---|",
               f"| ![ours]({rel}/washers_off_standard_as.png) | ![SMD]({rel}/washers_smd.png) |"]
         L += ["", "| variant | last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1) |", "|---|---|"]
         for n, s in R("washers"):
@@ -638,7 +639,8 @@ def main():
         s.update(group=group, label=label, var=var, steps=steps, secs=secs,
                  pss=steps * atoms / secs if secs else float("nan"))
         pngs = sorted(glob.glob(os.path.join(d, n + ".*.png")))
-        s["picture"] = pngs[-1] if pngs else ""
+        final = os.path.join(d, n + ".final.png")
+        s["picture"] = final if os.path.exists(final) else (pngs[-1] if pngs else "")
         results[n] = s
         print(f"[{k + 1}/{len(C)}] {n:34s} {'(cached) ' if cached else ''}{wall:.0f} s", flush=True)
     # the quick report stays beside its runs: the repository keeps the full one
