@@ -264,6 +264,16 @@ def plots(results, outdir, picdir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     made = {}
+
+    def save(fig, ax, key, name, xlabel, ylabel, title):
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(picdir, name), dpi=110)
+        plt.close(fig)
+        made[key] = rel + "/" + name
     # total energy (column 5 of every <name>.e.dat) against time, per group
     for group, title, xlabel, ylim in (("rings", "2D rubber rings: energy", "time", (0.5, 2.0)),
                                        ("washers", "rubber_rings_3d washers: energy", "time [ms]", (0.8, 1.5)),
@@ -276,13 +286,8 @@ def plots(results, outdir, picdir):
             e = np.loadtxt(os.path.join(outdir, n, n + ".e.dat"))
             ax.plot(e[:, 0], e[:, 5] / e[0, 5], label=results[n]["label"])
         ax.set_ylim(*ylim)
-        ax.set_xlabel(xlabel)
-        ax.set_ylabel("total energy / initial (incl. heat, plastic work)")
-        ax.set_title(title)
-        ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(picdir, group + "_energy.png"), dpi=110)
-        made[group] = rel + "/" + group + "_energy.png"
+        save(fig, ax, group, group + "_energy.png", xlabel, "total energy / initial (incl. heat, plastic work)",
+             title)
     plates = [n for n in results if results[n]["group"] == "plate"]
     if plates:
         fig, ax = plt.subplots(figsize=(6.5, 4))
@@ -292,13 +297,8 @@ def plots(results, outdir, picdir):
             ax.plot(a[:, 0], a[:, 1] / amp, label=results[n]["label"], lw=1)
         t = np.linspace(0, 0.6, 400)
         ax.plot(t, np.sin(2 * np.pi * t / PLATE_PERIOD), "k--", label=f"analytic period {PLATE_PERIOD:.4f} s")
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("tip deflection / its maximum")
-        ax.set_title("Oscillating plate (Gray et al. 2001)")
-        ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(picdir, "plate_tip.png"), dpi=110)
-        made["plate"] = rel + "/plate_tip.png"
+        save(fig, ax, "plate", "plate_tip.png", "time [s]", "tip deflection / its maximum",
+             "Oscillating plate (Gray et al. 2001)")
     rods = [n for n in results if results[n]["group"] == "rod"]
     if rods:
         fig, ax = plt.subplots(figsize=(6.5, 4))
@@ -307,13 +307,8 @@ def plots(results, outdir, picdir):
             ax.plot(100 * a[:, 4], -a[:, 3] / 1e6, lw=1, label=results[n]["label"])
         e = np.linspace(0, 1.2, 100)
         ax.plot(e, np.minimum(E_AL * e / 100, Y_AL) / 1e6, "k--", label="E eps, then Y")
-        ax.set_xlabel("nominal strain of the grips [%]")
-        ax.set_ylabel("grip force / initial area [MPa]")
-        ax.set_title("Rod in tension, von Mises (radial return)")
-        ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(picdir, "rod_stress_strain.png"), dpi=110)
-        made["rod"] = rel + "/rod_stress_strain.png"
+        save(fig, ax, "rod", "rod_stress_strain.png", "nominal strain of the grips [%]",
+             "grip force / initial area [MPa]", "Rod in tension, von Mises (radial return)")
     return made
 
 
@@ -426,6 +421,24 @@ def findings(r):
     return L
 
 
+def body_pair_row(s, middle):
+    """a row of the two-body tables (washers, spheres)"""
+    return (f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
+            f"{middle} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
+            f"{s['pss']:.3g} | {s['secs']:.1f} |")
+
+
+def picture_block(L, group, members, figs, rel, caption, ours, smd, table_title):
+    """energy plot, ours beside SMD at the end, then every variant's last picture"""
+    if group in figs:
+        L += ["", f"![{group} energy]({figs[group]})"]
+    L += ["", caption, "", "| ours | SMD |", "|---|---|",
+          f"| ![ours]({rel}/{ours}.png) | ![SMD]({rel}/{smd}.png) |",
+          "", f"| variant | {table_title} |", "|---|---|"]
+    L += [f"| {s['label']} | ![{n}]({rel}/{n}.png) |" for n, s in members if s.get("picture")]
+    L.append("")
+
+
 def report(results, path, outdir):
     picdir = os.path.splitext(os.path.abspath(path))[0]
     rel = os.path.basename(picdir)
@@ -455,16 +468,9 @@ def report(results, path, outdir):
                      f"{s['clusters'][0]}, {s['clusters'][1]} | {100 * s['energy_drift_end']:+.2f} % / "
                      f"{100 * s['energy_drift_max']:+.1f} % | {s['heat_fraction']:.3f} | "
                      f"{'pass' if ok else 'FAIL'} | {s['pss']:.3g} |")
-        if "rings" in figs:
-            L += ["", f"![rings energy]({figs['rings']})", ""]
-        L += ["Side by side at the end (density, blue 0.95 .. red 1.05): ours (off, standard viscosity, artificial "
-              "stress) | SMD smd/tlsph", "", "| ours | SMD |", "|---|---|",
-              f"| ![ours]({rel}/rings_off_standard_as.png) | ![SMD]({rel}/rings_smd.png) |", "",
-              "| variant | last picture |", "|---|---|"]
-        for n, s in R("rings"):
-            if s.get("picture"):
-                L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
-        L.append("")
+        picture_block(L, "rings", R("rings"), figs, rel,
+                      "Side by side at the end (density, blue 0.95 .. red 1.05): ours (off, standard viscosity, "
+                      "artificial stress) | SMD smd/tlsph", "rings_off_standard_as", "rings_smd", "last picture")
     if R("plate"):
         L += ["## Oscillating plate (Gray et al. 2001)", "",
               f"Analytic period (thin plate, small amplitude) {PLATE_PERIOD:.4f} s. Correction consistent, "
@@ -520,22 +526,14 @@ def report(results, path, outdir):
               "| variant | energy drift end / max | restitution | momentum drift (of one washer's) | "
               "ang. mom. change [kg mm^2/ms] | steps | particle-steps/s | wall [s] |",
               "|---|---|---|---|---|---|---|---|"]
-        for n, s in R("washers"):
-            L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
-                     f"{s['restitution']:.2f} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
-                     f"{s['pss']:.3g} | {s['secs']:.1f} |")
-        if "washers" in figs:
-            L += ["", f"![washers energy]({figs['washers']})"]
-        L += ["", "Side by side at the end: ours (off, standard viscosity, artificial stress) | SMD. "
-              "Both squash the plastic washer (right) into a crescent of about the same shape; ours leaves "
-              "particle-scale density noise (+-10 %) in the elastic washer, which SMD's keeps on its lattice, "
-              "and separates more slowly (our washers meet through their overlapping kernels, support 3.5 mm).", "", "| ours | SMD |", "|---|---|",
-              f"| ![ours]({rel}/washers_off_standard_as.png) | ![SMD]({rel}/washers_smd.png) |"]
-        L += ["", "| variant | last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1) |", "|---|---|"]
-        for n, s in R("washers"):
-            if s.get("picture"):
-                L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
-        L.append("")
+        L += [body_pair_row(s, f"{s['restitution']:.2f}") for n, s in R("washers")]
+        picture_block(L, "washers", R("washers"), figs, rel,
+                      "Side by side at the end: ours (off, standard viscosity, artificial stress) | SMD. "
+                      "Both squash the plastic washer (right) into a crescent of about the same shape; ours leaves "
+                      "particle-scale density noise (+-10 %) in the elastic washer, which SMD's keeps on its "
+                      "lattice, and separates more slowly (our washers meet through their overlapping kernels, "
+                      "support 3.5 mm).", "washers_off_standard_as", "washers_smd",
+                      "last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1)")
     if R("spheres"):
         L += ["## Side by side with SMD: elastic-plastic spheres of the paper's size", "",
               "Two spheres of radius 1 m on the paper's lattice (fcc 0.1134 m, 23 028 particles), "
@@ -548,20 +546,11 @@ def report(results, path, outdir):
               "| variant | energy drift end / max | relative velocity [m/s] | momentum drift | "
               "ang. mom. change [kg m^2/s] | steps | particle-steps/s | wall [s] |",
               "|---|---|---|---|---|---|---|---|"]
-        for n, s in R("spheres"):
-            L.append(f"| {s['label']} | {100 * s['energy_drift_end']:+.2f} % / {100 * s['energy_drift_max']:+.1f} % | "
-                     f"{s['vrel']:.2f} | {s['momentum_drift']:.1e} | {s['angmom_drift']:.1e} | {s['steps']} | "
-                     f"{s['pss']:.3g} | {s['secs']:.1f} |")
-        if "spheres" in figs:
-            L += ["", f"![spheres energy]({figs['spheres']})"]
-        L += ["", "Side by side at the end: ours (rates) | SMD smd/ulsph *GRADIENT_CORRECTION", "",
-              "| ours | SMD |", "|---|---|",
-              f"| ![ours]({rel}/spheres_rates.png) | ![SMD]({rel}/spheres_smd_gradient_correction.png) |"]
-        L += ["", "| variant | final picture (density, g/cm^3, blue 0.08 .. red 0.14) |", "|---|---|"]
-        for n, s in R("spheres"):
-            if s.get("picture"):
-                L.append(f"| {s['label']} | ![{n}]({rel}/{n}.png) |")
-        L.append("")
+        L += [body_pair_row(s, f"{s['vrel']:.2f}") for n, s in R("spheres")]
+        picture_block(L, "spheres", R("spheres"), figs, rel,
+                      "Side by side at the end: ours (rates) | SMD smd/ulsph *GRADIENT_CORRECTION",
+                      "spheres_rates", "spheres_smd_gradient_correction",
+                      "final picture (density, g/cm^3, blue 0.08 .. red 0.14)")
     if R("spin"):
         L += ["## Freely rotating body", "",
               "Elastic sphere of radius 0.5 m (the paper's ice at phi = 1), omega = 10 /s, one revolution.", "",

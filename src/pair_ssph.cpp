@@ -468,13 +468,11 @@ void PairSSPH::update_state()
     fix->cl[i] = std::sqrt(c * c + 4.0 * mu / (3.0 * r));
     // force stress F = (S C^T - p I)/rho^2: the momentum equation is
     // f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
-    const Eigen::Matrix3d F =
-        (ssph::sym_from6(s) * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
+    const Eigen::Matrix3d Snew = ssph::sym_from6(s);
+    const Eigen::Matrix3d F = (Snew * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix->fstress[i]) = F;
-    if (as_eps > 0.0) {
-      const Eigen::Matrix3d sigma = ssph::sym_from6(s) - p * Eigen::Matrix3d::Identity();
-      ssph::sym_to6(ssph::artificial_stress(sigma, r, as_eps, dim), R[i]);
-    }
+    if (as_eps > 0.0)
+      ssph::sym_to6(ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim), R[i]);
   }
   strain_rate_max = srmax;
 }
@@ -486,8 +484,9 @@ void PairSSPH::update_state()
 // S:S/(4 mu rho):  m (1 - f) (S_old:S_trial + f S_trial:S_trial)/(4 mu rho).
 // (The elastic energy given up by the return, m (1 - f^2) S_trial:S_trial/(4 mu rho),
 // is the same to first order but overcounts by O(mu deps^2) per step where
-// particle-scale strain oscillations yield every step: +100 % in 0.1 s on the
-// plastic spheres of doc/validation.md, halving with the time step.)
+// particle-scale strain oscillations yield every step: +58 % of the kinetic
+// energy in 0.1 s on the plastic spheres of doc/validation.md, halving with
+// the time step.)
 void PairSSPH::limit_stress(int i, double *s, const Eigen::Matrix3d &Sold, double r, double mu,
                             const ssph::Material &mat)
 {
@@ -572,6 +571,10 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
       t[0] -= pi_ij;
       t[4] -= pi_ij;
       t[8] -= pi_ij;
+      const double mm = mi * (rmass ? rmass[j] : mass[jtype]);
+      // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
+      const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
+      if (pi_ij != 0.0) heat += share * mm * pi_ij * dwr * vdotx;
       if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp)
         const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(r),
                                                          inv_wdp_ij[itype][jtype], as_n);
@@ -583,14 +586,10 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
         t[2] += a[4]; t[6] += a[4];
         t[5] += a[5]; t[7] += a[5];
         const double dvx = wxi - w[j][0], dvy = wyi - w[j][1], dvz = wzi - w[j][2];
-        wart += ((NEWTON || j < nlocal) ? 1.0 : 0.5) * mi * (rmass ? rmass[j] : mass[jtype]) *
+        wart += share * mm *
             (dvx * (a[0] * gx + a[3] * gy + a[4] * gz) + dvy * (a[3] * gx + a[1] * gy + a[5] * gz) +
              dvz * (a[4] * gx + a[5] * gy + a[2] * gz));
       }
-      const double mm = mi * (rmass ? rmass[j] : mass[jtype]);
-      // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
-      const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
-      if (pi_ij != 0.0) heat += share * mm * pi_ij * dwr * vdotx;
       const double fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
       const double fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
       const double fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);
