@@ -135,9 +135,12 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
     r = subprocess.run(args, cwd=d, env=env)
     if r.returncode != 0:
         sys.exit(f"run {name} failed (see {d}/{name}.log)")
+    collision_analysis.write_q(os.path.join(d, name + ".q.dat"))    # one row per time
     s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
     s["wall_seconds"] = time.time() - t0
-    pngs = sorted(glob.glob(os.path.join(d, name + ".*.png")))
+    if resume:    # the wall time of the earlier, interrupted parts is not known
+        s["resumed"] = True
+    pngs = sorted(glob.glob(os.path.join(d, name + ".*.png")), key=os.path.getmtime)
     s["picture"] = pngs[-1] if pngs else ""
     with open(summary, "w") as f:
         json.dump(s, f, indent=1)
@@ -190,7 +193,8 @@ def report(results, res, path, outdir):
         L.append(f"| {n} | {s['particles']} | {s['Q_end']:.4f} | {s['outcome']} | {s['n_remnants']} | "
                  f"{s['ejecta_particles']}, {100 * s['ejecta_mass_fraction']:.2f} | {s['rho_mean_remnants']:.1f} | "
                  f"{rem} | {s['relative_speed']:.3f} | {s['interpenetration']:.3f} | "
-                 f"{s['momentum_drift']:.1e} | {s['angular_momentum_drift']:.1e} | {s.get('wall_seconds', 0):.0f} |")
+                 f"{s['momentum_drift']:.1e} | {s['angular_momentum_drift']:.1e} | "
+                 f"{'resumed, last part ' if s.get('resumed') else ''}{s.get('wall_seconds', 0):.0f} |")
     L += ["", "## Pictures (density in g/cm^3, line of approach 30 degrees from vertical)", ""]
     row = []
     for n, s in results.items():

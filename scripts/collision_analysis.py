@@ -47,6 +47,30 @@ def read_dump(path):
     return {c: data[:, k] for k, c in enumerate(cols)}
 
 
+def read_q(path):
+    """The rows of a <name>.q.dat, in time order.  A resumed run appends the
+    rows from its restart step on, some of which the interrupted run had
+    already written: a row supersedes the earlier rows at the same or a later
+    time (so does the repeated last row of the final picture step)."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                r = [float(w) for w in line.split()]
+                while rows and rows[-1][0] >= r[0]:
+                    rows.pop()
+                rows.append(r)
+    return np.array(rows, ndmin=2)
+
+
+def write_q(path):
+    """Rewrites a <name>.q.dat as read_q reads it."""
+    q = read_q(path)
+    with open(path) as f:
+        title = f.readline().rstrip("\n")
+    np.savetxt(path, q, fmt="%.17g", header=title.lstrip("# "), comments="# ")
+
+
 def body_stats(sel, m, x, v, rho):
     mm = m[sel]
     M = mm.sum()
@@ -139,7 +163,7 @@ def analyse(prefix, vimp):
     out["outcome"] = label
 
     # Q and conservation from the time series
-    q = np.loadtxt(prefix + ".q.dat", ndmin=2)
+    q = read_q(prefix + ".q.dat")
     with open(prefix + ".meta") as f:
         w = f.read().split()
     meta = dict(zip(w[0::2], w[1::2]))

@@ -64,14 +64,15 @@ TEST(Collision, ReducedHeadOn)
   EXPECT_LT(pmax / p0, 1e-12);
   EXPECT_GT(rho.back(), 100.0);
   EXPECT_LT(rho.back(), 100.0 * std::pow(100.0 * 400.0 / 600.0, 1.0 / 6.0));
-  for (const char *ext : {".q.dat", ".meta", ".final.dump"}) std::remove((name + ext).c_str());
+  for (const char *ext : {".q.dat", ".meta", ".final.dump", ".ke0"}) std::remove((name + ext).c_str());
   std::system(("rm -f " + name + ".*.png").c_str());
 }
 
 // A collision run continued from a restart file (the campaign resumes long
 // runs so) gives the same Q(t) as the uninterrupted run: the restart keeps
 // the SPH state, the adaptive step and the reference energy (<name>.ke0).
-// Measured: identical to all 15 printed digits; bound 1e-12 relative.
+// Measured: Q and time to 2e-14 relative (round-off: the step's time is
+// summed anew from the restart); bound 1e-12 relative.
 TEST(Collision, ResumeFromRestart)
 {
   const std::string vars = "variable res index quick\nvariable R1 index 0.5\nvariable R2 index 0.5\n"
@@ -92,7 +93,7 @@ TEST(Collision, ResumeFromRestart)
     l.cmd(vars + "variable tend index 0.04\nvariable restart_every index 50\nvariable name index ssph_test_rs\n"
           "include " SSPH_EXAMPLES "/collisions/in.collision");
   }
-  // the end of a run also writes a restart file: the newer of the two
+  // the newer of the two restart files (written every 50 steps)
   namespace fs = std::filesystem;
   const std::string newest = fs::last_write_time("ssph_test_rs.restart.1") >
           fs::last_write_time("ssph_test_rs.restart.2") ? "ssph_test_rs.restart.1" : "ssph_test_rs.restart.2";
@@ -101,6 +102,14 @@ TEST(Collision, ResumeFromRestart)
     l.cmd(vars + "variable tend index 0.08\nvariable name index ssph_test_rs\n"
           "variable resume index " + newest + "\n"
           "include " SSPH_EXAMPLES "/collisions/in.collision");
+    // it did resume (a run started afresh would also match the straight one):
+    // the bodies came from the restart file and Q(t) was appended to
+    EXPECT_EQ(l.variable("resuming"), 1.0);
+    std::ifstream in("ssph_test_rs.q.dat");
+    std::string line;
+    int titles = 0;
+    while (std::getline(in, line)) titles += !line.empty() && line[0] == '#';
+    EXPECT_EQ(titles, 2);
   }
   {
     Lmp l;
@@ -108,10 +117,28 @@ TEST(Collision, ResumeFromRestart)
           "include " SSPH_EXAMPLES "/collisions/in.collision");
   }
   const auto a = last_row("ssph_test_rs.q.dat"), b = last_row("ssph_test_straight.q.dat");
+  // Q(t) of the resumed run holds both parts: the rows the interrupted run
+  // wrote after its restart step are written again, and superseded as
+  // scripts/collision_analysis.py reads them, the times are the straight run's
+  auto times = [](const std::string &file) {
+    std::ifstream in(file);
+    std::string line;
+    std::vector<double> t;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') {
+        const double tk = std::stod(line);
+        while (!t.empty() && t.back() >= tk) t.pop_back();
+        t.push_back(tk);
+      }
+    return t;
+  };
+  const auto ta = times("ssph_test_rs.q.dat"), tb = times("ssph_test_straight.q.dat");
+  ASSERT_EQ(ta.size(), tb.size());
+  for (std::size_t k = 0; k < ta.size(); k++) EXPECT_NEAR(ta[k], tb[k], 1e-12) << "row " << k;
   ASSERT_EQ(a.size(), 9u);
   ASSERT_EQ(b.size(), 9u);
   std::printf("resumed vs straight at t = %.4f: Q %.15g vs %.15g, rho %.15g vs %.15g\n", a[0], a[1], b[1], a[8], b[8]);
-  EXPECT_DOUBLE_EQ(a[0], b[0]);
+  EXPECT_NEAR(a[0] / b[0], 1.0, 1e-12);
   EXPECT_NEAR(a[1] / b[1], 1.0, 1e-12);
   EXPECT_NEAR(a[8] / b[8], 1.0, 1e-12);
   std::system("rm -f ssph_test_rs.* ssph_test_straight.*");

@@ -37,6 +37,38 @@ class Campaign(unittest.TestCase):
                                  "--lmp", os.environ["SSPH_LMP"]], capture_output=True, text=True)
             self.assertIn("(cached)", r2.stdout)
 
+            # an interrupted run (restart files, no summary) is resumed from its newest
+            # restart file and ends where the uninterrupted run ended
+            d2 = os.path.join(d, "interrupted")
+            os.makedirs(os.path.join(d2, "test_b0"))
+            r3 = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
+                                 "-log", "none", "-screen", "none", "-var", "name", "test_b0", "-var", "res", "quick",
+                                 "-var", "tend", "0.01", "-var", "restart_every", "20"],
+                                cwd=os.path.join(d2, "test_b0"), capture_output=True, text=True)
+            self.assertEqual(r3.returncode, 0, r3.stdout + r3.stderr)
+            r4 = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
+                                 "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
+                                 "--lmp", os.environ["SSPH_LMP"], "--restart-every", "20"],
+                                capture_output=True, text=True)
+            self.assertEqual(r4.returncode, 0, r4.stdout + r4.stderr)
+            self.assertIn("test_b0: resuming from test_b0.restart.", r4.stdout)
+            with open(os.path.join(d2, "test_b0", "test_b0.json")) as f:
+                s2 = json.load(f)
+            print(f"resumed vs uninterrupted: Q_end {s2['Q_end']!r} vs {s['Q_end']!r}", file=sys.stderr)
+            # same run, continued: Q to round-off (measured: equal to all 15 digits)
+            self.assertAlmostEqual(s2["Q_end"] / s["Q_end"], 1.0, delta=1e-9)
+            self.assertEqual(s2["particles"], s["particles"])
+            # restart files are removed once the run is complete
+            self.assertEqual([f for f in os.listdir(os.path.join(d2, "test_b0")) if ".restart." in f], [])
+
+    def test_missing_resume_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
+                                "-log", "none", "-var", "resume", "no_such.restart.1"],
+                               cwd=d, capture_output=True, text=True)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("ERROR: resume file no_such.restart.1 not found", r.stdout)
+
 
 if __name__ == "__main__":
     unittest.main()
