@@ -3,7 +3,7 @@
 
     scripts/campaign.py [--series A,B,sirono,beyond,convergence|all] [--res quick|paper|fine]
                         [--np 2] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
-                        [--reanalyse] [--restart-every N]
+                        [--reanalyse] [--restart-every N] [--match REGEX]
 
 Each run is examples/collisions/in.collision with the series' parameters,
 on --np MPI ranks (mpirun), followed by scripts/collision_analysis.py.  A
@@ -18,6 +18,7 @@ import argparse
 import glob
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -250,12 +251,13 @@ def main():
     ap.add_argument("--reanalyse", action="store_true", help="analyse finished runs again")
     ap.add_argument("--restart-every", type=int, help="steps between restart files (default: 500 at fine, else 0)")
     ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
+    ap.add_argument("--match", help="run (and report) only the runs whose name matches this regular expression")
     a = ap.parse_args()
     names = list(SERIES) if a.series == "all" else a.series.split(",")
     if "all" == a.series:
         names.remove("test")
     outdir = os.path.abspath(a.out or os.path.join(top, "runs", a.res))
-    cases = [c for n in names for c in SERIES[n]]
+    cases = [c for n in names for c in SERIES[n] if not a.match or re.search(a.match, c["name"])]
     seen, results = set(), {}
     for k, c in enumerate(cases):
         if c["name"] in seen:
