@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run the paper's collision series and write doc/results.md.
 
-    scripts/campaign.py [--series A,B,sirono,beyond,convergence|all] [--res quick|paper|fine]
+    scripts/campaign.py [--series A,B,sirono,beyond,convergence,numerics|all] [--res quick|paper|fine]
                         [--np 2] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
                         [--reanalyse] [--restart-every N] [--match REGEX]
 
@@ -39,6 +39,17 @@ SERIES = {
     "test": [dict(name="test_b0", vimp=20.0, b=0.0, mat="ice", tend=0.02)],
 }
 SERIES["convergence"] = [SERIES["A"][0], SERIES["A"][3]]
+# The numerical choices behind the differing rows (head-on and b = 0.8 of
+# series A, the elastic rebound of series B), each changed alone from the
+# paper's: viscosity, correction, smoothing length, von Mises form, time step
+VARIANTS = [("paper", "paper's choices", {}), ("visc_off", "viscosity off", dict(viscosity="off")),
+            ("visc_std", "viscosity standard", dict(viscosity="standard")),
+            ("corr_cons", "correction consistent", dict(correction="consistent")),
+            ("corr_off", "correction off", dict(correction="off")),
+            ("h1.6", "h = 1.6 nn", dict(hfac=1.6)), ("radial", "von Mises radial", dict(form="radial")),
+            ("cfl0.15", "Courant factor 0.15", dict(cfl=0.15))]
+SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
+                      for c in (SERIES["A"][0], SERIES["A"][3], SERIES["B"][4]) for k, v, o in VARIANTS]
 
 # The paper's statements (REFERENCE.md section 2; paper sections 4.1, 4.2),
 # one row per aspect: (aspect, the paper's words, test of our summary)
@@ -83,18 +94,23 @@ REASONS = {
     "density": "the Sirono EOS as specified caps p at Sigma(rho): wherever the impact pressure exceeds "
                "Sigma0 = 600 Pa the agglomerate compacts; a planar shock (p = rho0 u^2 rho/(rho - rho0) "
                "= Sigma(rho)) gives rho = 183 kg/m^3 at u = 10 m/s per body (series A) and 152 at 5 m/s "
-               "(series B). Head-on, quick resolution, the mean density is insensitive to the "
-               "viscosity switch (quick: 166 with AV off), h (166 at h = 1.6 nn), the correction mode (165) "
-               "and the von Mises form (158 radial); only standard AV lowers it (147)",
+               "(series B). Not numerical: head-on at quick resolution the mean density is 163-167 kg/m^3 "
+               "with viscosity off, correction consistent or off, h = 1.6 nn, Courant factor 0.15, 158 with "
+               "the radial von Mises return and 147 with the always-on viscosity (doc/results_numerics.md); "
+               "fine resolution gives the same as quick and paper",
     "A_b0.0/outcome": "SPH bodies in contact act as one body; ours interpenetrate (11 % of the particles "
-                      "across the mid-plane), i.e. they merge",
+                      "across the mid-plane), i.e. they merge. At quick resolution every numerical variant "
+                      "merges (5 % with the always-on viscosity, 32 % with none; doc/results_numerics.md)",
     "A_b0.4/outcome": "no ejecta: the joined, compacted remnant holds together",
     "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
-                      "separating into half-spheres; tied to the compaction (stronger compacted material)",
+                      "separating into half-spheres; tied to the compaction (stronger compacted material). "
+                      "At quick resolution no numerical variant separates them (doc/results_numerics.md)",
     "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction",
-    "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46): at quick resolution AV off changes "
-                                 "nothing, correction consistent raises Q from 0.29 to 0.51: the energy "
-                                 "error of the paper's rates-only correction dissipates",
+    "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46). At quick resolution (Q = 0.29) "
+                                 "viscosity off changes nothing (the switch never fires at Mach 0.13), "
+                                 "correction consistent raises Q to 0.52 (the energy error of the paper's "
+                                 "rates-only correction dissipates), the always-on viscosity to 0.42, and "
+                                 "h = 1.6 nn lowers it to 0.06 (doc/results_numerics.md)",
 }
 
 
@@ -106,7 +122,7 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
         with open(summary) as f:
             s = json.load(f)
         if reanalyse:    # the rules changed: analyse the stored end state again
-            keep = {k: s[k] for k in ("wall_seconds", "picture") if k in s}
+            keep = {k: s[k] for k in ("wall_seconds", "picture", "variant", "resumed") if k in s}
             s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
             s.update(keep)
             with open(summary, "w") as f:
@@ -127,7 +143,7 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
     if resume:
         args += ["-var", "resume", os.path.basename(resume)]
         print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
-    for k in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2"):
+    for k in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
         if k in case:
             args += ["-var", k, str(case[k])]
     args += ["-var", "tend", str(case["tend"] * tend_scale)]
@@ -141,6 +157,8 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
     s["wall_seconds"] = time.time() - t0
     if resume:    # the wall time of the earlier, interrupted parts is not known
         s["resumed"] = True
+    if "variant" in case:
+        s["variant"] = case["variant"]
     pngs = sorted(glob.glob(os.path.join(d, name + ".*.png")), key=os.path.getmtime)
     s["picture"] = pngs[-1] if pngs else ""
     with open(summary, "w") as f:
@@ -205,7 +223,7 @@ def report(results, res, path, outdir):
             src = os.path.join(d, n + ext)
             if os.path.exists(src):
                 shutil.copyfile(src, os.path.join(picdir, n + ext))
-        if s.get("picture") and os.path.exists(s["picture"]):
+        if s.get("picture") and os.path.exists(s["picture"]) and "variant" not in s:
             dst = os.path.join(picdir, n + ".png")
             shutil.copyfile(s["picture"], dst)
             row.append(f"| {n} | ![{n}](results_{res}/{n}.png) |")
@@ -221,12 +239,26 @@ def report(results, res, path, outdir):
                     c = json.load(fh)
                 conv.append(f"| {n} | {r} | {c['particles']} | {c['Q_end']:.4f} | {c['outcome']} | "
                             f"{c['rho_mean_remnants']:.1f} | {c['n_remnants']} | {c['ejecta_particles']} |")
-    if conv:
+    if conv and ("A_b0.0" in results or "A_b0.8" in results):
         L += ["", "## Resolution: quick, paper, fine", "",
               "| run | resolution | particles | Q(end) | outcome | remnant density | remnants | ejecta |",
               "|---|---|---|---|---|---|---|---|"] + conv
-    L += ["", "## The paper's statements beside ours", "",
-          "| run | aspect | the paper | ours | agree? | where we differ |", "|---|---|---|---|---|---|"]
+    num = [(n, s) for n, s in results.items() if "variant" in s]
+    if num:
+        L += ["", "## Numerical choices, one at a time", "",
+              "Each run changes one choice from the paper's (`pair_style ssph correction rates viscosity "
+              "switched`, h = 1.3 nn, `fix ssph/vonmises form benz`, Courant factor 0.3).", "",
+              "| case | variant | Q(end) | outcome | remnant density [kg/m^3] | interpenetration | remnants | "
+              "ejecta | restitution | momentum drift |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for n, s in num:
+            m = s["meta"]
+            case = f"v = {float(m['vimp']):g}, b = {float(m['b']):g}, {m['mat']}"
+            L.append(f"| {case} | {s['variant']} | {s['Q_end']:.4f} | {s['outcome']} | {s['rho_mean_remnants']:.1f} | "
+                     f"{s['interpenetration']:.3f} | {s['n_remnants']} | {s['ejecta_particles']} | "
+                     f"{_restitution(s):.2f} | {s['momentum_drift']:.1e} |")
+    if any(n in PAPER for n in results):
+        L += ["", "## The paper's statements beside ours", "",
+              "| run | aspect | the paper | ours | agree? | where we differ |", "|---|---|---|---|---|---|"]
     for n, s in results.items():
         for aspect, text, test in PAPER.get(n, []):
             ours = {"Q": f"Q = {s['Q_end']:.4f}",
@@ -254,8 +286,9 @@ def main():
     ap.add_argument("--match", help="run (and report) only the runs whose name matches this regular expression")
     a = ap.parse_args()
     names = list(SERIES) if a.series == "all" else a.series.split(",")
-    if "all" == a.series:
+    if "all" == a.series:    # the test scene and the numerical variants are asked for by name
         names.remove("test")
+        names.remove("numerics")
     outdir = os.path.abspath(a.out or os.path.join(top, "runs", a.res))
     cases = [c for n in names for c in SERIES[n] if not a.match or re.search(a.match, c["name"])]
     seen, results = set(), {}

@@ -27,6 +27,9 @@ class Campaign(unittest.TestCase):
             self.assertLess(s["momentum_drift"], 1e-12)
             self.assertTrue(s["joined"])
             self.assertIn(s["outcome"], ("undecided (in contact, still moving)", "sticking", "at rest, not sticking"))
+            # the numerical choices are the paper's unless a run says otherwise
+            self.assertEqual([s["meta"][k] for k in ("correction", "viscosity", "form", "hfac")],
+                             ["rates", "switched", "benz", "1.3"])
             with open(os.path.join(d, "r.md")) as f:
                 rep = f.read()
             self.assertIn("| test_b0 | ", rep)
@@ -68,6 +71,13 @@ class Campaign(unittest.TestCase):
                                cwd=d, capture_output=True, text=True)
             self.assertNotEqual(r.returncode, 0)
             self.assertIn("ERROR: resume file no_such.restart.1 not found", r.stdout)
+
+    def test_numerical_choice_reaches_the_pair_style(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
+                                "-log", "none", "-var", "viscosity", "sometimes"], cwd=d, capture_output=True, text=True)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("Unknown pair style ssph viscosity mode sometimes", r.stdout + r.stderr)
 
 
 if __name__ == "__main__":
