@@ -191,6 +191,27 @@ def q_plot(results, path):
     return True
 
 
+def convergence_plot(docdir, path):
+    """Q(t) of the head-on and b = 0.8 runs at each resolution reported so far."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+    for ax, n in zip(axes, ("A_b0.0", "A_b0.8")):
+        for r in ("quick", "paper", "fine"):
+            f = os.path.join(docdir, "results_" + r, n + ".q.dat")
+            if os.path.exists(f):
+                q = collision_analysis.read_q(f)
+                ax.plot(q[:, 0], q[:, 1], label=r)
+        ax.set_yscale("log")
+        ax.set_xlabel("time after contact [s]")
+        ax.set_ylabel("Q(t)")
+        ax.set_title(f"{n}: 20 m/s, b = {n[3:]} m")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
 def report(results, res, path, outdir):
     docdir = os.path.dirname(os.path.abspath(path))
     picdir = os.path.join(docdir, "results_" + res)
@@ -240,7 +261,8 @@ def report(results, res, path, outdir):
                 conv.append(f"| {n} | {r} | {c['particles']} | {c['Q_end']:.4f} | {c['outcome']} | "
                             f"{c['rho_mean_remnants']:.1f} | {c['n_remnants']} | {c['ejecta_particles']} |")
     if conv and ("A_b0.0" in results or "A_b0.8" in results):
-        L += ["", "## Resolution: quick, paper, fine", "",
+        convergence_plot(docdir, os.path.join(picdir, "convergence.png"))
+        L += ["", "## Resolution: quick, paper, fine", "", f"![Q(t) at each resolution](results_{res}/convergence.png)", "",
               "| run | resolution | particles | Q(end) | outcome | remnant density | remnants | ejecta |",
               "|---|---|---|---|---|---|---|---|"] + conv
     num = [(n, s) for n, s in results.items() if "variant" in s]
