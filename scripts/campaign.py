@@ -99,8 +99,10 @@ REASONS = {
                "the radial von Mises return and 147 with the always-on viscosity (doc/results_numerics.md); "
                "fine resolution gives the same as quick and paper",
     "A_b0.0/outcome": "SPH bodies in contact act as one body; ours interpenetrate (11 % of the particles "
-                      "across the mid-plane), i.e. they merge. At quick resolution every numerical variant "
-                      "merges (5 % with the always-on viscosity, 32 % with none; doc/results_numerics.md)",
+                      "across the mid-plane), i.e. they merge. It halves with h (18.4 / 11.0 / 5.6 % at quick / "
+                      "paper / fine): a mixing layer of kernel width, tending to no penetration as h -> 0. At "
+                      "quick resolution every numerical variant merges (5 % with the always-on viscosity, 32 % "
+                      "with none; doc/results_numerics.md)",
     "A_b0.4/outcome": "no ejecta: the joined, compacted remnant holds together",
     "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
                       "separating into half-spheres; tied to the compaction (stronger compacted material). "
@@ -240,7 +242,7 @@ def report(results, res, path, outdir):
     for n, s in results.items():
         # keep the small files of each run beside the report: picture, summary, Q(t), log
         d = os.path.dirname(s["prefix"])
-        for ext in (".json", ".q.dat", ".meta", ".log"):
+        for ext in (".json", ".q.dat", ".meta", ".log", ".resume.log"):
             src = os.path.join(d, n + ext)
             if os.path.exists(src):
                 shutil.copyfile(src, os.path.join(picdir, n + ext))
@@ -259,12 +261,13 @@ def report(results, res, path, outdir):
                 with open(f) as fh:
                     c = json.load(fh)
                 conv.append(f"| {n} | {r} | {c['particles']} | {c['Q_end']:.4f} | {c['outcome']} | "
-                            f"{c['rho_mean_remnants']:.1f} | {c['n_remnants']} | {c['ejecta_particles']} |")
+                            f"{c['rho_mean_remnants']:.1f} | {c['interpenetration']:.3f} | {c['n_remnants']} | "
+                            f"{c['ejecta_particles']} |")
     if conv and ("A_b0.0" in results or "A_b0.8" in results):
         convergence_plot(docdir, os.path.join(picdir, "convergence.png"))
         L += ["", "## Resolution: quick, paper, fine", "", f"![Q(t) at each resolution](results_{res}/convergence.png)", "",
-              "| run | resolution | particles | Q(end) | outcome | remnant density | remnants | ejecta |",
-              "|---|---|---|---|---|---|---|---|"] + conv
+              "| run | resolution | particles | Q(end) | outcome | remnant density | interpenetration | remnants | ejecta |",
+              "|---|---|---|---|---|---|---|---|---|"] + conv
     num = [(n, s) for n, s in results.items() if "variant" in s]
     if num:
         L += ["", "## Numerical choices, one at a time", "",
