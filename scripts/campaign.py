@@ -131,29 +131,42 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
                 json.dump(s, f, indent=1)
         return s, 0.0, True
     os.makedirs(d, exist_ok=True)
-    # an interrupted run continues from its newest restart file
-    restarts = sorted(glob.glob(os.path.join(d, name + ".restart.*")), key=os.path.getmtime, reverse=True)
-    resume = restarts[0] if restarts and os.path.exists(os.path.join(d, name + ".ke0")) else None
-    args = []
-    if np_ > 1:
-        args = ["mpirun", "-np", str(np_), "--oversubscribe"]
-        if os.geteuid() == 0:
-            args.append("--allow-run-as-root")
-    args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"),
-             "-log", name + (".resume.log" if resume else ".log"), "-screen", "none", "-var", "name", name,
-             "-var", "res", res, "-var", "restart_every", str(restart_every)]
-    if resume:
-        args += ["-var", "resume", os.path.basename(resume)]
-        print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
-    for k in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
-        if k in case:
-            args += ["-var", k, str(case[k])]
-    args += ["-var", "tend", str(case["tend"] * tend_scale)]
-    t0 = time.time()
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    r = subprocess.run(args, cwd=d, env=env)
-    if r.returncode != 0:
-        sys.exit(f"run {name} failed (see {d}/{name}.log)")
+    # an interrupted run continues from its newest restart file (from the older
+    # one if the newest cannot be read: the run may have stopped while writing it)
+    restarts = sorted(glob.glob(os.path.join(d, name + ".restart.[12]")), key=os.path.getmtime, reverse=True)
+    if not os.path.exists(os.path.join(d, name + ".ke0")):
+        restarts = []
+    for k, resume in enumerate(restarts or [None]):
+        log = name + (".resume.log" if resume else ".log")
+        args = []
+        if np_ > 1:
+            args = ["mpirun", "-np", str(np_), "--oversubscribe"]
+            if os.geteuid() == 0:
+                args.append("--allow-run-as-root")
+        args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"),
+                 "-log", log, "-screen", "none", "-var", "name", name,
+                 "-var", "res", res, "-var", "restart_every", str(restart_every)]
+        if resume:
+            args += ["-var", "resume", os.path.basename(resume)]
+            print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
+        for key in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
+            if key in case:
+                args += ["-var", key, str(case[key])]
+        args += ["-var", "tend", str(case["tend"] * tend_scale)]
+        t0 = time.time()
+        env = dict(os.environ, OMP_NUM_THREADS="1")
+        r = subprocess.run(args, cwd=d, env=env)
+        if r.returncode == 0:
+            break
+        unreadable = False
+        if resume and os.path.exists(os.path.join(d, log)):
+            with open(os.path.join(d, log)) as f:
+                unreadable = "read_restart CPU" not in f.read()
+        if unreadable and k + 1 < len(restarts):
+            os.replace(resume, resume + ".unreadable")
+            print(f"        {name}: {os.path.basename(resume)} cannot be read (renamed *.unreadable)", flush=True)
+            continue
+        sys.exit(f"run {name} failed (see {d}/{log})")
     collision_analysis.write_q(os.path.join(d, name + ".q.dat"))    # one row per time
     s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
     s["wall_seconds"] = time.time() - t0

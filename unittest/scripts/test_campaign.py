@@ -41,20 +41,27 @@ class Campaign(unittest.TestCase):
             self.assertIn("(cached)", r2.stdout)
 
             # an interrupted run (restart files, no summary) is resumed from its newest
-            # restart file and ends where the uninterrupted run ended
+            # readable restart file and ends where the uninterrupted run ended
             d2 = os.path.join(d, "interrupted")
             os.makedirs(os.path.join(d2, "test_b0"))
             r3 = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
                                  "-log", "none", "-screen", "none", "-var", "name", "test_b0", "-var", "res", "quick",
-                                 "-var", "tend", "0.01", "-var", "restart_every", "20"],
+                                 "-var", "tend", "0.01", "-var", "restart_every", "10"],
                                 cwd=os.path.join(d2, "test_b0"), capture_output=True, text=True)
             self.assertEqual(r3.returncode, 0, r3.stdout + r3.stderr)
+            # the interruption came while the newest restart file was written: it is cut short
+            rs = sorted((os.path.join(d2, "test_b0", f) for f in os.listdir(os.path.join(d2, "test_b0"))
+                         if ".restart." in f), key=os.path.getmtime)
+            self.assertEqual(len(rs), 2)
+            with open(rs[-1], "r+b") as f:
+                f.truncate(1000)
             r4 = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
                                  "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
                                  "--lmp", os.environ["SSPH_LMP"], "--restart-every", "20"],
                                 capture_output=True, text=True)
             self.assertEqual(r4.returncode, 0, r4.stdout + r4.stderr)
-            self.assertIn("test_b0: resuming from test_b0.restart.", r4.stdout)
+            self.assertIn(f"test_b0: {os.path.basename(rs[-1])} cannot be read", r4.stdout)
+            self.assertIn(f"test_b0: resuming from {os.path.basename(rs[0])}", r4.stdout)
             with open(os.path.join(d2, "test_b0", "test_b0.json")) as f:
                 s2 = json.load(f)
             print(f"resumed vs uninterrupted: Q_end {s2['Q_end']!r} vs {s['Q_end']!r}", file=sys.stderr)
