@@ -7,6 +7,7 @@
          rho0p phi branch sigma tensile yield (porous EOS: reference density,
          rho/rho0, 0 elastic 1 compacting 2 tensile yield, Sigma(rho), T(rho), Y(rho))
          vmfactor wplastic (fix ssph/vonmises: last factor f, plastic work)
+         rxx ryy rzz rxy rxz ryz (artificial stress R of pair ssph, 0 without it)
 ------------------------------------------------------------------------- */
 
 #include "compute_ssph_atom.h"
@@ -42,14 +43,15 @@ ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       {"corrected", CORRECTED}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
       {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY},
       {"rho0p", RHO0P}, {"phi", PHI}, {"branch", BRANCH}, {"sigma", SIGMA}, {"tensile", TENSILE},
-      {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}};
+      {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}, {"rxx", RXX}, {"ryy", RYY},
+      {"rzz", RZZ}, {"rxy", RXY}, {"rxz", RXZ}, {"ryz", RYZ}};
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = names.find(arg[iarg]);
     if (it == names.end())
       error->all(FLERR, iarg,
                  "Unknown compute ssph/atom quantity {} (rho pressure cs cl sxx syy szz sxy sxz "
                  "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz energy rho0p phi "
-                 "branch sigma tensile yield vmfactor wplastic)", arg[iarg]);
+                 "branch sigma tensile yield vmfactor wplastic rxx ryy rzz rxy rxz ryz)", arg[iarg]);
     which.push_back(it->second);
   }
   peratom_flag = 1;
@@ -131,6 +133,10 @@ double ComputeSSPHAtom::value(int q, int i) const
     }
     case VMFACTOR: return plastic->factor[i];
     case WPLASTIC: return plastic->wplastic[i];
+    case RXX: case RYY: case RZZ: case RXY: case RXZ: case RYZ: {
+      const double *r = pair->artificial_stress(i);
+      return r ? r[q - RXX] : 0.0;
+    }
   }
   return 0.0;
 }

@@ -28,7 +28,8 @@ class ComputeSSPHAtom : public Compute {
  private:
   enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO,
                   DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY,
-                  RHO0P, PHI, BRANCH, SIGMA, TENSILE, YIELD, VMFACTOR, WPLASTIC };
+                  RHO0P, PHI, BRANCH, SIGMA, TENSILE, YIELD, VMFACTOR, WPLASTIC,
+                  RXX, RYY, RZZ, RXY, RXZ, RYZ };
   std::vector<int> which;
   int nmax;
   double *vec;

@@ -45,6 +45,9 @@ class PairSSPH : public Pair {
   {
     return type2mat[itype] < 0 ? nullptr : &materials[type2mat[itype]];
   }
+  // artificial stress R of local atom i (Voigt order xx yy zz xy xz yz) of the
+  // last evaluation; nullptr without artificial stress
+  const double *artificial_stress(int i) const { return (as_eps > 0.0 && R) ? R[i] : nullptr; }
 
  protected:
   // settings

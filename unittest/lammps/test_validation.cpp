@@ -5,6 +5,8 @@
 
 #include "modify.h"
 #include "fix_ssph.h"
+#include "physics/artificial_stress.h"
+#include "physics/voigt.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -135,6 +138,53 @@ TEST(Validation, TensileLattice)
   EXPECT_LT(cured.rho_max, 0.92);
   EXPECT_LT(std::fabs(cured.e1 - cured.e0) / cured.e0, 0.02);
   EXPECT_GT(undamped.e1 / undamped.e0, 2.0);
+}
+
+// compute ssph/atom rxx ... ryz is the artificial stress the pair used: a
+// periodic 3D lattice under tension (rho 0.9 rho0), jittered and sheared, after
+// 20 steps; the expected R is the pure unit's of the atom's own sigma = S - pI
+// and rho.  Measured: equal to round-off (0 or 1 ulp); bound 1e-12 of max |R|.
+// Without the keyword the quantities are 0.
+TEST(Validation, ArtificialStressPerAtom)
+{
+  auto run = [](const std::string &pair_options) {
+    auto l = std::make_unique<Lmp>();
+    const double dx = 0.1;
+    char buf[2048];
+    std::snprintf(buf, sizeof(buf),
+                  "units lj\nboundary p p p\natom_style atomic\natom_modify map array\n"
+                  "lattice sc %g\nregion box block 0 6 0 6 0 6\ncreate_box 1 box\ncreate_atoms 1 box\n"
+                  "mass 1 %.17g\npair_style ssph %s\npair_coeff * * rubber.ssph rubber h %.17g\n"
+                  "neighbor %g bin\nfix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
+                  "compute s all ssph/atom rxx ryy rzz rxy rxz ryz sxx syy szz sxy sxz syz pressure rho\n"
+                  "displace_atoms all random 0.002 0.002 0.002 4711 units box\n"
+                  "variable vx atom 0.01*y\nvariable vz atom 0.005*x\nvelocity all set v_vx 0 v_vz\nrun 0 post no\n",
+                  1.0 / (dx * dx * dx), dx * dx * dx, pair_options.c_str(), 1.3 * dx, 0.3 * dx);
+    l->cmd(buf);
+    auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(l->lmp->modify->get_fix_by_id("state"));
+    for (int i = 0; i < l->lmp->atom->nlocal; i++) fix->rho[i] = 0.9;
+    l->cmd("run 20 post no");
+    return l->gather("c_s", 14);
+  };
+  const auto v = run("correction off viscosity standard artificial_stress 0.3 4 0.1");
+  const std::size_t n = v.size() / 14;
+  double rmax = 0.0, dmax = 0.0, offdiag = 0.0;
+  for (std::size_t i = 0; i < n; i++) {
+    const double *a = &v[14 * i];
+    const Eigen::Matrix3d sigma = ssph::sym_from6(a + 6) - a[12] * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d expect = ssph::artificial_stress(sigma, a[13], 0.3, 3);
+    const Eigen::Matrix3d got = ssph::sym_from6(a);
+    rmax = std::max(rmax, expect.cwiseAbs().maxCoeff());
+    dmax = std::max(dmax, (got - expect).cwiseAbs().maxCoeff());
+    offdiag = std::max({offdiag, std::fabs(a[3]), std::fabs(a[4]), std::fabs(a[5])});
+  }
+  std::printf("artificial stress per atom: max |R| %.4g, off-diagonal %.4g, max deviation %.3g\n", rmax, offdiag, dmax);
+  EXPECT_GT(rmax, 0.01);      // the tension is 0.1 K: R = -eps sigma/rho^2 ~ 0.04
+  EXPECT_GT(offdiag, 0.0);    // the shear turns the principal frame
+  EXPECT_LT(dmax, 1e-12 * rmax);
+  const auto off = run("correction off viscosity standard");
+  for (std::size_t i = 0; i < n; i++)
+    for (int k = 0; k < 6; k++) ASSERT_EQ(off[14 * i + k], 0.0);
 }
 
 // The 2D rubber rings at half the paper's resolution (dx = 0.15, 1972
