@@ -39,7 +39,7 @@ SERIES = {
     "test": [dict(name="test_b0", vimp=20.0, b=0.0, mat="ice", tend=0.02)],
 }
 SERIES["convergence"] = [SERIES["A"][0], SERIES["A"][3]]
-# The numerical choices behind the differing rows (head-on and b = 0.8 of
+# The numerical choices behind the differing rows (head-on, b = 0.8 and 1.2 of
 # series A, the elastic rebound of series B), each changed alone from the
 # paper's: viscosity, correction, smoothing length, von Mises form, time step
 VARIANTS = [("paper", "paper's choices", {}), ("visc_off", "viscosity off", dict(viscosity="off")),
@@ -49,7 +49,7 @@ VARIANTS = [("paper", "paper's choices", {}), ("visc_off", "viscosity off", dict
             ("h1.6", "h = 1.6 nn", dict(hfac=1.6)), ("radial", "von Mises radial", dict(form="radial")),
             ("cfl0.15", "Courant factor 0.15", dict(cfl=0.15))]
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
-                      for c in (SERIES["A"][0], SERIES["A"][3], SERIES["B"][4]) for k, v, o in VARIANTS]
+                      for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 
 # The paper's statements (REFERENCE.md section 2; paper sections 4.1, 4.2),
 # one row per aspect: (aspect, the paper's words, test of our summary)
@@ -107,7 +107,9 @@ REASONS = {
     "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
                       "separating into half-spheres; tied to the compaction (stronger compacted material). "
                       "At quick resolution no numerical variant separates them (doc/results_numerics.md)",
-    "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction",
+    "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction (the overlap "
+                "compacts to about 125 kg/m^3). At quick resolution no numerical variant reaches 0.5: 0.22 "
+                "(always-on viscosity) to 0.42 (viscosity off; doc/results_numerics.md)",
     "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46). At quick resolution (Q = 0.29) "
                                  "viscosity off changes nothing (the switch never fires at Mach 0.13), "
                                  "correction consistent raises Q to 0.52 (the energy error of the paper's "
