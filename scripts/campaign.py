@@ -107,8 +107,8 @@ REASONS = {
     "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
                       "separating into half-spheres; tied to the compaction (stronger compacted material). "
                       "At quick resolution no numerical variant separates them (doc/results_numerics.md)",
-    "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction (the overlap "
-                "compacts to about 125 kg/m^3). At quick resolution no numerical variant reaches 0.5: 0.22 "
+    "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction (remnant mean density "
+                "118-125 kg/m^3 in every variant). At quick resolution no numerical variant reaches 0.5: 0.22 "
                 "(always-on viscosity) to 0.42 (viscosity off; doc/results_numerics.md)",
     "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46). At quick resolution (Q = 0.29) "
                                  "viscosity off changes nothing (the switch never fires at Mach 0.13), "
