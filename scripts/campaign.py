@@ -138,26 +138,26 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
     restarts = sorted(glob.glob(os.path.join(d, name + ".restart.[12]")), key=os.path.getmtime, reverse=True)
     if not os.path.exists(os.path.join(d, name + ".ke0")):
         restarts = []
+    args = []
+    if np_ > 1:
+        args = ["mpirun", "-np", str(np_), "--oversubscribe"]
+        if os.geteuid() == 0:
+            args.append("--allow-run-as-root")
+    args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"), "-screen", "none",
+             "-var", "name", name, "-var", "res", res, "-var", "restart_every", str(restart_every),
+             "-var", "tend", str(case["tend"] * tend_scale)]
+    for key in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
+        if key in case:
+            args += ["-var", key, str(case[key])]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
     for k, resume in enumerate(restarts or [None]):
         log = name + (".resume.log" if resume else ".log")
-        args = []
-        if np_ > 1:
-            args = ["mpirun", "-np", str(np_), "--oversubscribe"]
-            if os.geteuid() == 0:
-                args.append("--allow-run-as-root")
-        args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"),
-                 "-log", log, "-screen", "none", "-var", "name", name,
-                 "-var", "res", res, "-var", "restart_every", str(restart_every)]
+        extra = ["-log", log]
         if resume:
-            args += ["-var", "resume", os.path.basename(resume)]
+            extra += ["-var", "resume", os.path.basename(resume)]
             print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
-        for key in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
-            if key in case:
-                args += ["-var", key, str(case[key])]
-        args += ["-var", "tend", str(case["tend"] * tend_scale)]
         t0 = time.time()
-        env = dict(os.environ, OMP_NUM_THREADS="1")
-        r = subprocess.run(args, cwd=d, env=env)
+        r = subprocess.run(args + extra, cwd=d, env=env)
         if r.returncode == 0:
             break
         unreadable = False

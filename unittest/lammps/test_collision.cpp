@@ -77,16 +77,23 @@ TEST(Collision, ResumeFromRestart)
 {
   const std::string vars = "variable res index quick\nvariable R1 index 0.5\nvariable R2 index 0.5\n"
                            "variable vimp index 20.0\nvariable b index 0.0\n";
-  auto last_row = [](const std::string &file) {
+  // the rows of a Q(t) file as scripts/collision_analysis.py reads them: a
+  // resumed run writes again the rows the interrupted run wrote after its
+  // restart step, and a row supersedes earlier rows at the same or a later time
+  auto rows = [](const std::string &file) {
     std::ifstream in(file);
-    std::string line, last;
-    while (std::getline(in, line))
-      if (!line.empty() && line[0] != '#') last = line;
-    std::istringstream s(last);
-    std::vector<double> v;
-    double x;
-    while (s >> x) v.push_back(x);
-    return v;
+    std::string line;
+    std::vector<std::vector<double>> q;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream s(line);
+      std::vector<double> v;
+      double x;
+      while (s >> x) v.push_back(x);
+      while (!q.empty() && q.back()[0] >= v[0]) q.pop_back();
+      q.push_back(v);
+    }
+    return q;
   };
   {
     Lmp l;
@@ -116,25 +123,12 @@ TEST(Collision, ResumeFromRestart)
     l.cmd(vars + "variable tend index 0.08\nvariable name index ssph_test_straight\n"
           "include " SSPH_EXAMPLES "/collisions/in.collision");
   }
-  const auto a = last_row("ssph_test_rs.q.dat"), b = last_row("ssph_test_straight.q.dat");
-  // Q(t) of the resumed run holds both parts: the rows the interrupted run
-  // wrote after its restart step are written again, and superseded as
-  // scripts/collision_analysis.py reads them, the times are the straight run's
-  auto times = [](const std::string &file) {
-    std::ifstream in(file);
-    std::string line;
-    std::vector<double> t;
-    while (std::getline(in, line))
-      if (!line.empty() && line[0] != '#') {
-        const double tk = std::stod(line);
-        while (!t.empty() && t.back() >= tk) t.pop_back();
-        t.push_back(tk);
-      }
-    return t;
-  };
-  const auto ta = times("ssph_test_rs.q.dat"), tb = times("ssph_test_straight.q.dat");
-  ASSERT_EQ(ta.size(), tb.size());
-  for (std::size_t k = 0; k < ta.size(); k++) EXPECT_NEAR(ta[k], tb[k], 1e-12) << "row " << k;
+  // Q(t) of the resumed run holds both parts: the straight run's times
+  const auto qa = rows("ssph_test_rs.q.dat"), qb = rows("ssph_test_straight.q.dat");
+  ASSERT_GT(qa.size(), 2u);
+  ASSERT_EQ(qa.size(), qb.size());
+  for (std::size_t k = 0; k < qa.size(); k++) EXPECT_NEAR(qa[k][0], qb[k][0], 1e-12) << "row " << k;
+  const auto &a = qa.back(), &b = qb.back();
   ASSERT_EQ(a.size(), 9u);
   ASSERT_EQ(b.size(), 9u);
   std::printf("resumed vs straight at t = %.4f: Q %.15g vs %.15g, rho %.15g vs %.15g\n", a[0], a[1], b[1], a[8], b[8]);
