@@ -106,7 +106,10 @@ REASONS = {
     "A_b0.4/outcome": "no ejecta: the joined, compacted remnant holds together",
     "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass) instead of "
                       "separating into half-spheres; tied to the compaction (stronger compacted material). "
-                      "At quick resolution no numerical variant separates them (doc/results_numerics.md)",
+                      "Not resolution: at fine resolution the joined remnant holds 65 % of the mass (73 / 69 / 65 % "
+                      "at quick / paper / fine), and only there do small fragments appear (2.3 % of the mass, as "
+                      "the paper's). At quick resolution no numerical variant separates them "
+                      "(doc/results_numerics.md)",
     "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction (remnant mean density "
                 "118-125 kg/m^3 in every variant). At quick resolution no numerical variant reaches 0.5: 0.22 "
                 "(always-on viscosity) to 0.42 (viscosity off; doc/results_numerics.md)",

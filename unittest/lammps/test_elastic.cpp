@@ -209,6 +209,35 @@ TEST(Elastic, SpinningSphereAngularMomentum)
   EXPECT_GT(drift[0], 100.0 * drift[1]);
 }
 
+// Angular momentum is exact only where the stress is isotropic: a body without
+// strength (pressure and viscosity only) has central pair forces, so a spinning,
+// shearing fluid ball keeps L to round-off; the same ball with a shear modulus
+// has non-central pair forces (S_i + S_j is anisotropic), and L changes by far
+// more than round-off (doc/pair_ssph.rst; the oblique collisions drift 1e-3..1e-2).
+TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
+{
+  const char *materials[2] = {"ice_fluid", "ice_elastic"};
+  double drift[2];
+  for (int m = 0; m < 2; m++) {
+    Lmp l;
+    l.cmd(ball(0.14, 0.5, "ssph", materials[m]));
+    // a rotation plus a shear: the ball deforms, neighbours change
+    l.cmd("variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
+          "velocity all set v_vx v_vy v_vz\n"
+          "fix dt all ssph/adjust_dt 0.3\n"
+          "run 0 post no");
+    const Eigen::Vector3d L0 = angular_momentum(l);
+    l.cmd("run 300 post no");
+    const Eigen::Vector3d L1 = angular_momentum(l);
+    drift[m] = (L1 - L0).norm() / L0.norm();
+    std::printf("spinning, shearing ball, %-11s: |dL|/|L| = %.3g\n", materials[m], drift[m]);
+  }
+  // measured: fluid 1.0e-15, elastic 1.6e-3; round-off of these sums over ~2000
+  // particles and 300 steps is ~1e-14
+  EXPECT_LT(drift[0], 1e-12);
+  EXPECT_GT(drift[1], 1e-8);
+}
+
 // Total energy (kinetic + elastic: compression u(rho) and shear S:S/(4 mu rho))
 // of two elastic spheres that collide and ring freely, without artificial
 // viscosity.  "off" and "consistent" pair the stress power with the force
