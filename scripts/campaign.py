@@ -99,13 +99,13 @@ REASONS = {
                "the radial von Mises return and 147 with the always-on viscosity (doc/results_numerics.md); "
                "fine resolution gives the same as quick and paper",
     "A_b0.0/outcome": "SPH bodies in contact act as one body; ours interpenetrate (11 % of the particles "
-                      "across the mid-plane at paper resolution), i.e. they merge. It halves with h (18.4 / 11.0 / 5.6 % at quick / "
-                      "paper / fine): a mixing layer of kernel width, tending to no penetration as h -> 0. At "
+                      "across the mid-plane at paper resolution), i.e. they merge. It halves with h "
+                      "(18.4 / 11.0 / 5.6 % at quick / paper / fine): a mixing layer of kernel width, tending to no penetration as h -> 0. At "
                       "quick resolution every numerical variant merges (5 % with the always-on viscosity, 32 % "
                       "with none; doc/results_numerics.md)",
     "A_b0.4/outcome": "no ejecta: the joined, compacted remnant holds together",
-    "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass at paper resolution) instead of "
-                      "separating into half-spheres; tied to the compaction (stronger compacted material). "
+    "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass at paper "
+                      "resolution) instead of separating into half-spheres; tied to the compaction (stronger compacted material). "
                       "Not resolution: at fine resolution the joined remnant holds 65 % of the mass (73 / 69 / 65 % "
                       "at quick / paper / fine), and only there do small fragments appear (2.3 % of the mass, as "
                       "the paper's). At quick resolution no numerical variant separates them "
