@@ -4,8 +4,11 @@
      q = rho pressure cs cl sxx syy szz sxy sxz syz vonmises nneigh corrected drho
          dsxx dsyy dszz dsxy dsxz dsyz (stress rates of the last evaluation)
          energy (elastic energy of the atom: m [u(rho) + S:S/(4 mu rho)])
-         rho0p phi branch sigma tensile yield (porous EOS: reference density,
-         rho/rho0, 0 elastic 1 compacting 2 tensile yield, Sigma(rho), T(rho), Y(rho))
+         phi yield (rho/rho0 and the yield stress Y(rho) of the material)
+         and the quantities of the equation of state (Eos::output_names):
+         rho0p (reference density; rho0 for the elastic EOS), and for sirono
+         branch (0 elastic 1 compacting 2 tensile yield), sigma, tensile
+         (Sigma(rho), T(rho)); 0 for a material whose EOS has no such quantity
          vmfactor wplastic (fix ssph/vonmises: last factor f, plastic work)
          rxx ryy rzz rxy rxz ryz (artificial stress R of pair ssph, 0 without it)
 ------------------------------------------------------------------------- */
@@ -18,7 +21,7 @@
 #include "force.h"
 #include "fix_ssph_vonmises.h"
 #include "pair_ssph.h"
-#include "physics/sirono.h"
+#include "physics/material.h"
 #include "physics/yield.h"
 #include "memory.h"
 #include "modify.h"
@@ -42,17 +45,24 @@ ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
       {"corrected", CORRECTED}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
       {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY},
-      {"rho0p", RHO0P}, {"phi", PHI}, {"branch", BRANCH}, {"sigma", SIGMA}, {"tensile", TENSILE},
-      {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}, {"rxx", RXX}, {"ryy", RYY},
-      {"rzz", RZZ}, {"rxy", RXY}, {"rxz", RXZ}, {"ryz", RYZ}};
+      {"phi", PHI}, {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}, {"rxx", RXX},
+      {"ryy", RYY}, {"rzz", RZZ}, {"rxy", RXY}, {"rxz", RXZ}, {"ryz", RYZ}};
+  const auto eos_all = ssph::eos_output_names();
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = names.find(arg[iarg]);
-    if (it == names.end())
-      error->all(FLERR, iarg,
-                 "Unknown compute ssph/atom quantity {} (rho pressure cs cl sxx syy szz sxy sxz "
-                 "syz vonmises nneigh corrected drho dsxx dsyy dszz dsxy dsxz dsyz energy rho0p phi "
-                 "branch sigma tensile yield vmfactor wplastic rxx ryy rzz rxy rxz ryz)", arg[iarg]);
-    which.push_back(it->second);
+    if (it != names.end()) {
+      which.push_back(it->second);
+      continue;
+    }
+    if (std::find(eos_all.begin(), eos_all.end(), arg[iarg]) == eos_all.end()) {
+      std::string known;
+      for (const auto &kv : names) known += " " + kv.first;
+      for (const auto &n : eos_all) known += " " + n;
+      error->all(FLERR, iarg, "Unknown compute ssph/atom quantity {} (known:{})", arg[iarg], known);
+    }
+    auto e = std::find(eos_names.begin(), eos_names.end(), arg[iarg]);
+    which.push_back(EOS_OUTPUT + static_cast<int>(e - eos_names.begin()));
+    if (e == eos_names.end()) eos_names.push_back(arg[iarg]);
   }
   peratom_flag = 1;
   size_peratom_cols = which.size() == 1 ? 0 : which.size();
@@ -76,6 +86,17 @@ void ComputeSSPHAtom::init()
   for (int q : which)
     if ((q == VMFACTOR || q == WPLASTIC) && !plastic)
       error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom vmfactor and wplastic require fix ssph/vonmises");
+  // where each EOS quantity sits among the outputs of each type's EOS
+  eos_index.assign(atom->ntypes + 1, std::vector<int>(eos_names.size(), -1));
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const auto *mat = pair->material(t);
+    if (!mat) continue;
+    const auto out = mat->eos->output_names();
+    for (std::size_t n = 0; n < eos_names.size(); n++) {
+      auto it = std::find(out.begin(), out.end(), eos_names[n]);
+      if (it != out.end()) eos_index[t][n] = static_cast<int>(it - out.begin());
+    }
+  }
 }
 
 // Values are those of the last force evaluation (rho is the current state).
@@ -109,23 +130,9 @@ double ComputeSSPHAtom::value(int q, int i) const
       const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
       return m * mat->specific_elastic_energy(fix->rho[i], fix->eos[i], ss);
     }
-    case RHO0P: {
-      const auto *mat = pair->material(atom->type[i]);
-      if (!mat) return 0.0;
-      return mat->sirono ? fix->eos[i][0] : mat->rho0;
-    }
     case PHI: {
       const auto *mat = pair->material(atom->type[i]);
       return mat ? fix->rho[i] / mat->rho0 : 0.0;
-    }
-    case BRANCH: {
-      const auto *mat = pair->material(atom->type[i]);
-      return (mat && mat->sirono) ? fix->eos[i][1] : 0.0;
-    }
-    case SIGMA: case TENSILE: {
-      const auto *mat = pair->material(atom->type[i]);
-      if (!mat || !mat->sirono) return 0.0;
-      return q == SIGMA ? mat->sirono->Sigma(fix->rho[i]) : mat->sirono->T(fix->rho[i]);
     }
     case YIELD: {
       const auto *mat = pair->material(atom->type[i]);
@@ -138,11 +145,14 @@ double ComputeSSPHAtom::value(int q, int i) const
       return r ? r[q - RXX] : 0.0;
     }
   }
-  return 0.0;
+  const int k = eos_index[atom->type[i]][q - EOS_OUTPUT];
+  return k < 0 ? 0.0 : pair->material(atom->type[i])->eos->output(k, fix->rho[i], fix->eos[i]);
 }
 
 void ComputeSSPHAtom::compute_peratom()
 {
+  if (!fix)    // e.g. lammps_gather() of a compute defined after the last run
+    error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom {} is used before a run initialised it", id);
   invoked_peratom = update->ntimestep;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;

@@ -13,6 +13,7 @@ ComputeStyle(ssph/atom,ComputeSSPHAtom);
 
 #include "compute.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -27,10 +28,13 @@ class ComputeSSPHAtom : public Compute {
 
  private:
   enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO,
-                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY,
-                  RHO0P, PHI, BRANCH, SIGMA, TENSILE, YIELD, VMFACTOR, WPLASTIC,
-                  RXX, RYY, RZZ, RXY, RXZ, RYZ };
+                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY, PHI, YIELD, VMFACTOR, WPLASTIC,
+                  RXX, RYY, RZZ, RXY, RXZ, RYZ, EOS_OUTPUT };
+  // which[k] < EOS_OUTPUT: a quantity of the package; EOS_OUTPUT + n: the
+  // quantity eos_names[n] of the equation of state (Eos::output_names)
   std::vector<int> which;
+  std::vector<std::string> eos_names;
+  std::vector<std::vector<int>> eos_index;    // [type][n]: index in the type's EOS outputs, -1: none
   int nmax;
   double *vec;
   double **arr;

@@ -21,10 +21,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), nmax_store(0),
-    rho(nullptr), S(nullptr), eos(nullptr), fsave(nullptr), vsave(nullptr), saved(nullptr), w(nullptr),
-    hd(nullptr), xprev(nullptr), fstress(nullptr), pressure(nullptr), cs(nullptr), cl(nullptr),
-    drho(nullptr), dS(nullptr), nneigh(nullptr), corrected(nullptr)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -38,6 +35,29 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   energy_local[0] = energy_local[1] = 0.0;
   create_attribute = 1;
 
+  // persistent state: the restart record holds the RESTART arrays in this order
+  using P = SSPHPerAtom;
+  const int grad = P::COMM_GRADIENT, force = P::COMM_FORCE;
+  peratom.add(rho, "ssph:rho", P::EXCHANGE | P::RESTART | grad | force);
+  peratom.add(S, 6, "ssph:S", P::EXCHANGE | P::RESTART);
+  peratom.add(eos, ssph::max_eos_state, "ssph:eos", P::EXCHANGE | P::RESTART);
+  peratom.add(fsave, 3, "ssph:fsave", P::EXCHANGE | P::RESTART);
+  peratom.add(vsave, 3, "ssph:vsave", P::EXCHANGE | P::RESTART);
+  peratom.add(saved, "ssph:saved", P::EXCHANGE | P::RESTART);
+  // per step: live from post_integrate (before the exchange) to the force evaluation
+  peratom.add(w, 3, "ssph:w", P::EXCHANGE | grad);
+  peratom.add(hd, 3, "ssph:hd", P::EXCHANGE | grad);
+  peratom.add(xprev, 3, "ssph:xprev", P::KEEP);
+  // transient, filled by the pair style
+  peratom.add(fstress, 9, "ssph:fstress", force);
+  peratom.add(pressure, "ssph:pressure", 0);
+  peratom.add(cs, "ssph:cs", force);
+  peratom.add(cl, "ssph:cl", force);
+  peratom.add(drho, "ssph:drho", 0);
+  peratom.add(dS, 6, "ssph:dS", 0);
+  peratom.add(nneigh, "ssph:nneigh", 0);
+  peratom.add(corrected, "ssph:corrected", 0);
+
   FixSSPH::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -48,23 +68,7 @@ FixSSPH::~FixSSPH()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(rho);
-  memory->destroy(S);
-  memory->destroy(eos);
-  memory->destroy(fsave);
-  memory->destroy(vsave);
-  memory->destroy(saved);
-  memory->destroy(w);
-  memory->destroy(hd);
-  memory->destroy(xprev);
-  memory->destroy(fstress);
-  memory->destroy(pressure);
-  memory->destroy(cs);
-  memory->destroy(cl);
-  memory->destroy(drho);
-  memory->destroy(dS);
-  memory->destroy(nneigh);
-  memory->destroy(corrected);
+  peratom.destroy(memory);
 }
 
 int FixSSPH::setmask()
@@ -187,109 +191,36 @@ void FixSSPH::final_integrate()
 
 void FixSSPH::grow_arrays(int nmax)
 {
-  memory->grow(rho, nmax, "ssph:rho");
-  memory->grow(S, nmax, 6, "ssph:S");
-  memory->grow(eos, nmax, ssph::max_eos_state, "ssph:eos");
-  memory->grow(fsave, nmax, 3, "ssph:fsave");
-  memory->grow(vsave, nmax, 3, "ssph:vsave");
-  memory->grow(saved, nmax, "ssph:saved");
-  memory->grow(w, nmax, 3, "ssph:w");
-  memory->grow(hd, nmax, 3, "ssph:hd");
-  memory->grow(xprev, nmax, 3, "ssph:xprev");
-  memory->grow(fstress, nmax, 9, "ssph:fstress");
-  memory->grow(pressure, nmax, "ssph:pressure");
-  memory->grow(cs, nmax, "ssph:cs");
-  memory->grow(cl, nmax, "ssph:cl");
-  memory->grow(drho, nmax, "ssph:drho");
-  memory->grow(dS, nmax, 6, "ssph:dS");
-  memory->grow(nneigh, nmax, "ssph:nneigh");
-  memory->grow(corrected, nmax, "ssph:corrected");
-  // transient values beyond the old size stay defined
-  for (int i = nmax_store; i < nmax; i++) {
-    pressure[i] = cs[i] = cl[i] = drho[i] = 0.0;
-    for (int k = 0; k < 6; k++) dS[i][k] = 0.0;
-    for (int k = 0; k < 9; k++) fstress[i][k] = 0.0;
-    for (int k = 0; k < 3; k++) xprev[i][k] = 0.0;
-    nneigh[i] = corrected[i] = 0;
-  }
-  nmax_store = nmax;
+  peratom.grow(memory, nmax);
 }
 
 void FixSSPH::copy_arrays(int i, int j, int)
 {
-  rho[j] = rho[i];
-  saved[j] = saved[i];
-  memcpy(S[j], S[i], 6 * sizeof(double));
-  memcpy(eos[j], eos[i], ssph::max_eos_state * sizeof(double));
-  memcpy(fsave[j], fsave[i], 3 * sizeof(double));
-  memcpy(vsave[j], vsave[i], 3 * sizeof(double));
-  memcpy(w[j], w[i], 3 * sizeof(double));
-  memcpy(hd[j], hd[i], 3 * sizeof(double));
-  memcpy(xprev[j], xprev[i], 3 * sizeof(double));
+  peratom.copy(i, j);
 }
 
 // New atoms (create_atoms after the fix): density unset (the pair sets rho0
 // and the EOS history of the atom's material), stress-free, at rest.
 void FixSSPH::set_arrays(int i)
 {
-  rho[i] = 0.0;
-  for (int k = 0; k < ssph::max_eos_state; k++) eos[i][k] = 0.0;
-  saved[i] = 0;
-  for (int k = 0; k < 6; k++) S[i][k] = 0.0;
-  for (int k = 0; k < 3; k++) {
-    fsave[i][k] = vsave[i][k] = w[i][k] = hd[i][k] = 0.0;
-    xprev[i][k] = atom->x[i][k];
-  }
+  peratom.set(i);
+  for (int k = 0; k < 3; k++) xprev[i][k] = atom->x[i][k];
 }
 
-// The persistent state, in the order of exchange and restart records:
-// rho, S(6), eos(max_eos_state), fsave(3), vsave(3), saved
-int FixSSPH::pack_state(int i, double *buf) const
-{
-  int m = 0;
-  buf[m++] = rho[i];
-  for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
-  for (int k = 0; k < ssph::max_eos_state; k++) buf[m++] = eos[i][k];
-  for (int k = 0; k < 3; k++) buf[m++] = fsave[i][k];
-  for (int k = 0; k < 3; k++) buf[m++] = vsave[i][k];
-  buf[m++] = saved[i];
-  return m;
-}
-
-int FixSSPH::unpack_state(int i, const double *buf)
-{
-  int m = 0;
-  rho[i] = buf[m++];
-  for (int k = 0; k < 6; k++) S[i][k] = buf[m++];
-  for (int k = 0; k < ssph::max_eos_state; k++) eos[i][k] = buf[m++];
-  for (int k = 0; k < 3; k++) fsave[i][k] = buf[m++];
-  for (int k = 0; k < 3; k++) vsave[i][k] = buf[m++];
-  saved[i] = static_cast<int>(buf[m++]);
-  return m;
-}
-
-// exchange: the persistent state plus w and hd, which live from
-// post_integrate (before the exchange) to the force evaluation
 int FixSSPH::pack_exchange(int i, double *buf)
 {
-  int m = pack_state(i, buf);
-  for (int k = 0; k < 3; k++) buf[m++] = w[i][k];
-  for (int k = 0; k < 3; k++) buf[m++] = hd[i][k];
-  return m;
+  return peratom.pack(SSPHPerAtom::EXCHANGE, i, buf);
 }
 
 int FixSSPH::unpack_exchange(int i, double *buf)
 {
-  int m = unpack_state(i, buf);
-  for (int k = 0; k < 3; k++) w[i][k] = buf[m++];
-  for (int k = 0; k < 3; k++) hd[i][k] = buf[m++];
-  return m;
+  return peratom.unpack(SSPHPerAtom::EXCHANGE, i, buf);
 }
 
 // restart record: count, then the persistent state
 int FixSSPH::pack_restart(int i, double *buf)
 {
-  buf[0] = 1 + pack_state(i, buf + 1);
+  buf[0] = 1 + peratom.pack(SSPHPerAtom::RESTART, i, buf + 1);
   return static_cast<int>(buf[0]);
 }
 
@@ -298,12 +229,13 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  unpack_state(nlocal, &extra[nlocal][m + 1]);
+  peratom.set(nlocal);
+  peratom.unpack(SSPHPerAtom::RESTART, nlocal, &extra[nlocal][m + 1]);
 }
 
 int FixSSPH::maxsize_restart()
 {
-  return 1 + 1 + 6 + ssph::max_eos_state + 3 + 3 + 1;
+  return 1 + peratom.size(SSPHPerAtom::RESTART);
 }
 
 int FixSSPH::size_restart(int)
@@ -313,8 +245,7 @@ int FixSSPH::size_restart(int)
 
 double FixSSPH::memory_usage()
 {
-  return (double) atom->nmax * (1 + 6 + ssph::max_eos_state + 3 + 3 + 3 + 3 + 3 + 9 + 4 + 6) * sizeof(double) +
-      (double) atom->nmax * 3 * sizeof(int);
+  return peratom.bytes(atom->nmax);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -12,8 +12,35 @@ FixStyle(ssph,FixSSPH);
 #define LMP_FIX_SSPH_H
 
 #include "fix.h"
+#include "ssph_peratom.h"
+
+namespace ssph {
+struct Material;
+}
 
 namespace LAMMPS_NS {
+
+// The contract between pair ssph and a plasticity fix (fix ssph/vonmises; a
+// new yield model, e.g. a pressure-dependent one, derives from it the same
+// way): after the elastic trial update of the deviatoric stress of an owned
+// atom of the fix's group, pair ssph calls plastic_return, before the forces.
+// The fix may scale S back to its yield surface and keeps its own tallies.
+struct SSPHStressPoint {
+  double rho;    // density after the step
+  double p;      // pressure of the equation of state at rho
+  double mu;     // shear modulus at rho
+  const ssph::Material *mat;
+};
+
+class SSPHPlasticity {
+ public:
+  // S: trial deviatoric stress in, returned stress out; S_old: at the start
+  // of the step (both xx yy zz xy xz yz)
+  virtual void plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) = 0;
+
+ protected:
+  ~SSPHPlasticity() = default;    // deleted as the Fix it is
+};
 
 // Owns the per-atom SPH state (density, deviatoric stress) and integrates
 // x, v with velocity Verlet, rho and S with the central-difference
@@ -57,13 +84,12 @@ class FixSSPH : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  int pack_state(int i, double *buf) const;
-  int unpack_state(int i, const double *buf);
+  // the per-atom arrays below, declared once (what each is, where it travels)
+  SSPHPerAtom peratom;
 
   // Per-atom arrays are public, as those of class Atom, for computes and tests.
   double dtv, dtf;
   double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
-  int nmax_store;
   // energy bookkeeping of this rank since the fix was defined (the pair adds
   // to it): [0] heat from the artificial viscosity, [1] work done by the
   // artificial stress.  Global vector f_ID[1], f_ID[2] = sums over ranks, so

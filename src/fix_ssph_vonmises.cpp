@@ -6,17 +6,22 @@
 #include "fix_ssph_vonmises.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
+#include "group.h"
+#include "pair_ssph.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+
+#include "physics/material.h"
 
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
 FixSSPHVonMises::FixSSPHVonMises(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), form(ssph::VonMisesForm::BENZ), factor(nullptr), wplastic(nullptr)
+    Fix(lmp, narg, arg), form(ssph::VonMisesForm::BENZ), warned(false)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -34,6 +39,11 @@ FixSSPHVonMises::FixSSPHVonMises(LAMMPS *lmp, int narg, char **arg) :
   }
   restart_peratom = 1;
   create_attribute = 1;
+  scalar_flag = 1;    // total plastic work of the group
+  extscalar = 1;
+  global_freq = 1;
+  peratom.add(factor, "ssph/vonmises:factor", SSPHPerAtom::EXCHANGE, 1.0);
+  peratom.add(wplastic, "ssph/vonmises:wplastic", SSPHPerAtom::EXCHANGE | SSPHPerAtom::RESTART);
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -44,67 +54,94 @@ FixSSPHVonMises::~FixSSPHVonMises()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(factor);
-  memory->destroy(wplastic);
+  peratom.destroy(memory);
 }
 
 void FixSSPHVonMises::init()
 {
   if (modify->get_fix_by_style("^ssph/vonmises$").size() > 1)
     error->all(FLERR, Error::NOLASTLINE, "There must be only one fix ssph/vonmises");
-  if (!force->pair || !force->pair_match("^ssph", 0))
-    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
+  auto *pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
+  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
+  // a fix whose atoms have no yield strength does nothing: say so once
+  if (warned) return;
+  int n[2] = {0, 0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      const auto *mat = pair->material(atom->type[i]);
+      n[0]++;
+      if (mat && mat->yield_strength(mat->rho0) >= 0.0) n[1]++;
+    }
+  MPI_Allreduce(n, all, 2, MPI_INT, MPI_SUM, world);
+  if (all[0] > 0 && all[1] == 0) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix ssph/vonmises: no atom of group {} has a material with a yield strength "
+                     "(yield_strength or eos sirono): the fix does nothing", group->names[igroup]);
+    warned = true;
+  }
+}
+
+void FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at)
+{
+  const auto ret = ssph::von_mises_return(form, S_old, S, at.mat->yield_strength(at.rho), at.mu, at.rho);
+  factor[i] = ret.factor;
+  if (ret.factor < 1.0) {
+    for (int k = 0; k < 6; k++) S[k] *= ret.factor;
+    wplastic[i] += (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]) * ret.work;
+  }
+}
+
+double FixSSPHVonMises::compute_scalar()
+{
+  double w = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) w += wplastic[i];
+  MPI_Allreduce(&w, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 void FixSSPHVonMises::grow_arrays(int nmax)
 {
-  memory->grow(factor, nmax, "ssph/vonmises:factor");
-  memory->grow(wplastic, nmax, "ssph/vonmises:wplastic");
+  peratom.grow(memory, nmax);
 }
 
 void FixSSPHVonMises::copy_arrays(int i, int j, int)
 {
-  factor[j] = factor[i];
-  wplastic[j] = wplastic[i];
+  peratom.copy(i, j);
 }
 
 void FixSSPHVonMises::set_arrays(int i)
 {
-  factor[i] = 1.0;
-  wplastic[i] = 0.0;
+  peratom.set(i);
 }
 
 int FixSSPHVonMises::pack_exchange(int i, double *buf)
 {
-  buf[0] = factor[i];
-  buf[1] = wplastic[i];
-  return 2;
+  return peratom.pack(SSPHPerAtom::EXCHANGE, i, buf);
 }
 
 int FixSSPHVonMises::unpack_exchange(int i, double *buf)
 {
-  factor[i] = buf[0];
-  wplastic[i] = buf[1];
-  return 2;
+  return peratom.unpack(SSPHPerAtom::EXCHANGE, i, buf);
 }
 
 int FixSSPHVonMises::pack_restart(int i, double *buf)
 {
-  buf[0] = 2;
-  buf[1] = wplastic[i];
-  return 2;
+  buf[0] = 1 + peratom.pack(SSPHPerAtom::RESTART, i, buf + 1);
+  return static_cast<int>(buf[0]);
 }
 
+// the factor of a restarted atom is 1 until its first stress update
 void FixSSPHVonMises::unpack_restart(int nlocal, int nth)
 {
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  wplastic[nlocal] = extra[nlocal][m + 1];
-  factor[nlocal] = 1.0;
+  peratom.set(nlocal);
+  peratom.unpack(SSPHPerAtom::RESTART, nlocal, &extra[nlocal][m + 1]);
 }
 
 double FixSSPHVonMises::memory_usage()
 {
-  return (double) atom->nmax * 2 * sizeof(double);
+  return peratom.bytes(atom->nmax);
 }

@@ -7,12 +7,10 @@
 #include "pair_ssph.h"
 
 #include "fix_ssph.h"
-#include "fix_ssph_vonmises.h"
 #include "physics/artificial_stress.h"
 #include "physics/correction.h"
 #include "physics/hooke.h"
 #include "physics/voigt.h"
-#include "physics/yield.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -26,6 +24,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -36,14 +35,15 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), R(nullptr),
-    fix(nullptr), plastic(nullptr), dt_cfl(0.0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
+    fix(nullptr), plastic(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
+    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;
   one_coeff = 1;
   manybody_flag = 1;
-  comm_forward = 18;    // max of the two stages (7 and 12, + 6 with artificial stress)
-  comm_reverse = 16;
+  comm_forward = 0;          // set by init_style from fix ssph's table
+  comm_reverse = 9 + 6 + 1;  // G, B, neighbour count
 }
 
 PairSSPH::~PairSSPH()
@@ -147,7 +147,8 @@ void PairSSPH::coeff(int narg, char **arg)
                "'pair_coeff * * <file> <material per type ({})> h <h per type or one h>'", ntypes);
   // "* *" is enforced by LAMMPS for one_coeff styles
 
-  // read the material file on rank 0 and broadcast its text
+  // read the material file on rank 0 and broadcast its text; LAMMPS's
+  // open_potential checks its UNITS: tag against the unit style in use
   matfile = arg[2];
   std::string text;
   if (comm->me == 0) {
@@ -169,9 +170,6 @@ void PairSSPH::coeff(int narg, char **arg)
   } catch (ssph::MaterialError &e) {
     error->all(FLERR, "SSPH material file {}: {}", matfile, e.what());
   }
-  if (file.units != update->unit_style)
-    error->all(FLERR, "SSPH material file {} is in {} units but {} units are in use", matfile,
-               file.units, update->unit_style);
 
   materials.clear();
   type2mat.assign(ntypes + 1, -1);
@@ -223,14 +221,58 @@ void PairSSPH::init_style()
                "Pair style ssph requires fix ssph (it holds the per-atom SPH state)");
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
+  comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
+                          fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 6 : 0));
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
-  auto vm = modify->get_fix_by_style("^ssph/vonmises$");
-  plastic = vm.empty() ? nullptr : dynamic_cast<FixSSPHVonMises *>(vm.front());
+  plastic = nullptr;
+  for (auto *ifix : modify->get_fix_list()) {
+    auto *p = dynamic_cast<SSPHPlasticity *>(ifix);
+    if (!p) continue;
+    if (plastic)
+      error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: only one plasticity fix may be defined (found {})",
+                 ifix->id);
+    plastic = p;
+    plastic_groupbit = ifix->groupbit;
+  }
   neighbor->add_request(this);
+  warn_scene();
 
   const int n = atom->ntypes + 1;
   kernel.assign(n * n, ssph::CubicSpline(domain->dimension, 1.0));
+}
+
+// WARNINGs (once) for a scene that misses what its materials need or whose
+// neighbour skin cannot keep the lists for more than a step.
+void PairSSPH::warn_scene()
+{
+  double hmin = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (type2mat[t] >= 0 && (hmin == 0.0 || htype[t] < hmin)) hmin = htype[t];
+  if (!warned_skin && comm->me == 0 && neighbor->skin < 0.1 * hmin) {
+    error->warning(FLERR, "Pair style ssph: the neighbor skin {} is tiny against the smoothing length h = {} "
+                   "(kernel support {}): the lists are rebuilt nearly every step; a skin of about 0.2 h is "
+                   "typical", neighbor->skin, hmin, 2.0 * hmin);
+    warned_skin = true;
+  }
+  if (warned_plastic) return;
+  // atoms of a material with a yield strength outside the plasticity fix's group
+  std::vector<int> count(materials.size(), 0), all(materials.size(), 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int m = type2mat[atom->type[i]];
+    if (m >= 0 && materials[m].yield_strength(materials[m].rho0) >= 0.0 &&
+        !(plastic && (atom->mask[i] & plastic_groupbit)))
+      count[m]++;
+  }
+  MPI_Allreduce(count.data(), all.data(), count.size(), MPI_INT, MPI_SUM, world);
+  for (std::size_t m = 0; m < materials.size(); m++)
+    if (all[m] > 0) {
+      if (comm->me == 0)
+        error->warning(FLERR, "Pair style ssph: material {} has a yield strength, but {} of its atoms are in "
+                       "no plasticity fix (fix ssph/vonmises): they stay elastic at any stress",
+                       materials[m].name, all[m]);
+      warned_plastic = true;
+    }
 }
 
 double PairSSPH::init_one(int i, int j)
@@ -269,6 +311,15 @@ void PairSSPH::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   int *type = atom->type;
+
+  // lists rebuilt on every step for long: the skin is too small for the motion
+  rebuilds_in_row = neighbor->ago == 0 ? rebuilds_in_row + 1 : 0;
+  if (rebuilds_in_row == 100 && !warned_rebuild) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Pair style ssph: the neighbor lists were rebuilt on each of the last 100 steps; "
+                     "the skin {} is small for the distance the particles move per step", neighbor->skin);
+    warned_rebuild = true;
+  }
 
   // atoms new to the fix start at the rest state of their material
   for (int i = 0; i < nlocal; i++) {
@@ -451,8 +502,10 @@ void PairSSPH::update_state()
       }
       const Eigen::Matrix3d Sold = ssph::sym_from6(s);
       if (dt > 0.0) {
+        double s_old[6];
+        for (int k = 0; k < 6; k++) s_old[k] = s[k];
         ssph::sym_to6(ssph::jaumann_stress_update(L, Sold, mu, dt), s);
-        if (plastic && (atom->mask[i] & plastic->groupbit)) limit_stress(i, s, Sold, r, mu, *mat);
+        if (plastic && (atom->mask[i] & plastic_groupbit)) plastic->plastic_return(i, s, s_old, {r, p, mu, mat});
         ssph::sym_to6((ssph::sym_from6(s) - Sold) / dt, ds);
       } else {
         ssph::sym_to6(ssph::jaumann_stress_rate(L, Sold, mu), ds);
@@ -475,32 +528,6 @@ void PairSSPH::update_state()
       ssph::sym_to6(ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim), R[i]);
   }
   strain_rate_max = srmax;
-}
-
-// von Mises: S -> f S with the yield stress of the material at density r.
-// The plastic work of the step is the stress power of the forces, with the
-// step's mean stress (S_old + f S_trial)/2 on the deviatoric strain increment
-// (S_trial - S_old)/(2 mu), less the change of the shear energy
-// S:S/(4 mu rho):  m (1 - f) (S_old:S_trial + f S_trial:S_trial)/(4 mu rho).
-// (The elastic energy given up by the return, m (1 - f^2) S_trial:S_trial/(4 mu rho),
-// is the same to first order but overcounts by O(mu deps^2) per step where
-// particle-scale strain oscillations yield every step: +58 % of the kinetic
-// energy in 0.1 s on the plastic spheres of doc/validation.md, halving with
-// the time step.)
-void PairSSPH::limit_stress(int i, double *s, const Eigen::Matrix3d &Sold, double r, double mu,
-                            const ssph::Material &mat)
-{
-  const double Y = mat.yield_strength(r);
-  if (Y < 0.0) return;    // a material without yield limit stays elastic
-  const double J2 = ssph::second_invariant(s);
-  const double f = ssph::von_mises_factor(plastic->form, J2, Y);
-  plastic->factor[i] = f;
-  if (f < 1.0) {
-    const double old_trial = (Sold * ssph::sym_from6(s)).trace();    // S_old : S_trial
-    for (int k = 0; k < 6; k++) s[k] *= f;
-    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    plastic->wplastic[i] += m * (1.0 - f) * (old_trial + f * 2.0 * J2) / (4.0 * mu * r);
-  }
 }
 
 template <int NEWTON, int ART> void PairSSPH::force_pass()
@@ -601,6 +628,8 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
         f[j][1] -= fy;
         f[j][2] -= fz;
       }
+      // virial of the pair force (global with newton off, per atom): compute stress/atom
+      if (vflag_either) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
 
       // time step: signal speed of the pair
       const double approach = vdotx < 0.0 ? -vdotx / r : 0.0;
@@ -618,41 +647,31 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
 
 /* ---------------------------------------------------------------------- */
 
+// forward communication: the fix's arrays of the stage (SSPHPerAtom::COMM_*),
+// and the artificial stress of the pair before the force pass
 int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
+  const int stage = comm_stage == 0 ? SSPHPerAtom::COMM_GRADIENT : SSPHPerAtom::COMM_FORCE;
+  const bool art = comm_stage == 1 && as_eps > 0.0;
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int j = list[ii];
-    buf[m++] = fix->rho[j];
-    if (comm_stage == 0) {
-      for (int k = 0; k < 3; k++) buf[m++] = fix->w[j][k];
-      for (int k = 0; k < 3; k++) buf[m++] = fix->hd[j][k];
-    } else {
-      buf[m++] = fix->cs[j];
-      buf[m++] = fix->cl[j];
-      for (int k = 0; k < 9; k++) buf[m++] = fix->fstress[j][k];
-      if (as_eps > 0.0)
-        for (int k = 0; k < 6; k++) buf[m++] = R[j][k];
-    }
+    m += fix->peratom.pack(stage, j, buf + m);
+    if (art)
+      for (int k = 0; k < 6; k++) buf[m++] = R[j][k];
   }
   return m;
 }
 
 void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
 {
+  const int stage = comm_stage == 0 ? SSPHPerAtom::COMM_GRADIENT : SSPHPerAtom::COMM_FORCE;
+  const bool art = comm_stage == 1 && as_eps > 0.0;
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    fix->rho[i] = buf[m++];
-    if (comm_stage == 0) {
-      for (int k = 0; k < 3; k++) fix->w[i][k] = buf[m++];
-      for (int k = 0; k < 3; k++) fix->hd[i][k] = buf[m++];
-    } else {
-      fix->cs[i] = buf[m++];
-      fix->cl[i] = buf[m++];
-      for (int k = 0; k < 9; k++) fix->fstress[i][k] = buf[m++];
-      if (as_eps > 0.0)
-        for (int k = 0; k < 6; k++) R[i][k] = buf[m++];
-    }
+    m += fix->peratom.unpack(stage, i, buf + m);
+    if (art)
+      for (int k = 0; k < 6; k++) R[i][k] = buf[m++];
   }
 }
 

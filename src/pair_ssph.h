@@ -77,7 +77,10 @@ class PairSSPH : public Pair {
   double **R;    // artificial stress R_i (symmetric, as B), only with as_eps > 0
 
   class FixSSPH *fix;
-  class FixSSPHVonMises *plastic;    // nullptr: no plasticity (elastic materials)
+  class SSPHPlasticity *plastic;    // plasticity fix (fix ssph/vonmises); nullptr: none
+  int plastic_groupbit;
+  bool warned_skin, warned_plastic, warned_rebuild;    // each WARNING once
+  int rebuilds_in_row;                                 // steps in a row with new neighbour lists
 
   // time-step limits of the last evaluation (this rank)
   double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
@@ -87,9 +90,9 @@ class PairSSPH : public Pair {
   int comm_stage;    // which forward communication: 0 gradient pass, 1 force pass
 
   void allocate();
+  void warn_scene();
   template <int NEWTON, int CORR> void gradient_pass();
   void update_state();
-  void limit_stress(int i, double *s, const Eigen::Matrix3d &Sold, double r, double mu, const ssph::Material &mat);
   template <int NEWTON, int ART> void force_pass();
 };
 

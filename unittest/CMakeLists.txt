@@ -8,7 +8,8 @@ add_executable(test_physics
   physics/test_hooke.cpp
   physics/test_eos_material.cpp
   physics/test_sirono.cpp
-  physics/test_artificial_stress.cpp)
+  physics/test_artificial_stress.cpp
+  physics/test_yield.cpp)
 target_link_libraries(test_physics PRIVATE ssph_physics GTest::gtest_main)
 gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 
@@ -17,11 +18,12 @@ add_library(ssph_lammps_test_main STATIC lammps/main.cpp)
 target_link_libraries(ssph_lammps_test_main PUBLIC lammps GTest::gtest)
 add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps/test_porous.cpp
   lammps/test_collision.cpp
-  lammps/test_validation.cpp)
+  lammps/test_validation.cpp
+  golden/test_golden.cpp)
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
-  SSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
+  SSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples" SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so" Eigen3::Eigen)
 set_target_properties(test_lammps PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_lammps ssphplugin)
@@ -29,10 +31,11 @@ gtest_discover_tests(test_lammps PROPERTIES LABELS lammps DISCOVERY_TIMEOUT 60)
 
 # layer 3: MPI runs (2 ranks)
 find_package(MPI REQUIRED COMPONENTS CXX)
-add_executable(test_mpi mpi/test_mpi.cpp)
+add_executable(test_mpi mpi/test_mpi.cpp golden/test_golden.cpp)
 target_include_directories(test_mpi PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_mpi PRIVATE
-  SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials")
+  SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
+  SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(test_mpi PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so")
 set_target_properties(test_mpi PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_mpi ssphplugin)
@@ -41,6 +44,12 @@ add_test(NAME mpi.OneVsTwoRanks
           $<TARGET_FILE:test_mpi> --gtest_filter=MPI.*)
 # Open MPI refuses to run as root (CI runs as root) unless told it may.
 set_tests_properties(mpi.OneVsTwoRanks PROPERTIES LABELS mpi TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+# the golden regression scenes on 2 ranks (golden/golden.h)
+add_test(NAME mpi.Golden
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+          $<TARGET_FILE:test_mpi> --gtest_filter=Scenes/Golden.*)
+set_tests_properties(mpi.Golden PROPERTIES LABELS mpi TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 
 # the collision campaign on a tiny scene (Debian's python3 with numpy and matplotlib)

@@ -4,11 +4,14 @@
 // (murnaghan_n must differ from 1)
 // The porous Sirono EOS plugs into the same interface; per-particle history
 // (e.g. the reference density rho0') lives in `state` (at most
-// max_eos_state values, stored by fix ssph).
+// max_eos_state values, stored by fix ssph), named by output_names().
+// The elastic EOS have no history; their reference density rho0p is rho0.
 #pragma once
 
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace ssph {
 
@@ -26,6 +29,14 @@ class Eos {
   virtual double bulk_modulus(double rho) const = 0;
   // Specific compression energy u(rho) = int_{rho0}^{rho} p/rho'^2 drho' (elastic EOS).
   virtual double specific_energy(double rho, const double *state) const = 0;
+  // von Mises yield stress the model implies at rho (porous models); < 0: none.
+  virtual double yield_strength(double /*rho*/) const { return -1.0; }
+  // Per-atom quantities of the model, its history first, by name (for
+  // compute ssph/atom), and their values at rho with history `state`.
+  virtual std::vector<std::string> output_names() const { return {"rho0p"}; }
+  virtual double output(int k, double /*rho*/, const double * /*state*/) const { return k == 0 ? rho0() : 0.0; }
+  // reference (stress-free) density of the initial state
+  virtual double rho0() const = 0;
 };
 
 class LinearEos final : public Eos {
@@ -42,6 +53,7 @@ class LinearEos final : public Eos {
     const double phi = rho / rho0_;
     return K_ / rho0_ * (std::log(phi) + 1.0 / phi - 1.0);
   }
+  double rho0() const override { return rho0_; }
 
  private:
   double rho0_, K_, c_;
@@ -64,6 +76,7 @@ class MurnaghanEos final : public Eos {
     const double phi = rho / rho0_;
     return K0_ / (n_ * rho0_) * ((std::pow(phi, n_ - 1.0) - 1.0) / (n_ - 1.0) + 1.0 / phi - 1.0);
   }
+  double rho0() const override { return rho0_; }
 
  private:
   double rho0_, K0_, n_;

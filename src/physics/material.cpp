@@ -2,6 +2,7 @@
 
 #include "sirono.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -135,8 +136,7 @@ Material make_material(const MaterialSpec &spec)
     q.rho_s = positive("solid_density", need("solid_density"));
     if (!(q.rho_s > m.rho0))
       fail("material " + spec.name + ": solid_density must exceed density", spec.lines.at("solid_density"));
-    m.sirono = std::make_shared<SironoEos>(q);
-    m.eos = m.sirono;
+    m.eos = std::make_shared<SironoEos>(q);
   } else {
     fail("material " + spec.name + ": unknown eos '" + eos + "' (linear, murnaghan, sirono)",
          spec.lines.at("eos"));
@@ -150,12 +150,12 @@ Material make_material(const MaterialSpec &spec)
     m.shear_ratio = positive("shear_ratio", number(spec, "shear_ratio"));
   }
   if (has("yield_strength")) {
-    if (m.sirono)
-      fail("material " + spec.name + ": eos sirono sets Y = sqrt(2 T Sigma/3); yield_strength is not used",
+    if (m.eos->yield_strength(m.rho0) >= 0.0)
+      fail("material " + spec.name + ": eos " + eos + " sets Y = sqrt(2 T Sigma/3); yield_strength is not used",
            spec.lines.at("yield_strength"));
     m.yield = positive("yield_strength", number(spec, "yield_strength"));
   }
-  if ((m.sirono || m.yield > 0.0) && !m.has_strength())
+  if (m.yield_strength(m.rho0) >= 0.0 && !m.has_strength())
     fail("material " + spec.name + ": a yield strength needs shear_modulus or shear_ratio", spec.line);
   m.av_alpha = nonneg("av_alpha", 1.0);
   m.av_beta = nonneg("av_beta", 0.0);
@@ -166,10 +166,17 @@ Material make_material(const MaterialSpec &spec)
   return m;
 }
 
-double Material::yield_strength(double rho) const
+std::vector<std::string> eos_output_names()
 {
-  if (sirono) return std::sqrt(2.0 * sirono->T(rho) * sirono->Sigma(rho) / 3.0);
-  return yield > 0.0 ? yield : -1.0;
+  const SironoParams q{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 2.0};
+  const std::shared_ptr<const Eos> kinds[] = {std::make_shared<LinearEos>(1.0, 1.0),
+                                              std::make_shared<MurnaghanEos>(1.0, 1.0, 2.0),
+                                              std::make_shared<SironoEos>(q)};
+  std::vector<std::string> all;
+  for (const auto &e : kinds)
+    for (const auto &n : e->output_names())
+      if (std::find(all.begin(), all.end(), n) == all.end()) all.push_back(n);
+  return all;
 }
 
 }    // namespace ssph

@@ -43,8 +43,6 @@ struct MaterialFile {
   std::map<std::string, MaterialSpec> materials;
 };
 
-class SironoEos;
-
 struct Material {
   std::string name;
   double rho0 = 0.0;
@@ -54,15 +52,19 @@ struct Material {
   double av_alpha = 1.0;
   double av_beta = 0.0;
   std::shared_ptr<const Eos> eos;
-  std::shared_ptr<const SironoEos> sirono;    // set if the EOS is Sirono's
 
   bool has_strength() const { return mu > 0.0 || shear_ratio > 0.0; }
   double shear_modulus(double rho) const
   {
     return shear_ratio > 0.0 ? shear_ratio * eos->bulk_modulus(rho) : mu;
   }
-  // von Mises yield stress at density rho; a negative value means "no yield limit"
-  double yield_strength(double rho) const;
+  // von Mises yield stress at density rho (the EOS's if it implies one, else
+  // the constant yield_strength); a negative value means "no yield limit"
+  double yield_strength(double rho) const
+  {
+    const double y = eos->yield_strength(rho);
+    return y >= 0.0 ? y : (yield > 0.0 ? yield : -1.0);
+  }
   // elastic energy per unit mass: compression u(rho) plus shear S:S/(4 mu rho)
   double specific_elastic_energy(double rho, const double *state, double SS) const
   {
@@ -81,5 +83,9 @@ MaterialFile parse_material_file(const std::string &text);
 
 // Validate a parsed block and build the material; throws MaterialError.
 Material make_material(const MaterialSpec &spec);
+
+// The names of the per-atom quantities of every equation of state that
+// make_material can build (Eos::output_names), each once.
+std::vector<std::string> eos_output_names();
 
 }    // namespace ssph

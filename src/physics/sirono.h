@@ -91,6 +91,22 @@ class SironoEos final : public Eos {
   }
 
   double bulk_modulus(double rho) const override { return K(rho); }
+  double rho0() const override { return q_.rho0; }
+  // the paper's von Mises yield stress of the porous material, Y = sqrt(2 Sigma T / 3)
+  double yield_strength(double rho) const override { return std::sqrt(2.0 * T(rho) * Sigma(rho) / 3.0); }
+  // history (rho0', branch: 0 elastic, 1 compacting, 2 tensile yield), then
+  // the strengths at rho
+  std::vector<std::string> output_names() const override { return {"rho0p", "branch", "sigma", "tensile"}; }
+  double output(int k, double rho, const double *state) const override
+  {
+    switch (k) {
+      case 0: return state[0];
+      case 1: return state[1];
+      case 2: return Sigma(rho);
+      case 3: return T(rho);
+    }
+    return 0.0;
+  }
 
   // Compression energy along the current elastic line (what unloading would
   // return); the plastic work is not part of it.

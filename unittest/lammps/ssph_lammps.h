@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,12 +23,13 @@ namespace ssph_test {
 
 class Lmp {
  public:
-  explicit Lmp(MPI_Comm comm = MPI_COMM_WORLD, bool echo = false)
+  // log: a log file to write (e.g. to read the WARNINGs of a run), or none
+  explicit Lmp(MPI_Comm comm = MPI_COMM_WORLD, bool echo = false, const std::string &log = "none")
   {
     // scripts name material files as LAMMPS users do ("ice.ssph"): find them
     // in the package's potentials/ folder
     setenv("LAMMPS_POTENTIALS", SSPH_POTENTIALS, 0);
-    std::vector<const char *> args = {"ssph_test", "-log", "none", "-nocite"};
+    std::vector<const char *> args = {"ssph_test", "-log", log.c_str(), "-nocite"};
     if (!echo) {
       args.push_back("-screen");
       args.push_back("none");
@@ -93,6 +95,22 @@ inline std::string two_spheres(double a, double R, double vx, double vy, double 
                 "velocity left set %g %g 0 units box\nvelocity right set %g %g 0 units box\n",
                 a, -R - 0.6 * a, R, R + 0.6 * a, dy, dz, R, 100.0 * a * a * a / 4.0, vx, vy, -vx, -vy);
   return buf;
+}
+
+// The WARNING lines that running `lines` in a new instance writes to its log.
+inline std::string warnings_of(const std::string &lines)
+{
+  const std::string file = "ssph_test_warnings.log";
+  {
+    Lmp l(MPI_COMM_WORLD, false, file);
+    l.cmd(lines);
+  }
+  std::ifstream in(file);
+  std::string line, w;
+  while (std::getline(in, line))
+    if (line.find("WARNING") != std::string::npos) w += line + "\n";
+  std::remove(file.c_str());
+  return w;
 }
 
 // max |a - b| / max |a|

@@ -26,12 +26,40 @@ using ssph_test::Lmp;
 TEST(Collision, ReducedHeadOn)
 {
   const std::string name = "ssph_test_collision";
+  double img[3];
   {
     Lmp l;
     l.cmd("variable res index quick\nvariable R1 index 0.5\nvariable R2 index 0.5\n"
           "variable vimp index 20.0\nvariable b index 0.0\nvariable tend index 0.1\n"
           "variable name index " + name + "\ninclude " SSPH_EXAMPLES "/collisions/in.collision");
+    img[0] = l.variable("img_lo");
+    img[1] = l.variable("img_mid");
+    img[2] = l.variable("img_hi");
   }
+  // the picture's colour range: 0.9 rho0, rho0 of the material (ice.ssph:
+  // 100 kg/m^3 = 0.1 g/cm^3) and the largest density of the end state
+  double rho_max = 0.0;
+  {
+    std::ifstream dump(name + ".final.dump");
+    std::string line;
+    bool atoms = false;
+    while (std::getline(dump, line)) {
+      if (line.rfind("ITEM: ATOMS", 0) == 0) {
+        atoms = true;
+        continue;
+      }
+      if (!atoms) continue;
+      std::istringstream s(line);
+      double v[10];
+      for (double &x : v) s >> x;
+      rho_max = std::max(rho_max, v[9]);    // id type mass x y z vx vy vz rho
+    }
+  }
+  std::printf("picture colours: %.6g %.6g %.6g g/cm^3, largest density %.6g kg/m^3\n", img[0], img[1], img[2], rho_max);
+  EXPECT_NEAR(img[1], 0.1, 1e-12);
+  EXPECT_NEAR(img[0], 0.09, 1e-12);
+  EXPECT_GT(rho_max, 110.0);    // compacted beyond 1.1 rho0: the top colour is the data's
+  EXPECT_NEAR(img[2], 1e-3 * rho_max, 1e-5 * img[2]);    // the dump prints 6 digits
   std::ifstream in(name + ".q.dat");
   ASSERT_TRUE(in.good());
   std::string line;

@@ -55,6 +55,7 @@ TEST(Plugin, RegistersStyles)
   EXPECT_EQ(l.lmp->force->pair_map->count("ssph"), 1u);
   EXPECT_EQ(l.lmp->modify->fix_map->count("ssph"), 1u);
   EXPECT_EQ(l.lmp->modify->fix_map->count("ssph/adjust_dt"), 1u);
+  EXPECT_EQ(l.lmp->modify->fix_map->count("ssph/vonmises"), 1u);
   EXPECT_EQ(l.lmp->modify->compute_map->count("ssph/atom"), 1u);
 }
 
@@ -297,10 +298,11 @@ TEST(Elastic, RotatingPrestressedBody)
                 w(1), w(2), w(2), w(0), w(0), w(1));
   l.cmd(buf);
   // static_cast: the plugin is dlopen-ed, its type info is not linked here
+  // (a null or foreign fix would make the cast wrong: check id and style first)
   auto *base = l.lmp->modify->get_fix_by_id("state");
+  ASSERT_NE(base, nullptr);
   ASSERT_STREQ(base->style, "ssph");
   auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(base);
-  ASSERT_NE(fix, nullptr);
   Eigen::Matrix3d S0;
   S0 << 1.0, 0.4, -0.3, 0.4, -0.2, 0.6, -0.3, 0.6, -0.8;
   S0 *= 1e3;
@@ -458,6 +460,36 @@ TEST(Elastic, RestartContinuesExactly)
   for (std::size_t i = 0; i < s.size(); i += 7) smax = std::max(smax, std::fabs(s[i + 1]));
   EXPECT_GT(smax, 100.0);
   std::remove(file.c_str());
+}
+
+// The per-atom virial (compute stress/atom) of the pair forces sums to the
+// global one (compute pressure ... virial times the volume), with newton on
+// (global from f.r, per atom from the pairs) and off (both from the pairs,
+// half per side).  Bound 1e-12 of the largest component: the two differ only
+// in summation order.  Without the pair's tally the per-atom sum is 0.
+TEST(Elastic, PerAtomVirialSumsToGlobal)
+{
+  for (const std::string newton : {"on", "off"}) {
+    Lmp l;
+    l.cmd("newton " + newton + "\n" + collision_scene() + collision_styles() +
+          "compute sa all stress/atom NULL virial\ncompute pv all pressure NULL virial\n"
+          "compute sum all reduce sum c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]\n"
+          "thermo_style custom step vol c_pv[1] c_pv[2] c_pv[3] c_pv[4] c_pv[5] c_pv[6] c_sum[1] c_sum[2] "
+          "c_sum[3] c_sum[4] c_sum[5] c_sum[6]\nthermo 50\nrun 200 post no");
+    double global[6], peratom[6], scale = 0.0, diff = 0.0;
+    for (int k = 0; k < 6; k++) {
+      l.cmd("variable g" + std::to_string(k) + " equal c_pv[" + std::to_string(k + 1) + "]*vol\n" +
+            "variable a" + std::to_string(k) + " equal -c_sum[" + std::to_string(k + 1) + "]");
+      global[k] = l.variable("g" + std::to_string(k));
+      peratom[k] = l.variable("a" + std::to_string(k));
+      scale = std::max(scale, std::fabs(global[k]));
+      diff = std::max(diff, std::fabs(global[k] - peratom[k]));
+    }
+    std::printf("newton %s: virial xx %.6g (global) %.6g (sum per atom), max difference %.3g of %.3g\n",
+                newton.c_str(), global[0], peratom[0], diff, scale);
+    EXPECT_GT(scale, 1.0) << "the bodies are in contact: the virial is not zero";
+    EXPECT_LT(diff, 1e-12 * scale);
+  }
 }
 
 // An isolated particle and an isolated pair: the correction falls back to the

@@ -79,6 +79,8 @@ TEST(Errors, MaterialFile)
   const std::string miss = write_file("ssph_test_missing.ssph",
       "# UNITS: si\nmaterial bad\n density 100\n bulk_modulus 6e5\nend\n");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + miss + " bad bad h 0.1", "missing 'eos'");
+  // the UNITS: tag is checked by LAMMPS's utils::open_potential, which the
+  // pair uses to open the file (a plain fopen would let this file through)
   const std::string units = write_file("ssph_test_units.ssph",
       "# UNITS: cgs\nmaterial bad\n density 0.1\n eos linear\n bulk_modulus 6e6\nend\n");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + units + " bad bad h 0.1",
@@ -110,4 +112,37 @@ TEST(Errors, AdjustDtAndCompute)
                "Fix ssph/adjust_dt requires pair style ssph");
   EXPECT_ERROR("compute c all ssph/atom temperature", "Unknown compute ssph/atom quantity temperature");
   EXPECT_ERROR("compute c all ssph/atom", "Illegal compute ssph/atom command: missing argument");
+}
+
+// A scene that misses what its materials need, or whose neighbour skin
+// cannot keep the lists, gets a WARNING that names the material or the skin.
+TEST(Warnings, MissingModelAndSkin)
+{
+  using ssph_test::warnings_of;
+  const std::string ice = SSPH_POTENTIALS "/ice.ssph";
+  const std::string base = std::string(box) + "create_atoms 2 single 0.55 0.5 0.5 units box\nneighbor 0.02 nsq\n";
+  // every Sirono material has a yield strength: outside fix ssph/vonmises it stays elastic
+  auto w = warnings_of(base + "pair_style ssph\npair_coeff * * " + ice + " ice ice_600_600 h 0.1\n"
+                       "group two type 2\nfix s all ssph\nfix y two ssph/vonmises\nrun 0 post no");
+  EXPECT_NE(w.find("material ice has a yield strength, but 1 of its atoms are in no plasticity fix"),
+            std::string::npos) << w;
+  EXPECT_EQ(w.find("ice_600_600 has a yield"), std::string::npos) << w;
+  // with the fix on all atoms: no warning; the reverse: the fix on atoms without strength
+  w = warnings_of(base + "pair_style ssph\npair_coeff * * " + ice + " ice ice_600_600 h 0.1\n"
+                  "fix s all ssph\nfix y all ssph/vonmises\nrun 0 post no");
+  EXPECT_EQ(w.find("yield strength"), std::string::npos) << w;
+  w = warnings_of(base + "pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_fluid h 0.1\n"
+                  "fix s all ssph\nfix y all ssph/vonmises\nrun 0 post no");
+  EXPECT_NE(w.find("Fix ssph/vonmises: no atom of group all has a material with a yield strength"),
+            std::string::npos) << w;
+  // the SI default skin (1 mm) against h = 0.1 m
+  w = warnings_of(std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
+                  " ice_elastic ice_elastic h 0.1\nneighbor 0.001 nsq\nfix s all ssph\nrun 0 post no");
+  EXPECT_NE(w.find("the neighbor skin 0.001 is tiny against the smoothing length h = 0.1"), std::string::npos) << w;
+  // a skin of 0.15 h, but a particle that moves 0.1 h per step: new lists every step
+  w = warnings_of(std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
+                  " ice_elastic ice_elastic h 0.1\nneighbor 0.015 nsq\nneigh_modify every 1 delay 0 check yes\n"
+                  "fix s all ssph\nvelocity all set 1 0 0\ntimestep 0.01\nrun 20 post no\nrun 110 post no");
+  EXPECT_EQ(w.find("skin 0.015 is tiny"), std::string::npos) << w;
+  EXPECT_NE(w.find("the neighbor lists were rebuilt on each of the last 100 steps"), std::string::npos) << w;
 }

@@ -5,7 +5,6 @@
 
 #include "modify.h"
 #include "fix_ssph.h"
-#include "physics/artificial_stress.h"
 #include "physics/voigt.h"
 
 #include <gtest/gtest.h>
@@ -23,6 +22,21 @@
 using ssph_test::Lmp;
 
 namespace {
+
+// positive part of a symmetric matrix without an eigen-decomposition: the
+// Newton iteration for the matrix sign function (Higham 2008, Functions of
+// Matrices, ch. 5), which converges quadratically for a nonsingular matrix
+Eigen::Matrix3d positive_part(const Eigen::Matrix3d &s)
+{
+  Eigen::Matrix3d X = s / s.norm();
+  for (int k = 0; k < 100; k++) {
+    const Eigen::Matrix3d next = 0.5 * (X + X.inverse());
+    const bool done = (next - X).norm() < 1e-15;
+    X = next;
+    if (done) break;
+  }
+  return 0.5 * (s + s * X);
+}
 
 // Smallest distance between two particles of a periodic square box of side L
 double min_pair_distance(const std::vector<double> &x, double L)
@@ -140,11 +154,14 @@ TEST(Validation, TensileLattice)
   EXPECT_GT(undamped.e1 / undamped.e0, 2.0);
 }
 
-// compute ssph/atom rxx ... ryz is the artificial stress the pair used: a
-// periodic 3D lattice under tension (rho 0.9 rho0), jittered and sheared, after
-// 20 steps; the expected R is the pure unit's of the atom's own sigma = S - pI
-// and rho.  Measured: equal to round-off (0 or 1 ulp); bound 1e-12 of max |R|.
-// Without the keyword the quantities are 0.
+// compute ssph/atom rxx ... ryz is Monaghan's (2000) artificial stress of the
+// atom's own sigma = S - pI and rho: a periodic 3D lattice under tension
+// (rho 0.9 rho0), jittered and sheared, after 20 steps.  The expected value
+// is computed independently of the pure unit (which diagonalises sigma):
+// R = -eps/rho^2 P+(sigma), the positive part P+ = sigma (I + sign sigma)/2
+// with the matrix sign function from Newton's iteration X <- (X + X^-1)/2.
+// Measured: agreement to 4e-16 of max |R|; bound 1e-12 (the iteration
+// converges to round-off).  Without the keyword the quantities are 0.
 TEST(Validation, ArtificialStressPerAtom)
 {
   auto run = [](const std::string &pair_options) {
@@ -172,7 +189,7 @@ TEST(Validation, ArtificialStressPerAtom)
   for (std::size_t i = 0; i < n; i++) {
     const double *a = &v[14 * i];
     const Eigen::Matrix3d sigma = ssph::sym_from6(a + 6) - a[12] * Eigen::Matrix3d::Identity();
-    const Eigen::Matrix3d expect = ssph::artificial_stress(sigma, a[13], 0.3, 3);
+    const Eigen::Matrix3d expect = -0.3 / (a[13] * a[13]) * positive_part(sigma);
     const Eigen::Matrix3d got = ssph::sym_from6(a);
     rmax = std::max(rmax, expect.cwiseAbs().maxCoeff());
     dmax = std::max(dmax, (got - expect).cwiseAbs().maxCoeff());

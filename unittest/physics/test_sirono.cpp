@@ -232,7 +232,16 @@ end
 )";
   auto f = ssph::parse_material_file(text);
   auto m = ssph::make_material(f.materials.at("ice"));
-  ASSERT_TRUE(m.sirono);
+  // the EOS names its history and strengths; Y is the EOS's
+  const auto names = m.eos->output_names();
+  ASSERT_EQ(names.size(), 4u);
+  EXPECT_EQ(names[0], "rho0p");
+  EXPECT_EQ(names[1], "branch");
+  const double st[2] = {125.0, 1.0};
+  EXPECT_EQ(m.eos->output(0, 200.0, st), 125.0);
+  EXPECT_EQ(m.eos->output(1, 200.0, st), 1.0);
+  EXPECT_NEAR(m.eos->output(2, 200.0, st), 600.0 * 64, 1e-9);      // Sigma0 phi^6
+  EXPECT_NEAR(m.eos->output(3, 200.0, st), 6000.0 * 32, 1e-9);     // T0 phi^5
   EXPECT_NEAR(m.yield_strength(100.0), std::sqrt(2.0 * 6000 * 600 / 3.0), 1e-9);
   EXPECT_NEAR(m.yield_strength(200.0), std::sqrt(2.0 * 6000 * 32 * 600 * 64 / 3.0), 1e-6);
   EXPECT_NEAR(m.shear_modulus(100.0), 3e5, 1e-9);

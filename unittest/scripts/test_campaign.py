@@ -26,7 +26,8 @@ class Campaign(unittest.TestCase):
             self.assertTrue(0.3 < s["Q_end"] < 1.0, s["Q_end"])
             self.assertLess(s["momentum_drift"], 1e-12)
             self.assertTrue(s["joined"])
-            self.assertIn(s["outcome"], ("undecided (in contact, still moving)", "sticking", "at rest, not sticking"))
+            # 20 ms after contact the bodies are in contact and still approaching
+            self.assertEqual(s["outcome"], "undecided (in contact, still moving)")
             # the numerical choices are the paper's unless a run says otherwise
             self.assertEqual([s["meta"][k] for k in ("correction", "viscosity", "form", "hfac")],
                              ["rates", "switched", "benz", "1.3"])
