@@ -20,7 +20,6 @@ import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 
@@ -28,6 +27,9 @@ here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(here)
 sys.path.insert(0, here)
 import collision_analysis  # noqa: E402
+import lmp_runner  # noqa: E402
+import report_template  # noqa: E402
+import ssph_materials  # noqa: E402
 
 SERIES = {
     "A": [dict(name=f"A_b{b}", vimp=20.0, b=b, mat="ice", tend=0.662) for b in (0.0, 0.2, 0.4, 0.8, 1.2)],
@@ -51,7 +53,7 @@ VARIANTS = [("paper", "paper's choices", {}), ("visc_off", "viscosity off", dict
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
                       for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 
-# The paper's statements (REFERENCE.md section 2; paper sections 4.1, 4.2),
+# The paper's statements (Schaefer, Speith & Kley 2007, sections 4.1, 4.2),
 # one row per aspect: (aspect, the paper's words, test of our summary)
 def _restitution(s):
     return s["relative_speed"] / float(s["meta"]["vimp"])
@@ -89,36 +91,47 @@ PAPER = {
     "sirono_3to10": [("outcome", "perfect sticking (Sirono 2004)", lambda s: s["outcome"] == "sticking")],
 }
 
-# What we found when a row differs (doc/collisions.md, "Where we differ")
-REASONS = {
-    "density": "the Sirono EOS as specified caps p at Sigma(rho): wherever the impact pressure exceeds "
-               "Sigma0 = 600 Pa the agglomerate compacts; a planar shock (p = rho0 u^2 rho/(rho - rho0) "
-               "= Sigma(rho)) gives rho = 183 kg/m^3 at u = 10 m/s per body (series A) and 152 at 5 m/s "
-               "(series B). Not numerical: head-on at quick resolution the mean density is 163-167 kg/m^3 "
-               "with viscosity off, correction consistent or off, h = 1.6 nn, Courant factor 0.15, 158 with "
-               "the radial von Mises return and 147 with the always-on viscosity (doc/results_numerics.md); "
-               "fine resolution gives the same as quick and paper",
-    "A_b0.0/outcome": "SPH bodies in contact act as one body; ours interpenetrate (11 % of the particles "
-                      "across the mid-plane at paper resolution), i.e. they merge. It halves with h "
-                      "(18.4 / 11.0 / 5.6 % at quick / paper / fine): a mixing layer of kernel width, tending to no penetration as h -> 0. At "
-                      "quick resolution every numerical variant merges (5 % with the always-on viscosity, 32 % "
-                      "with none; doc/results_numerics.md)",
-    "A_b0.4/outcome": "no ejecta: the joined, compacted remnant holds together",
-    "A_b0.8/outcome": "the bodies stay joined in one rotating remnant (69 % of the mass at paper "
-                      "resolution) instead of separating into half-spheres; tied to the compaction (stronger compacted material). "
-                      "Not resolution: at fine resolution the joined remnant holds 65 % of the mass (73 / 69 / 65 % "
-                      "at quick / paper / fine), and only there do small fragments appear (2.3 % of the mass, as "
-                      "the paper's). At quick resolution no numerical variant separates them "
-                      "(doc/results_numerics.md)",
-    "A_b1.2/Q": "Q = 0.41: more dissipation than the paper's bound, with the compaction (remnant mean density "
-                "118-125 kg/m^3 in every variant). At quick resolution no numerical variant reaches 0.5: 0.22 "
-                "(always-on viscosity) to 0.42 (viscosity off; doc/results_numerics.md)",
-    "B_ice_60000_60000/outcome": "rebound with restitution 0.66 (Q = 0.46). At quick resolution (Q = 0.29) "
-                                 "viscosity off changes nothing (the switch never fires at Mach 0.13), "
-                                 "correction consistent raises Q to 0.52 (the energy error of the paper's "
-                                 "rates-only correction dissipates), the always-on viscosity to 0.42, and "
-                                 "h = 1.6 nn lowers it to 0.06 (doc/results_numerics.md)",
-}
+# What we found when a row differs (doc/collisions.md, "Where we differ"):
+# the text of doc/templates/results_reasons.md, filled from the runs kept
+# beside the reports (doc/results_<res>/<run>.json)
+def shock_density(u, mat):
+    """density behind a planar compaction shock at u per body: rho0 u^2 rho/(rho - rho0) = Sigma(rho)"""
+    rho0, S0, a = mat["density"], mat["compressive_strength"], mat["compressive_exponent"]
+    f = lambda r: rho0 * u * u * r / (r - rho0) - S0 * (r / rho0) ** a  # noqa: E731
+    lo, hi = rho0 * (1 + 1e-9), rho0 * 100.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) > 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def reasons(docdir):
+    ice = ssph_materials.material("ice.ssph", "ice")
+    derived = {"Sigma0": ice["compressive_strength"], "shock_density_10": shock_density(10.0, ice),
+               "shock_density_5": shock_density(5.0, ice)}
+
+    def value(s, key):
+        if key == "restitution":
+            return _restitution(s)
+        return report_template.nested(s, key)
+
+    def lookup(ref):
+        if ":" not in ref:
+            return derived.get(ref)
+        where, key = ref.split(":", 1)
+        res, run_ = where.split("/", 1)
+        files = sorted(glob.glob(os.path.join(docdir, "results_" + res, run_ + ".json")))
+        vals = []
+        for f in files:
+            with open(f) as fh:
+                vals.append(value(json.load(fh), key))
+        vals = [v for v in vals if v is not None]
+        if "*" in run_:
+            return vals
+        return vals[0] if vals else None
+
+    with open(os.path.join(top, "doc", "templates", "results_reasons.md")) as f:
+        return report_template.sections(f.read(), lookup)
 
 
 def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=0):
@@ -141,26 +154,19 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
     restarts = sorted(glob.glob(os.path.join(d, name + ".restart.[12]")), key=os.path.getmtime, reverse=True)
     if not os.path.exists(os.path.join(d, name + ".ke0")):
         restarts = []
-    args = []
-    if np_ > 1:
-        args = ["mpirun", "-np", str(np_), "--oversubscribe"]
-        if os.geteuid() == 0:
-            args.append("--allow-run-as-root")
-    args += [lmp, "-in", os.path.join(top, "examples", "collisions", "in.collision"), "-screen", "none",
-             "-var", "name", name, "-var", "res", res, "-var", "restart_every", str(restart_every),
-             "-var", "tend", str(case["tend"] * tend_scale)]
+    variables = {"name": name, "res": res, "restart_every": restart_every, "tend": case["tend"] * tend_scale}
     for key in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
         if key in case:
-            args += ["-var", key, str(case[key])]
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+            variables[key] = case[key]
+    script = os.path.join(top, "examples", "collisions", "in.collision")
     for k, resume in enumerate(restarts or [None]):
         log = name + (".resume.log" if resume else ".log")
-        extra = ["-log", log]
+        extra = {}
         if resume:
-            extra += ["-var", "resume", os.path.basename(resume)]
+            extra["resume"] = os.path.basename(resume)
             print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
         t0 = time.time()
-        r = subprocess.run(args + extra, cwd=d, env=env)
+        r = lmp_runner.run(script, dict(variables, **extra), cwd=d, np_=np_, lmp=lmp, log=log)
         if r.returncode == 0:
             break
         unreadable = False
@@ -264,9 +270,10 @@ def report(results, res, path, outdir):
             src = os.path.join(d, n + ext)
             if os.path.exists(src):
                 shutil.copyfile(src, os.path.join(picdir, n + ext))
+        dst = os.path.join(picdir, n + ".png")
         if s.get("picture") and os.path.exists(s["picture"]) and "variant" not in s:
-            dst = os.path.join(picdir, n + ".png")
             shutil.copyfile(s["picture"], dst)
+        if os.path.exists(dst) and "variant" not in s:    # (kept from an earlier run with --report-only)
             row.append(f"| {n} | ![{n}](results_{res}/{n}.png) |")
     if row:
         L += ["| run | picture |", "|---|---|"] + row
@@ -299,6 +306,7 @@ def report(results, res, path, outdir):
             L.append(f"| {case} | {s['variant']} | {s['Q_end']:.4f} | {s['outcome']} | {s['rho_mean_remnants']:.1f} | "
                      f"{s['interpenetration']:.3f} | {s['n_remnants']} | {s['ejecta_particles']} | "
                      f"{_restitution(s):.2f} | {s['momentum_drift']:.1e} |")
+    why_text = reasons(docdir)
     if any(n in PAPER for n in results):
         L += ["", "## The paper's statements beside ours", "",
               "| run | aspect | the paper | ours | agree? | where we differ |", "|---|---|---|---|---|---|"]
@@ -309,7 +317,7 @@ def report(results, res, path, outdir):
                     "outcome": f"{s['outcome']}; {s['n_remnants']} remnants, ejecta {s['ejecta_particles']} "
                                f"particles, restitution {_restitution(s):.2f}"}[aspect]
             ok = test(s)
-            why = "" if ok else REASONS.get(f"{n}/{aspect}", REASONS.get(aspect, "to investigate"))
+            why = "" if ok else why_text.get(f"{n}/{aspect}", why_text.get(aspect, "to investigate"))
             L.append(f"| {n} | {aspect} | {text} | {ours} | {'agree' if ok else 'differ'} | {why} |")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
@@ -325,8 +333,10 @@ def main():
     ap.add_argument("--tend-scale", type=float, default=1.0)
     ap.add_argument("--reanalyse", action="store_true", help="analyse finished runs again")
     ap.add_argument("--restart-every", type=int, help="steps between restart files (default: 500 at fine, else 0)")
-    ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
+    ap.add_argument("--lmp", default=lmp_runner.default_lmp())
     ap.add_argument("--match", help="run (and report) only the runs whose name matches this regular expression")
+    ap.add_argument("--report-only", action="store_true",
+                    help="write the report from the runs kept beside it (doc/results_<res>/*.json); run nothing")
     a = ap.parse_args()
     names = list(SERIES) if a.series == "all" else a.series.split(",")
     if "all" == a.series:    # the test scene and the numerical variants are asked for by name
@@ -334,7 +344,18 @@ def main():
         names.remove("numerics")
     outdir = os.path.abspath(a.out or os.path.join(top, "runs", a.res))
     cases = [c for n in names for c in SERIES[n] if not a.match or re.search(a.match, c["name"])]
+    rep = a.report or os.path.join(top, "doc", "results.md" if a.res == "paper" else f"results_{a.res}.md")
     seen, results = set(), {}
+    if a.report_only:
+        kept = os.path.join(os.path.dirname(os.path.abspath(rep)), "results_" + a.res)
+        for c in cases:
+            f = os.path.join(kept, c["name"] + ".json")
+            if c["name"] not in results and os.path.exists(f):
+                with open(f) as fh:
+                    results[c["name"]] = json.load(fh)
+        report(results, a.res, rep, outdir)
+        print("wrote", rep)
+        return
     for k, c in enumerate(cases):
         if c["name"] in seen:
             continue
@@ -344,7 +365,6 @@ def main():
         results[c["name"]] = s
         print(f"[{k + 1}/{len(cases)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
               f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)
-    rep = a.report or os.path.join(top, "doc", "results.md" if a.res == "paper" else f"results_{a.res}.md")
     report(results, a.res, rep, outdir)
     print("wrote", rep)
 

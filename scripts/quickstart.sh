@@ -9,11 +9,9 @@ bash "$here/scripts/setup.sh" all
 out="$here/runs/quickstart"
 mkdir -p "$out"
 cd "$out"
-mpi=(mpirun -np "${SSPH_NP:-2}" --oversubscribe)
-[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
 echo "[quickstart] head-on collision, 20 m/s, quick resolution; thermo every 200 steps (Q = E_kin/E_kin(0))"
-OMP_NUM_THREADS=1 "${mpi[@]}" "$here/build/lmp-ssph" -in "$here/examples/collisions/in.collision" \
-  -var name headon -var res quick -var vimp 20 -var b 0 -var mat ice -var tend 0.662 -log headon.log
+/usr/bin/python3 "$here/scripts/lmp_runner.py" --np "${SSPH_NP:-2}" --screen --log headon.log \
+  "$here/examples/collisions/in.collision" name=headon res=quick vimp=20 b=0 mat=ice tend=0.662
 /usr/bin/python3 "$here/scripts/collision_analysis.py" headon --vimp 20 --json headon.json
 echo "[quickstart] picture: $out/$(ls headon.*.png | tail -n1)"
 echo "[quickstart] Q(t) and conservation: $out/headon.q.dat; fragments and outcome: $out/headon.json"

@@ -2,7 +2,11 @@
 # Idempotent set-up for the SSPH plugin: Debian packages, LAMMPS 4 Jul 2026
 # from Debian's source package, a cached LAMMPS build, then the plugin.
 #
-#   scripts/setup.sh [deps|lammps|plugin|all]     (default: all)
+#   scripts/setup.sh [--lammps 20260704|20250204] [deps|lammps|plugin|all]     (default: all)
+#
+# --lammps picks the LAMMPS version (default 20260704, Debian sid's source
+# package; 20250204 is Debian trixie's); the plugin of a version other than
+# the default is built in build-lammps<version>/ unless SSPH_BUILD is set.
 #
 # Environment (all optional):
 #   SSPH_CACHE        cache root (default: ${XDG_CACHE_HOME:-$HOME/.cache}/ssph)
@@ -13,22 +17,39 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+lammps_version=20260704
+if [ "${1:-}" = "--lammps" ]; then
+  [ -n "${2:-}" ] || { echo "[setup] ERROR: --lammps needs a version (20260704 or 20250204)" >&2; exit 1; }
+  lammps_version=$2
+  shift 2
+fi
 what=${1:-all}
 cache=${SSPH_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/ssph}
 jobs=${SSPH_JOBS:-$(nproc)}
-builddir=${SSPH_BUILD:-$here/build}
 
-lammps_version=20260704
-debian_version=20260704+dfsg-2
-orig=lammps_20260704+dfsg.orig.tar.gz
-orig_sha256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
+# The supported versions: Debian's source package of each (suite, version,
+# orig tarball and its sha256).  The GRAPHICS package (dump image labels)
+# exists from 2026 on; before, dump image is part of the core.
+graphics=(-DPKG_GRAPHICS=on)
+case "$lammps_version" in
+  20260704)
+    suite=sid; debian_version=20260704+dfsg-2; orig=lammps_20260704+dfsg.orig.tar.gz
+    orig_sha256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
+    builddir=${SSPH_BUILD:-$here/build} ;;
+  20250204)
+    suite=trixie; debian_version=20250204+dfsg.1-2; orig=lammps_20250204+dfsg.1.orig.tar.xz
+    orig_sha256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+    graphics=()
+    builddir=${SSPH_BUILD:-$here/build-lammps20250204} ;;
+  *) echo "[setup] ERROR: unsupported LAMMPS version '$lammps_version' (20260704 or 20250204)" >&2; exit 1 ;;
+esac
 
 # LAMMPS configuration; the cache key is derived from it.
 lammps_options=(
   -DCMAKE_BUILD_TYPE=Release
   -DBUILD_MPI=on -DBUILD_OMP=on -DBUILD_SHARED_LIBS=on
   -DLAMMPS_SIZES=smallbig
-  -DPKG_PLUGIN=on -DPKG_MACHDYN=on -DPKG_OPENMP=on -DPKG_GRAPHICS=on
+  -DPKG_PLUGIN=on -DPKG_MACHDYN=on -DPKG_OPENMP=on "${graphics[@]}"
   -DWITH_PNG=on -DWITH_JPEG=on -DWITH_FFMPEG=off -DWITH_GZIP=on
   -DDOWNLOAD_EIGEN3=off
 )
@@ -78,9 +99,9 @@ fetch_orig() {
   if [ -f "$dl/$orig" ] && echo "$orig_sha256  $dl/$orig" | sha256sum -c --status; then
     return 0
   fi
-  local st=$cache/apt-state
+  local st=$cache/apt-state-$suite
   mkdir -p "$st/lists/partial" "$st/cache/archives/partial" "$st/sources.list.d"
-  printf 'deb-src [trusted=yes] %s sid main\n' "$(mirror_uri)" > "$st/sources.list"
+  printf 'deb-src [trusted=yes] %s %s main\n' "$(mirror_uri)" "$suite" > "$st/sources.list"
   local aopt=(-o Dir::Etc::SourceList="$st/sources.list"
               -o Dir::Etc::SourceParts="$st/sources.list.d"
               -o Dir::State::Lists="$st/lists"
@@ -90,7 +111,7 @@ fetch_orig() {
   say "fetching Debian source package lammps=$debian_version (orig tarball only)"
   # apt's own output names the mirror; keep it in the cache's log, not on screen
   apt-get "${aopt[@]}" update -qq > "$st/update.log" 2>&1 \
-    || die "apt-get update of the private sid deb-src list failed (log: $st/update.log)"
+    || die "apt-get update of the private $suite deb-src list failed (log: $st/update.log)"
   # The .dsc / .debian.tar.xz may be missing on the mirror; only the orig tarball matters.
   (cd "$dl" && apt-get "${aopt[@]}" source --download-only "lammps=$debian_version") > "$st/source.log" 2>&1 || true
   [ -f "$dl/$orig" ] || die "the LAMMPS orig tarball $orig could not be downloaded (log: $st/source.log; set LAMMPS_TARBALL or LAMMPS_SOURCE to use your own)"
@@ -118,7 +139,7 @@ lammps_source() {
   if [ ! -f "$src/cmake/CMakeLists.txt" ]; then
     say "unpacking $(basename "$tarball")" >&2
     rm -rf "$src.tmp"; mkdir -p "$src.tmp"
-    tar -xzf "$tarball" -C "$src.tmp"
+    tar -xf "$tarball" -C "$src.tmp"
     # Debian's orig tarball has no top folder; an upstream tarball has one.
     if [ ! -d "$src.tmp/cmake" ] && [ "$(ls -A "$src.tmp" | wc -l)" -eq 1 ]; then
       local top; top=$(ls -A "$src.tmp")
@@ -154,14 +175,17 @@ lammps() {
     grep -q -- '-DLAMMPS_PNG' "$bld/lmp-help.txt" || die "the LAMMPS build has no PNG support (libpng missing at configure time?)"
     touch "$bld/.complete"
   fi
-  ln -sfn "$src" "$cache/lammps-src-current"
-  ln -sfn "$bld" "$cache/lammps-build-current"
-  printf 'LAMMPS_SOURCE_DIR=%s\nLAMMPS_BUILD_DIR=%s\n' "$src" "$bld" > "$cache/lammps.env"
+  printf 'LAMMPS_SOURCE_DIR=%s\nLAMMPS_BUILD_DIR=%s\n' "$src" "$bld" > "$cache/lammps-$lammps_version.env"
+  if [ "$lammps_version" = 20260704 ]; then    # the default, which the scripts use
+    ln -sfn "$src" "$cache/lammps-src-current"
+    ln -sfn "$bld" "$cache/lammps-build-current"
+    cp "$cache/lammps-$lammps_version.env" "$cache/lammps.env"
+  fi
 }
 
 plugin() {
   # shellcheck disable=SC1091
-  . "$cache/lammps.env" || die "run '$0 lammps' first"
+  . "$cache/lammps-$lammps_version.env" || die "run '$0 --lammps $lammps_version lammps' first"
   say "building the plugin in $builddir"
   cmake -S "$here" -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
         -DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR" -DLAMMPS_BUILD_DIR="$LAMMPS_BUILD_DIR" >/dev/null

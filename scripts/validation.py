@@ -9,7 +9,9 @@ bench (SMD) run on one core; a case whose output exists is not run again
 (delete its folder to redo it).  Progress: one line per case.  --quick runs
 coarser versions (for the test of this script) and writes its report beside
 the runs, not into doc/.
-The reference values are those of ../shared/REFERENCE.md section 3.
+The reference values: thin-plate theory for the oscillating plate of Gray,
+Monaghan & Swift (2001), the wave speeds and E eps / Y of the materials in
+potentials/, exact conservation for the rotating body.
 """
 import argparse
 import glob
@@ -17,20 +19,31 @@ import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lmp_runner  # noqa: E402
+import report_template  # noqa: E402
+import ssph_materials  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(here)
 EX = os.path.join(top, "examples")
 
 # reference values
-PLATE_PERIOD = 2 * np.pi / np.sqrt(2e6 * 0.02 ** 2 * (1.875 / 0.2) ** 4 / (12 * 1000 * (1 - 0.3975 ** 2)))
-E_AL, Y_AL, RHO_AL = 70e9, 3e8, 2700.0
-K_AL, MU_AL = E_AL / (3 * (1 - 2 * 0.3)), E_AL / (2 * (1 + 0.3))
+# the materials of the scenes (potentials/); the plate of Gray et al. (2001):
+# thickness 0.02 m, free length 0.2 m, first mode k L = 1.875 (thin-plate theory)
+_PLATE = ssph_materials.material("elastic.ssph", "gray_plate")
+_E_PLATE, _NU_PLATE = ssph_materials.elastic(_PLATE)
+PLATE_PERIOD = 2 * np.pi / np.sqrt(_E_PLATE * 0.02 ** 2 * (1.875 / 0.2) ** 4 /
+                                   (12 * _PLATE["density"] * (1 - _NU_PLATE ** 2)))
+_AL = ssph_materials.material("metal.ssph", "aluminium")
+E_AL, _ = ssph_materials.elastic(_AL)
+Y_AL, RHO_AL = _AL["yield_strength"], _AL["density"]
+K_AL, MU_AL = _AL["bulk_modulus"], _AL["shear_modulus"]
 C_P = np.sqrt((K_AL + 4 * MU_AL / 3) / RHO_AL)
 C_BAR = np.sqrt(E_AL / RHO_AL)
 
@@ -149,13 +162,9 @@ def run_case(name, script, var, outdir, lmp):
     if os.path.isdir(d):
         shutil.rmtree(d)
     os.makedirs(d)
-    args = [lmp, "-in", script, "-log", "log.lammps", "-screen", "none", "-var", "name", name]
-    for k, v in var.items():
-        args += ["-var", k, str(v)]
     t0 = time.time()
     with open(os.path.join(d, "screen.out"), "w") as out:    # MACHDYN prints to stdout
-        r = subprocess.run(args, cwd=d, env=dict(os.environ, OMP_NUM_THREADS="1"), stdout=out,
-                           stderr=subprocess.STDOUT)
+        r = lmp_runner.run(script, dict({"name": name}, **var), cwd=d, lmp=lmp, stdout=out)
     if r.returncode != 0:
         sys.exit(f"case {name} failed (see {d}/log.lammps)")
     wall = time.time() - t0
@@ -165,12 +174,8 @@ def run_case(name, script, var, outdir, lmp):
 
 
 def loop_stats(d):
-    """particle-steps per second of the run from its log"""
-    steps = atoms = secs = None
-    for line in open(os.path.join(d, "log.lammps")):
-        if line.startswith("Loop time of"):
-            w = line.split()
-            secs, steps, atoms = float(w[3]), int(w[8]), int(w[11])
+    """steps, atoms and seconds of the run from its log"""
+    secs, _, steps, atoms = lmp_runner.loop_time_of_log(os.path.join(d, "log.lammps"))
     return steps, atoms, secs
 
 
@@ -312,112 +317,83 @@ def plots(results, outdir, picdir):
     return made
 
 
-def findings(r):
-    """The summary at the top of the report: each line from the measured values."""
-    g = lambda n, k, f="{:.3g}": (f.format(r[n][k]) if n in r else "n/a")  # noqa: E731
-    pct = lambda n, k: (f"{100 * r[n][k]:+.1f} %" if n in r else "n/a")  # noqa: E731
-    L = ["## Findings", ""]
-    if "rings_off_standard_as" in r:
-        L.append(
-            "* **Tensile instability and artificial stress.** Without a remedy the stretched parts of the 2D "
-            f"rings clump and break: the paper's scheme (rates, switched viscosity) ends in "
-            f"{g('rings_rates_switched', 'clusters', '{0[0]} + {0[1]}')} pieces with the energy up "
-            f"{pct('rings_rates_switched', 'energy_drift_max')}; `consistent` conserves energy "
-            f"({pct('rings_consistent_switched', 'energy_drift_max')}) but breaks too "
-            f"({g('rings_consistent_switched', 'clusters', '{0[0]} + {0[1]}')} pieces); viscosity alone does not help "
-            f"({g('rings_off_standard', 'clusters', '{0[0]} + {0[1]}')} pieces). The artificial stress (eps 0.3, n 4) cures it only "
-            "together with a viscosity that acts at subsonic speeds: it is not energy-conserving, and with the "
-            "paper's switched viscosity (inactive at these speeds) it pumps energy into particle-scale modes "
-            f"({pct('rings_off_switched_as', 'energy_drift_max')}). With the standard viscosity (alpha = 1) the "
-            f"rings bounce (restitution {g('rings_off_standard_as', 'restitution', '{:.2f}')}) and separate "
-            f"intact, the energy budget with the viscous heat closing to "
-            f"{pct('rings_off_standard_as', 'energy_drift_end')}; the heat is "
-            f"{g('rings_off_standard_as', 'heat_fraction', '{:.0%}')} of the initial energy, the price of "
-            "the cure; a weaker viscosity does not do: alpha = 0.3 ends in "
-            f"{g('rings_off_standard_as_rubber_a03', 'clusters', '{0[0]} + {0[1]}')} pieces, alpha = 0.1 in "
-            f"{g('rings_off_standard_as_rubber_a01', 'clusters', '{0[0]} + {0[1]}')}. SMD's smd/tlsph with "
-            f"contact: restitution {g('rings_smd', 'restitution', '{:.2f}')}, energy "
-            f"{pct('rings_smd', 'energy_drift_max')}. The same holds on a uniformly stretched lattice (unittest `Validation.TensileLattice`).")
-    if "plate_dx0.002_vf0.05" in r:
-        seq = ", ".join(f"{r[n]['label'].split(',')[0]}: {100 * r[n]['period_rel']:+.1f} %"
-                        for n in r if n.startswith("plate_dx") and n.endswith("vf0.05"))
-        smd = ", ".join(f"{r[n]['label'].split(', ')[1]}: {100 * r[n]['period_rel']:+.1f} %"
-                        for n in r if n.startswith("plate_smd"))
-        finest = [n for n in ("plate_dx0.001_vf0.05", "plate_dx0.002_vf0.05") if n in r][0]
-        ok = abs(r[finest]["period_rel"]) < 0.05
-        eps = "; ".join(f"eps {r[n]['var']['aseps']}: " + ("breaks" if r[n]["broke"] else
-                                                           f"{100 * r[n]['period_rel']:+.1f} %")
-                        for n in r if n.startswith("plate_dx0.002_vf0.05_eps"))
-        L.append(f"* **Oscillating plate.** Period against thin-plate theory: {seq} "
-                 f"({'within' if ok else 'outside'} the 5 % tolerance at the finest resolution); SMD's "
-                 f"smd/tlsph: {smd}. Without the artificial stress the plate breaks at the clamp, where it is "
-                 f"stretched most (H/dx = 10: {'breaks' if r.get('plate_dx0.002_vf0.05_noas', {}).get('broke') else 'swings'}); "
-                 f"other strengths at H/dx = 10: {eps or 'n/a'}. The error does not shrink much from H/dx = 10 "
-                 "to 20: part of it is the artificial stress itself, which acts on the tension side of the "
-                 "bending plate and softens it, and does not vanish with resolution (it scales with the stress, "
-                 "not with h); SMD, without artificial stress, has less. Smaller amplitude (V_f = 0.01) does not "
-                 "bring the period closer.")
-    if "rod_n6_consistent" in r:
-        pl = " / ".join(f"{r[n]['plateau_grip'] / 1e6:.0f}" for n in ("rod_n4_consistent", "rod_n6_consistent",
-                                                                     "rod_n8_consistent") if n in r)
-        el = " / ".join(f"{100 * (r[n]['E_grip'] / E_AL - 1):+.0f} %" for n in ("rod_n4_consistent",
-                                                                              "rod_n6_consistent",
-                                                                              "rod_n8_consistent") if n in r)
-        L.append(f"* **Rod in tension.** The axial stress follows E eps and then stays at Y: grip force over "
-                 f"the initial area on the plateau {pl} MPa for 4 / 6 / 8 particles across (Y = 300 MPa), "
-                 f"sqrt(3 J2) = {g('rod_n6_consistent', 'plateau_vm', '{:.4g}')} Pa in the gauge. The elastic slope "
-                 f"from the grip force is low ({el}): the SPH surface deficit of the force sum of a thin rod, "
-                 "shrinking with the number across; the particle stresses themselves are 7-9 % stiff. At 8 across "
-                 "the rod necks outside the gauge section, and the force falls as the neck thins (perfect "
-                 "plasticity in tension does so; the gauge unloads). Without the artificial stress the stretched "
-                 f"rod clumps (slope {100 * (r.get('rod_n6_consistent_noas', {}).get('E_grip', float('nan')) / E_AL - 1):+.0f} %); "
-                 f"the paper's `rates` gives {100 * (r.get('rod_n6_rates', {}).get('E_grip', float('nan')) / E_AL - 1):+.0f} %.")
-    if "wave_bar_consistent" in r:
-        L.append(f"* **Waves.** P wave {pct('wave_p_rates', 'rel')} (lattice dispersion at h = 1.3 dx, the same "
-                 f"for every mode); bar wave {pct('wave_bar_consistent', 'rel')} with `consistent`, "
-                 f"{pct('wave_bar_rates', 'rel')} with the paper's `rates`, {pct('wave_bar_off', 'rel')} "
-                 "uncorrected: a free surface sees too little of the uncorrected force sum; `consistent` "
-                 "corrects its deviatoric part.")
-    if "spin_rates" in r:
-        L.append(f"* **Rotation.** One revolution of a free elastic sphere: abs(dL)/L = "
-                 f"{g('spin_rates', 'dL', '{:.1e}')} (rates), {g('spin_consistent', 'dL', '{:.1e}')} "
-                 f"(consistent), {g('spin_off', 'dL', '{:.2f}')} without correction (and "
-                 f"{pct('spin_off', 'KE_change')} kinetic energy).")
+def _ratio_range(values):
+    """'a-b' (or 'a') of a list of ratios, one decimal"""
+    v = sorted(values)
+    if not v:
+        return None
+    lo, hi = f"{v[0]:.1f}", f"{v[-1]:.1f}"
+    return lo if lo == hi else f"{lo}-{hi}"
+
+
+def derived(r):
+    """values of the findings that combine several cases (doc/templates/validation_findings.md)"""
+    d = {}
+    pct = report_template.FORMATS["pct"]
+    plate = [n for n in r if n.startswith("plate_dx") and n.endswith("vf0.05")]
+    if plate:
+        d["plate_periods"] = ", ".join(f"{r[n]['label'].split(',')[0]}: {pct(r[n]['period_rel'])}" for n in plate)
+        finest = [n for n in ("plate_dx0.001_vf0.05", "plate_dx0.002_vf0.05", "plate_dx0.004_vf0.05") if n in r][0]
+        d["plate_within"] = "within" if abs(r[finest]["period_rel"]) < 0.05 else "outside"
+    smd = [n for n in r if n.startswith("plate_smd")]
+    d["plate_smd_periods"] = ", ".join(f"{r[n]['label'].split(', ')[1]}: {pct(r[n]['period_rel'])}" for n in smd) or None
+    if "plate_dx0.002_vf0.05_noas" in r:
+        d["plate_noas"] = "breaks" if r["plate_dx0.002_vf0.05_noas"]["broke"] else "swings"
+    d["plate_eps"] = "; ".join(f"eps {r[n]['var']['aseps']}: " + ("breaks" if r[n]["broke"] else pct(r[n]["period_rel"]))
+                               for n in r if n.startswith("plate_dx0.002_vf0.05_eps")) or None
+    d["plate_small_amplitude"] = ", ".join(f"{r[n]['label'].split(',')[0]}: {pct(r[n]['period_rel'])}"
+                                           for n in r if n.startswith("plate_dx") and n.endswith("vf0.01")) or None
+    rods = [n for n in ("rod_n4_consistent", "rod_n6_consistent", "rod_n8_consistent") if n in r]
+    slope = lambda n, k="E_grip", f="+.0f": f"{100 * (r[n][k] / E_AL - 1):{f}} %" if n in r else None  # noqa: E731
+    d["Y_MPa"] = Y_AL / 1e6
+    if rods:
+        d["rod_plateaus"] = " / ".join(f"{r[n]['plateau_grip'] / 1e6:.0f}" for n in rods)
+        d["rod_across"] = " / ".join(str(r[n]["var"]["n"]) for n in rods)
+        d["rod_grip_slopes"] = " / ".join(slope(n) for n in rods)
+        d["rod_particle_slopes"] = " / ".join(slope(n, "E_particles") for n in rods)
+    d["rod_noas_slope"] = slope("rod_n6_consistent_noas")
+    d["rod_rates_slope"] = slope("rod_n6_rates")
+    d["rod_smd_slope"] = " / ".join(slope(n, f="+.1f") for n in ("rod_smd_n4", "rod_smd_n6") if n in r) or None
+    ours_w = [n for n in r if n.startswith("washers_") and n != "washers_smd"]
+    if ours_w:
+        d["washers_best_drift"] = min((r[n]["energy_drift_max"] for n in ours_w), key=abs)
+        d["washers_best_restitution"] = max(r[n]["restitution"] for n in ours_w)
+    # speed and steps per scene: ours (the variant of the comparison) against SMD's
+    pairs = [("rings_off_standard_as", "rings_smd"), ("plate_dx0.004_vf0.05", "plate_smd_dx0.004"),
+             ("plate_dx0.002_vf0.05", "plate_smd_dx0.002"), ("rod_n4_consistent", "rod_smd_n4"),
+             ("rod_n6_consistent", "rod_smd_n6"), ("wave_p_rates", "wave_smd_p"),
+             ("wave_bar_consistent", "wave_smd_bar"), ("washers_consistent_standard_as", "washers_smd"),
+             ("spin_rates", "spin_smd_tlsph")]
+    pairs = [(a, b) for a, b in pairs if a in r and b in r]
+    d["speed_vs_tlsph"] = _ratio_range([r[a]["pss"] / r[b]["pss"] for a, b in pairs])
     if "spheres_rates" in r:
-        L.append(
-            "* **Energy with plasticity.** With the von Mises fix the budget (kinetic + elastic + tallied plastic "
-            f"work + heat) of the plastic spheres closes to {pct('spheres_rates', 'energy_drift_end')} (rates) and "
-            f"{pct('spheres_consistent', 'energy_drift_end')} (consistent) over 0.1 s; SMD's smd/ulsph "
-            f"{pct('spheres_smd_gradient_correction', 'energy_drift_end')}. (Found here: the first tally, the "
-            "shear energy given up by the return, overcounted by O(mu deps^2) per step where particle-scale strain "
-            "oscillations yield every step, +58 % in 0.1 s and halving with the time step; the tally is now the "
-            "stress power of the step's mean stress less the change of the shear energy, which closes the budget "
-            "to 3e-4 at both time steps. The dynamics were never affected.)")
-    if "washers_smd" in r or "spheres_smd_gradient_correction" in r:
-        ours_w = [n for n in r if n.startswith("washers_") and n != "washers_smd"]
-        best_washer = min(ours_w, key=lambda n: abs(r[n]["energy_drift_max"])) if ours_w else "n/a"
-        L.append(
-            "* **Where SMD is better, and why.** MACHDYN's total-Lagrangian smd/tlsph keeps each particle's "
-            "reference neighbours: it has no tensile instability and no neighbour changes, its gradients are "
-            "exact for linear fields in the reference configuration, and its washers meet through an explicit "
-            "contact force. It is better on every scene it can run: rings and washers conserve energy to "
-            f"{pct('rings_smd', 'energy_drift_max')} / {pct('washers_smd', 'energy_drift_max')} "
-            f"(ours, best variant: {pct('rings_off_standard_as', 'energy_drift_max')} / "
-            f"{pct(best_washer, 'energy_drift_max')}), the washers rebound with "
-            f"restitution {g('washers_smd', 'restitution', '{:.2f}')} (ours at most "
-            f"{max([r[n]['restitution'] for n in r if n.startswith('washers_') and n != 'washers_smd'] or [0]):.2f}: "
-            "updated-Lagrangian SPH bodies in contact interact through the kernel sums and partly stick), the "
-            f"plate's coarse period is {pct('plate_smd_dx0.004', 'period_rel')} (ours "
-            f"{pct('plate_dx0.004_vf0.05', 'period_rel')}), the waves {pct('wave_smd_p', 'rel')} / "
-            f"{pct('wave_smd_bar', 'rel')}, the rod's slope exact. Its smd/ulsph (updated Lagrangian, like "
-            f"ours) keeps angular momentum exactly with its gradient correction ({g('spin_smd_ulsph_corr', 'dL', '{:.1e}')}). "
-            "What TLSPH cannot do is what the paper needs: large deformation with changing neighbours, "
-            "fragmentation, compaction of a porous body, and (no reference neighbours across a periodic "
-            "face) periodic domains. Speed (one core, the same campaign, the other core busy): per particle-step "
-            "ours is 2-5 times smd/tlsph and about 1.4 times smd/ulsph with its gradient correction, while "
-            "smd/ulsph without correction was as fast or faster (bench/ssph_vs_smd, on an idle machine: equal); "
-            "SMD's step is 0.1 of its Courant limit against our 0.3, so it also needs 1.3-3 times more steps.")
-    L.append("")
+        for key, n in (("speed_vs_ulsph_corr", "spheres_smd_gradient_correction"),
+                       ("speed_vs_ulsph_nocorr", "spheres_smd_no_gradient_correction")):
+            if n in r:
+                d[key] = r["spheres_rates"]["pss"] / r[n]["pss"]
+        pairs.append(("spheres_rates", "spheres_smd_gradient_correction"))
+    d["smd_steps_ratio"] = _ratio_range([r[b]["steps"] / r[a]["steps"] for a, b in pairs if b in r])
+    return {k: v for k, v in d.items() if v is not None}
+
+
+def fill(template, r, d):
+    """the template's paragraphs filled with {case:key|format} (one case's value) and
+    {name|format} (derived); those whose '<!-- if CASE ... -->' cases were not run are left out"""
+    def lookup(ref):
+        if ":" in ref:
+            case, key = ref.split(":", 1)
+            return report_template.nested(r.get(case), key)
+        return d.get(ref)
+    return report_template.paragraphs(template, lookup, have=lambda n: n in r)
+
+
+def findings(r):
+    """The summary at the top of the report: doc/templates/validation_findings.md filled from the results."""
+    with open(os.path.join(top, "doc", "templates", "validation_findings.md")) as f:
+        template = f.read()
+    L = []
+    for para in fill(template, r, derived(r)):
+        L += [para, ""]
     return L
 
 
@@ -439,16 +415,26 @@ def picture_block(L, group, members, figs, rel, caption, ours, smd, table_title)
     L.append("")
 
 
-def report(results, path, outdir):
+FIGURES = {"rings": "rings_energy.png", "washers": "washers_energy.png", "spheres": "spheres_energy.png",
+           "plate": "plate_tip.png", "rod": "rod_stress_strain.png"}
+
+
+def report(results, path, outdir, replot=True):
     picdir = os.path.splitext(os.path.abspath(path))[0]
     rel = os.path.basename(picdir)
     os.makedirs(picdir, exist_ok=True)
-    figs = plots(results, outdir, picdir)
+    if replot:
+        figs = plots(results, outdir, picdir)
+    else:    # the plots of the last full run, kept beside the report
+        figs = {g: rel + "/" + f for g, f in FIGURES.items() if os.path.exists(os.path.join(picdir, f))}
     R = lambda g: [(n, s) for n, s in results.items() if s["group"] == g]  # noqa: E731
     L = ["# Validation: the standard solid-SPH tests, side by side with MACHDYN (SMD)", "",
          "Generated by `scripts/validation.py` (each scene an example of `examples/`, ours and SMD's, one core "
          "each; `scripts/validation.py --match REGEX` reruns a subset, deleting a case's folder under "
-         "`runs/validation/` reruns it). References: `../shared/REFERENCE.md` section 3. Tolerances are stated "
+         "`runs/validation/` reruns it; `--report-only` rewrites this page from `validation/summary.json`). "
+         "References: thin-plate theory and Gray, Monaghan & Swift (2001, CMAME 190, 6641) for the plate and the "
+         "rings (after Swegle 1992 and Monaghan 2000, JCP 159, 290), the elastic wave speeds and E eps / Y of "
+         "the materials in `potentials/` for the waves and the rod. Tolerances are stated "
          "per table. Reduced versions run in the test suite: `unittest/lammps/test_validation.cpp` "
          "(tensile lattice, rings, plate, rod, bar wave, energy bookkeeping), `unittest/mpi` (artificial "
          "stress on 2 ranks), `unittest/scripts/test_validation.py` (this script).", ""]
@@ -529,8 +515,8 @@ def report(results, path, outdir):
         L += [body_pair_row(s, f"{s['restitution']:.2f}") for n, s in R("washers")]
         picture_block(L, "washers", R("washers"), figs, rel,
                       "Side by side at the end: ours (off, standard viscosity, artificial stress) | SMD. "
-                      "Both squash the plastic washer (right) into a crescent of about the same shape; ours leaves "
-                      "particle-scale density noise (+-10 %) in the elastic washer, which SMD's keeps on its "
+                      "Both squash the plastic washer (right) into a crescent; ours leaves "
+                      "particle-scale density noise in the elastic washer, which SMD's keeps on its "
                       "lattice, and separates more slowly (our washers meet through their overlapping kernels, "
                       "support 3.5 mm).", "washers_off_standard_as", "washers_smd",
                       "last picture (density / 2000 kg/m^3, blue 0.9 .. red 1.1)")
@@ -598,8 +584,17 @@ def main():
                                     "(and report only those)")
     ap.add_argument("--out")
     ap.add_argument("--report")
-    ap.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
+    ap.add_argument("--lmp", default=lmp_runner.default_lmp())
+    ap.add_argument("--report-only", action="store_true",
+                    help="write the report from the summary.json beside it (no runs, plots kept)")
     a = ap.parse_args()
+    if a.report_only:
+        rep = a.report or os.path.join(top, "doc", "validation.md")
+        with open(os.path.join(os.path.splitext(os.path.abspath(rep))[0], "summary.json")) as f:
+            results = json.load(f)
+        report(results, rep, None, replot=False)
+        print("wrote", rep)
+        return
     groups = a.only.split(",")
     outdir = os.path.abspath(a.out or os.path.join(top, "runs", "validation" + ("_quick" if a.quick else "")))
     C = {n: c for n, c in cases(a.quick).items() if c[0] in groups and (not a.match or re.search(a.match, n))}

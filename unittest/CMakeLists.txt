@@ -57,6 +57,11 @@ add_test(NAME scripts.Campaign COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(scripts.Campaign PROPERTIES LABELS scripts TIMEOUT 300
   ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
 
+# the one LAMMPS runner of the scripts
+add_test(NAME scripts.Runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)
+set_tests_properties(scripts.Runner PROPERTIES LABELS scripts TIMEOUT 120
+  ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
+
 # the validation campaign on five of its cases (ours and SMD)
 add_test(NAME scripts.Validation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation.py)
 set_tests_properties(scripts.Validation PROPERTIES LABELS scripts TIMEOUT 300

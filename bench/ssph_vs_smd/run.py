@@ -23,18 +23,15 @@ BASE = "smd/ulsph GRADIENT_CORRECTION"
 
 
 def run_once(lmp, script, variables, steps, scale):
-    args = [lmp, "-in", script, "-log", "none", "-var", "nsteps", str(steps)]
+    v = {"nsteps": steps}
     if scale:
-        args += ["-var", "a", str(0.1134 * scale), "-var", "R", "1.0"]
-    for k, v in variables.items():
-        args += ["-var", k, v]
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    out = subprocess.run(args, cwd=here, env=env, capture_output=True, text=True)
+        v.update(a=0.1134 * scale, R=1.0)
+    v.update(variables)
+    out = lmp_runner.run(script, v, cwd=here, lmp=lmp, log="none", screen=None, capture=True)
     if out.returncode != 0:
         sys.exit(f"{script} {variables} failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}")
-    m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out.stdout)
-    loop, nstep, natoms = float(m.group(1)), int(m.group(2)), int(m.group(3))
-    return natoms * nstep / loop, natoms
+    _, _, nstep, natoms = lmp_runner.loop_time(out.stdout)
+    return lmp_runner.particle_steps_per_second(out.stdout), natoms
 
 
 def main():
@@ -42,7 +39,7 @@ def main():
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--steps", type=int, default=300)
     p.add_argument("--scale", type=float, default=0.0, help="lattice constant factor (0 = the paper's)")
-    p.add_argument("--lmp", default=os.path.join(top, "build", "lmp-ssph"))
+    p.add_argument("--lmp", default=lmp_runner.default_lmp())
     a = p.parse_args()
     rates = {name: [] for name, _, _ in VARIANTS}
     natoms = None

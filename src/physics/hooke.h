@@ -3,8 +3,8 @@
 //   eps_dot = (L + L^T)/2,  R = (L - L^T)/2,  L^{ab} = dv^a/dx^b.
 // Sign: for a rigid rotation v = W x, L = R = W and S(t) = Q S0 Q^T with
 // dQ/dt = W Q, so dS/dt = W S - S W.  The paper's eq. (6) index order reads
-// S R - R S, which would rotate the stress against the body (see
-// REFERENCE.md).  In 2D (LAMMPS dimension 2) this is plane strain: the
+// S R - R S, which would rotate the stress against the body (the
+// rigid-rotation derivation above fixes the sign; unittest Hooke.*).  In 2D (LAMMPS dimension 2) this is plane strain: the
 // trace is taken over all three (zero-rate) axes, so S_zz != 0 in general.
 #pragma once
 

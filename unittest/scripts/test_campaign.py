@@ -8,6 +8,10 @@ import tempfile
 import unittest
 
 top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(top, "scripts"))
+import lmp_runner  # noqa: E402
+
+COLLISION = os.path.join(top, "examples", "collisions", "in.collision")
 
 
 class Campaign(unittest.TestCase):
@@ -45,10 +49,8 @@ class Campaign(unittest.TestCase):
             # readable restart file and ends where the uninterrupted run ended
             d2 = os.path.join(d, "interrupted")
             os.makedirs(os.path.join(d2, "test_b0"))
-            r3 = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
-                                 "-log", "none", "-screen", "none", "-var", "name", "test_b0", "-var", "res", "quick",
-                                 "-var", "tend", "0.01", "-var", "restart_every", "10"],
-                                cwd=os.path.join(d2, "test_b0"), capture_output=True, text=True)
+            r3 = lmp_runner.run(COLLISION, dict(name="test_b0", res="quick", tend=0.01, restart_every=10),
+                                cwd=os.path.join(d2, "test_b0"), log="none", capture=True)
             self.assertEqual(r3.returncode, 0, r3.stdout + r3.stderr)
             # the interruption came while the newest restart file was written: it is cut short
             rs = sorted((os.path.join(d2, "test_b0", f) for f in os.listdir(os.path.join(d2, "test_b0"))
@@ -74,18 +76,39 @@ class Campaign(unittest.TestCase):
 
     def test_missing_resume_file(self):
         with tempfile.TemporaryDirectory() as d:
-            r = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
-                                "-log", "none", "-var", "resume", "no_such.restart.1"],
-                               cwd=d, capture_output=True, text=True)
+            r = lmp_runner.run(COLLISION, dict(resume="no_such.restart.1"), cwd=d, log="none", screen=None,
+                               capture=True)
             self.assertNotEqual(r.returncode, 0)
             self.assertIn("ERROR: resume file no_such.restart.1 not found", r.stdout)
 
     def test_numerical_choice_reaches_the_pair_style(self):
         with tempfile.TemporaryDirectory() as d:
-            r = subprocess.run([os.environ["SSPH_LMP"], "-in", os.path.join(top, "examples", "collisions", "in.collision"),
-                                "-log", "none", "-var", "viscosity", "sometimes"], cwd=d, capture_output=True, text=True)
+            r = lmp_runner.run(COLLISION, dict(viscosity="sometimes"), cwd=d, log="none", screen=None, capture=True)
             self.assertNotEqual(r.returncode, 0)
             self.assertIn("Unknown pair style ssph viscosity mode sometimes", r.stdout + r.stderr)
+
+
+class Reasons(unittest.TestCase):
+    """doc/templates/results_reasons.md filled from the runs kept in doc/results_*/"""
+    def test_filled_from_the_kept_runs(self):
+        import campaign
+        why = campaign.reasons(os.path.join(top, "doc"))
+        self.assertIn("A_b0.0/outcome", why)
+        for k, text in why.items():
+            self.assertNotIn("n/a", text, k)    # every value it names is in the repository
+        with open(os.path.join(top, "doc", "results_paper", "A_b0.0.json")) as f:
+            ip = json.load(f)["interpenetration"]
+        self.assertIn(f"ours interpenetrate ({100 * ip:.1f} % of the particles", why["A_b0.0/outcome"])
+
+    def test_shock_density(self):
+        import campaign
+        ice = campaign.ssph_materials.material("ice.ssph", "ice")
+        for u in (5.0, 10.0):
+            r = campaign.shock_density(u, ice)
+            # the jump condition p = rho0 u^2 rho/(rho - rho0) meets Sigma0 (rho/rho0)^6
+            p = 100.0 * u * u * r / (r - 100.0)
+            self.assertAlmostEqual(p / (600.0 * (r / 100.0) ** 6), 1.0, places=9)
+            self.assertGreater(r, 100.0)
 
 
 if __name__ == "__main__":

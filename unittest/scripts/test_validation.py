@@ -8,6 +8,8 @@ import tempfile
 import unittest
 
 top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(top, "scripts"))
+import validation  # noqa: E402
 
 
 class Validation(unittest.TestCase):
@@ -33,8 +35,21 @@ class Validation(unittest.TestCase):
                 rep = f.read()
             self.assertIn("## Wave speeds", rep)
             self.assertIn("| bar | consistent |", rep)
+            # the findings are the template's, filled from these results: the rotation
+            # paragraph with the measured dL, the waves paragraph with the P wave speed
+            self.assertIn(f"abs(dL)/L = {s['spin_rates']['dL']:.1e} (rates)", rep)
+            self.assertIn(f"* **Waves.** P wave {100 * s['wave_p_rates']['rel']:+.1f} %", rep)
+            self.assertNotIn("Oscillating plate.", rep)    # its cases were not run
             r2 = subprocess.run(cmd, capture_output=True, text=True)
             self.assertIn("(cached)", r2.stdout)
+
+
+class Template(unittest.TestCase):
+    def test_fill(self):
+        t = ("<!-- the template's comment -->\n## Head\n\n<!-- if a -->\n* a: {a:x|pct}, b: {b:x|f2}, "
+             "nested {a:var.n|f0}, derived {d|text}\n\n<!-- if a b -->\n* needs b\n")
+        out = validation.fill(t, {"a": {"x": 0.0123, "var": {"n": 4}}}, {"d": "seven"})
+        self.assertEqual(out, ["## Head", "* a: +1.2 %, b: n/a, nested 4, derived seven"])
 
 
 if __name__ == "__main__":

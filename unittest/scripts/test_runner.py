@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""scripts/lmp_runner.py: the command it builds and what it reads from LAMMPS's output."""
+import os
+import sys
+import tempfile
+import unittest
+
+top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(top, "scripts"))
+import lmp_runner  # noqa: E402
+
+SCENE = """units si
+boundary s s s
+atom_style atomic
+atom_modify map array
+lattice fcc 0.2
+region box block -1 1 -1 1 -1 1 units box
+create_box 1 box
+region ball sphere 0 0 0 ${R} units box
+create_atoms 1 region ball
+mass 1 0.2
+pair_style ssph
+pair_coeff * * elastic.ssph ice_elastic h 0.184
+neighbor 0.04 bin
+fix state all ssph
+velocity all set 1 0 0 units box
+timestep 1e-4
+thermo_style custom step atoms ke
+thermo 5
+run 10
+"""
+
+
+class Runner(unittest.TestCase):
+    def test_command(self):
+        cmd = lmp_runner.command("in.x", {"a": 1.5, "name": "n"}, np_=2, lmp="lmp", log="l.log")
+        prefix = ["mpirun", "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+        self.assertEqual(cmd[:len(prefix)], prefix)
+        self.assertEqual(cmd[len(prefix):], ["lmp", "-in", "in.x", "-log", "l.log", "-screen", "none",
+                                             "-var", "a", "1.5", "-var", "name", "n"])
+        self.assertEqual(lmp_runner.command("in.x", np_=1, lmp="lmp", screen=None)[:3], ["lmp", "-in", "in.x"])
+
+    def test_run_and_parse(self):
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "in.ball"), "w") as f:
+                f.write(SCENE)
+            env_pot = os.environ.get("LAMMPS_POTENTIALS")
+            os.environ["LAMMPS_POTENTIALS"] = os.path.join(top, "potentials")
+            try:
+                r = lmp_runner.run("in.ball", {"R": 0.5}, cwd=d, log="log.lammps", screen=None, capture=True)
+            finally:
+                if env_pot is None:
+                    del os.environ["LAMMPS_POTENTIALS"]
+                else:
+                    os.environ["LAMMPS_POTENTIALS"] = env_pot
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            secs, procs, steps, atoms = lmp_runner.loop_time(r.stdout)
+            self.assertEqual((procs, steps), (1, 10))
+            self.assertGreater(secs, 0.0)
+            self.assertEqual(lmp_runner.loop_time_of_log(os.path.join(d, "log.lammps"))[2:], (10, atoms))
+            blocks = lmp_runner.thermo(r.stdout)
+            self.assertEqual(len(blocks), 1)
+            self.assertEqual(blocks[0]["Step"], [0.0, 5.0, 10.0])
+            self.assertEqual(blocks[0]["Atoms"], [float(atoms)] * 3)
+            # all atoms move at 1 m/s: KE = N m / 2 (the force of the uniform motion is zero)
+            self.assertAlmostEqual(blocks[0]["KinEng"][0], atoms * 0.2 / 2.0, places=9)
+            self.assertAlmostEqual(lmp_runner.particle_steps_per_second(r.stdout), atoms * 10 / secs, places=6)
+
+
+class ReadmeScript(unittest.TestCase):
+    def test_minimal_script(self):
+        """the README's minimal input script runs as it stands: no WARNING, no dangerous builds,
+        the neighbour lists kept for many steps"""
+        with open(os.path.join(top, "README.md")) as f:
+            text = f.read()
+        block = text.split("A minimal input script", 1)[1].split("```", 2)[1]
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "in.minimal"), "w") as f:
+                f.write(block.replace("plugin          load ssphplugin.so", ""))
+            env_pot = os.environ.get("LAMMPS_POTENTIALS")
+            os.environ["LAMMPS_POTENTIALS"] = os.path.join(top, "potentials")
+            try:
+                r = lmp_runner.run("in.minimal", cwd=d, log="log.lammps", screen=None, capture=True)
+            finally:
+                if env_pot is None:
+                    del os.environ["LAMMPS_POTENTIALS"]
+                else:
+                    os.environ["LAMMPS_POTENTIALS"] = env_pot
+            self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr)
+            self.assertNotIn("WARNING", r.stdout)
+            self.assertIn("Dangerous builds = 0", r.stdout)
+            builds = int(r.stdout.split("Neighbor list builds = ")[1].split()[0])
+            self.assertLess(builds, 500)    # of 1000 steps (measured 208; the SI default skin: 1000)
+
+
+if __name__ == "__main__":
+    unittest.main()
