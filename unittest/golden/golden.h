@@ -56,6 +56,23 @@ inline std::vector<Scene> scenes()
   const std::string ice = SSPH_POTENTIALS "/ice.ssph";
   const std::string rubber = SSPH_POTENTIALS "/rubber.ssph";
 
+  // two spheres of radius R on an fcc lattice of constant a, one lattice
+  // constant apart along x (in contact), the second offset by `offset` (y z)
+  // and the two moving at +-(vx, vy); `mass` sets rho0 = 100 per site
+  auto touching = [](double a, double R, const std::string &box, const std::string &style,
+                     const std::string &mass, const std::string &offset, double vx, double vy) {
+    return "units si\nboundary s s s\natom_style " + style + "\natom_modify map array\n"
+           "lattice fcc " + fmt("%g", a) + "\nregion box block " + box + " units box\n"
+           "create_box 2 box\n"
+           "region s1 sphere " + fmt("%.17g", -R - 0.5 * a) + " 0 0 " + fmt("%g", R) + " units box\n"
+           "region s2 sphere " + fmt("%.17g", R + 0.5 * a) + " " + offset + " " + fmt("%g", R) + " units box\n"
+           "create_atoms 1 region s1\ncreate_atoms 2 region s2\n" +
+           mass + " " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
+           "group left type 1\ngroup right type 2\n"
+           "velocity left set " + fmt("%g", vx) + " " + fmt("%g", vy) + " 0 units box\n"
+           "velocity right set " + fmt("%g", -vx) + " " + fmt("%g", 0.0 - vy) + " 0 units box\n";
+  };
+
   // Two elastic spheres already in contact (one lattice spacing apart),
   // oblique; per-atom masses (atom_style sphere); corrected rates (the
   // paper's default), no viscosity, adaptive step.
@@ -63,15 +80,7 @@ inline std::vector<Scene> scenes()
     const double a = 0.16, R = 0.4;
     Scene c;
     c.name = "elastic_spheres";
-    c.atoms = "units si\nboundary s s s\natom_style sphere\natom_modify map array\n"
-              "lattice fcc " + fmt("%g", a) + "\nregion box block -1.5 1.5 -1 1 -1 1 units box\n"
-              "create_box 2 box\n"
-              "region s1 sphere " + fmt("%.17g", -R - 0.5 * a) + " 0 0 " + fmt("%g", R) + " units box\n"
-              "region s2 sphere " + fmt("%.17g", R + 0.5 * a) + " 0.12 0.05 " + fmt("%g", R) + " units box\n"
-              "create_atoms 1 region s1\ncreate_atoms 2 region s2\n"
-              "set group all mass " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
-              "group left type 1\ngroup right type 2\n"
-              "velocity left set 15 1 0 units box\nvelocity right set -15 -1 0 units box\n";
+    c.atoms = touching(a, R, "-1.5 1.5 -1 1 -1 1", "sphere", "set group all mass", "0.12 0.05", 15, 1);
     c.styles = "pair_style ssph correction rates viscosity off\n"
                "pair_coeff * * " + elastic + " ice_elastic ice_elastic h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
                "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
@@ -83,8 +92,7 @@ inline std::vector<Scene> scenes()
   }
 
   // The paper's porous ice (Sirono EOS), two spheres in contact at 2 x 25 m/s,
-  // oblique: compaction, tensile yield and von Mises plasticity from the
-  // first steps.  Two forms of the return, each with its correction and
+  // oblique: compaction and von Mises plasticity from the first steps.  Two forms of the return, each with its correction and
   // viscosity mode.  (No "energy" column: the compression energy of the
   // many nearly unstrained particles, ~K eps^2/2, carries the round-off of
   // eps relative 1/eps larger: 1e-11 where x, v, rho and S agree to 1e-13.)
@@ -92,15 +100,7 @@ inline std::vector<Scene> scenes()
     const double a = 0.2, R = 0.55;
     Scene c;
     c.name = name;
-    c.atoms = "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-              "lattice fcc " + fmt("%g", a) + "\nregion box block -2 2 -1.5 1.5 -1.5 1.5 units box\n"
-              "create_box 2 box\n"
-              "region s1 sphere " + fmt("%.17g", -R - 0.5 * a) + " 0 0 " + fmt("%g", R) + " units box\n"
-              "region s2 sphere " + fmt("%.17g", R + 0.5 * a) + " 0.3 0 " + fmt("%g", R) + " units box\n"
-              "create_atoms 1 region s1\ncreate_atoms 2 region s2\n"
-              "mass * " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
-              "group left type 1\ngroup right type 2\n"
-              "velocity left set 25 0 0 units box\nvelocity right set -25 0 0 units box\n";
+    c.atoms = touching(a, R, "-2 2 -1.5 1.5 -1.5 1.5", "atomic", "mass *", "0.3 0", 25, 0);
     c.styles = "pair_style ssph " + pair + "\n"
                "pair_coeff * * " + ice + " ice ice h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
                "neighbor 0.04 bin\nneigh_modify every 1 delay 0 check yes\n"

@@ -35,9 +35,10 @@ class Lmp {
       args.push_back("none");
     }
     lmp = new LAMMPS_NS::LAMMPS(args.size(), const_cast<char **>(args.data()), comm);
-    // "plugin restore" registers the styles in this instance when an earlier
-    // instance of the process already loaded the shared object.
-    cmd("plugin load " SSPH_PLUGIN "\nplugin restore");
+    // LAMMPS 2026 keeps the plugins of a process and restores them in each
+    // new instance (this load is then ignored); LAMMPS 2025 unloads them with
+    // each instance, and this load registers them again.
+    cmd("plugin load " SSPH_PLUGIN);
   }
   ~Lmp() { delete lmp; }
   Lmp(const Lmp &) = delete;
