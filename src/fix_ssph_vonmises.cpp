@@ -6,10 +6,7 @@
 #include "fix_ssph_vonmises.h"
 
 #include "atom.h"
-#include "comm.h"
 #include "error.h"
-#include "group.h"
-#include "pair_ssph.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -21,7 +18,7 @@
 using namespace LAMMPS_NS;
 
 FixSSPHVonMises::FixSSPHVonMises(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), form(ssph::VonMisesForm::BENZ), warned(false)
+    Fix(lmp, narg, arg), form(ssph::VonMisesForm::BENZ)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -61,24 +58,8 @@ void FixSSPHVonMises::init()
 {
   if (modify->get_fix_by_style("^ssph/vonmises$").size() > 1)
     error->all(FLERR, Error::NOLASTLINE, "There must be only one fix ssph/vonmises");
-  auto *pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
-  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
-  // a fix whose atoms have no yield strength does nothing: say so once
-  if (warned) return;
-  int n[2] = {0, 0}, all[2];
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) {
-      const auto *mat = pair->material(atom->type[i]);
-      n[0]++;
-      if (mat && mat->yield_strength(mat->rho0) >= 0.0) n[1]++;
-    }
-  MPI_Allreduce(n, all, 2, MPI_INT, MPI_SUM, world);
-  if (all[0] > 0 && all[1] == 0) {
-    if (comm->me == 0)
-      error->warning(FLERR, "Fix ssph/vonmises: no atom of group {} has a material with a yield strength "
-                     "(yield_strength or eos sirono): the fix does nothing", group->names[igroup]);
-    warned = true;
-  }
+  if (!force->pair || !force->pair_match("^ssph", 0))
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
 }
 
 void FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at)

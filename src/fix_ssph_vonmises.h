@@ -45,9 +45,6 @@ class FixSSPHVonMises : public Fix, public SSPHPlasticity {
   SSPHPerAtom peratom;
   double *factor;      // f of the last stress update (1 = elastic)
   double *wplastic;    // accumulated plastic work of the atom (energy)
-
- private:
-  bool warned;
 };
 
 }    // namespace LAMMPS_NS

@@ -17,6 +17,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -35,7 +36,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), R(nullptr),
-    fix(nullptr), plastic(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
+    fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
 {
   single_enable = 0;
@@ -233,6 +234,7 @@ void PairSSPH::init_style()
       error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: only one plasticity fix may be defined (found {})",
                  ifix->id);
     plastic = p;
+    plastic_fix = ifix;
     plastic_groupbit = ifix->groupbit;
   }
   neighbor->add_request(this);
@@ -256,16 +258,22 @@ void PairSSPH::warn_scene()
     warned_skin = true;
   }
   if (warned_plastic) return;
-  // atoms of a material with a yield strength outside the plasticity fix's group
-  std::vector<int> count(materials.size(), 0), all(materials.size(), 0);
+  // atoms of a material with a yield strength outside the plasticity fix's
+  // group, per material (count), and the fix's atoms with one (last entries)
+  const int nm = materials.size();
+  std::vector<int> count(nm + 2, 0), all(nm + 2, 0);
   for (int i = 0; i < atom->nlocal; i++) {
     const int m = type2mat[atom->type[i]];
-    if (m >= 0 && materials[m].yield_strength(materials[m].rho0) >= 0.0 &&
-        !(plastic && (atom->mask[i] & plastic_groupbit)))
-      count[m]++;
+    const bool yields = m >= 0 && materials[m].yield_strength(materials[m].rho0) >= 0.0;
+    const bool in_fix = plastic && (atom->mask[i] & plastic_groupbit);
+    if (yields && !in_fix) count[m]++;
+    if (in_fix) {
+      count[nm]++;
+      if (yields) count[nm + 1]++;
+    }
   }
-  MPI_Allreduce(count.data(), all.data(), count.size(), MPI_INT, MPI_SUM, world);
-  for (std::size_t m = 0; m < materials.size(); m++)
+  MPI_Allreduce(count.data(), all.data(), nm + 2, MPI_INT, MPI_SUM, world);
+  for (int m = 0; m < nm; m++)
     if (all[m] > 0) {
       if (comm->me == 0)
         error->warning(FLERR, "Pair style ssph: material {} has a yield strength, but {} of its atoms are in "
@@ -273,6 +281,13 @@ void PairSSPH::warn_scene()
                        materials[m].name, all[m]);
       warned_plastic = true;
     }
+  if (all[nm] > 0 && all[nm + 1] == 0) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix {} {}: no atom of group {} has a material with a yield strength "
+                     "(yield_strength or eos sirono): the fix does nothing", plastic_fix->id,
+                     plastic_fix->style, group->names[plastic_fix->igroup]);
+    warned_plastic = true;
+  }
 }
 
 double PairSSPH::init_one(int i, int j)

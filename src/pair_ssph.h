@@ -78,6 +78,7 @@ class PairSSPH : public Pair {
 
   class FixSSPH *fix;
   class SSPHPlasticity *plastic;    // plasticity fix (fix ssph/vonmises); nullptr: none
+  class Fix *plastic_fix;           // the same, as a fix
   int plastic_groupbit;
   bool warned_skin, warned_plastic, warned_rebuild;    // each WARNING once
   int rebuilds_in_row;                                 // steps in a row with new neighbour lists

@@ -133,7 +133,7 @@ TEST(Warnings, MissingModelAndSkin)
   EXPECT_EQ(w.find("yield strength"), std::string::npos) << w;
   w = warnings_of(base + "pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_fluid h 0.1\n"
                   "fix s all ssph\nfix y all ssph/vonmises\nrun 0 post no");
-  EXPECT_NE(w.find("Fix ssph/vonmises: no atom of group all has a material with a yield strength"),
+  EXPECT_NE(w.find("Fix y ssph/vonmises: no atom of group all has a material with a yield strength"),
             std::string::npos) << w;
   // the SI default skin (1 mm) against h = 0.1 m
   w = warnings_of(std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
