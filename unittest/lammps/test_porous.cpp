@@ -165,6 +165,12 @@ TEST(Porous, PureShearYieldsAtY)
     EXPECT_LT(err_hooke, 1e-5);
     EXPECT_LE(over, 1e-12);
     EXPECT_GT(nyield, 0);
+    // the fix's global scalar is the plastic work of its group: the sum of the per-atom tallies
+    double wsum = 0.0;
+    for (std::size_t i = 0; i < n; i++) wsum += s[6 * i + 4];
+    l.cmd("variable wp equal f_yield");
+    EXPECT_GT(wsum, 0.0);
+    EXPECT_NEAR(l.variable("wp"), wsum, 1e-12 * wsum);
     if (std::string(form) == "radial") EXPECT_LT(under_interior, 1e-9);
   }
 }
