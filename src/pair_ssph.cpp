@@ -35,7 +35,7 @@ using namespace LAMMPS_NS;
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
-    inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), R(nullptr),
+    inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), R(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
 {
@@ -44,13 +44,14 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
   one_coeff = 1;
   manybody_flag = 1;
   comm_forward = 0;          // set by init_style from fix ssph's table
-  comm_reverse = 9 + 6 + 1;  // G, B, neighbour count
+  comm_reverse = 9 + 6 + 1;  // G, B, neighbour count (init_style adds Bf)
 }
 
 PairSSPH::~PairSSPH()
 {
   memory->destroy(G);
   memory->destroy(B);
+  memory->destroy(Bf);
   memory->destroy(R);
   if (allocated) {
     memory->destroy(setflag);
@@ -97,9 +98,10 @@ void PairSSPH::settings(int narg, char **arg)
       if (mode == "off") correction = Correction::OFF;
       else if (mode == "rates") correction = Correction::RATES;
       else if (mode == "consistent") correction = Correction::CONSISTENT;
+      else if (mode == "angular") correction = Correction::ANGULAR;
       else
         error->all(FLERR, iarg + 1,
-                   "Unknown pair style ssph correction mode {} (off, rates, consistent)", mode);
+                   "Unknown pair style ssph correction mode {} (off, rates, consistent, angular)", mode);
     } else if (key == "correction_limit") {
       correction_limit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(correction_limit > 1.0))
@@ -224,6 +226,7 @@ void PairSSPH::init_style()
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
   comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
                           fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 6 : 0));
+  comm_reverse = 9 + 6 + 1 + (correction == Correction::ANGULAR ? 6 : 0);    // G, B, neighbours, Bf
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
   plastic = nullptr;
@@ -317,10 +320,11 @@ void PairSSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  if (atom->nmax > nmax || (as_eps > 0.0 && !R)) {
+  if (atom->nmax > nmax || (as_eps > 0.0 && !R) || (correction == Correction::ANGULAR && !Bf)) {
     nmax = atom->nmax;
     memory->grow(G, nmax, 9, "pair:G");
     memory->grow(B, nmax, 6, "pair:B");
+    if (correction == Correction::ANGULAR) memory->grow(Bf, nmax, 6, "pair:Bf");
     if (as_eps > 0.0) memory->grow(R, nmax, 6, "pair:R");
   }
   const int nlocal = atom->nlocal;
@@ -352,14 +356,19 @@ void PairSSPH::compute(int eflag, int vflag)
   for (int i = 0; i < nclear; i++) {
     for (int k = 0; k < 9; k++) G[i][k] = 0.0;
     for (int k = 0; k < 6; k++) B[i][k] = 0.0;
+    if (Bf)
+      for (int k = 0; k < 6; k++) Bf[i][k] = 0.0;
     fix->nneigh[i] = 0;
   }
+  const bool ang = correction == Correction::ANGULAR;
   if (force->newton_pair) {
-    if (correction != Correction::OFF) gradient_pass<1, 1>();
-    else gradient_pass<1, 0>();
+    if (ang) gradient_pass<1, 1, 1>();
+    else if (correction != Correction::OFF) gradient_pass<1, 1, 0>();
+    else gradient_pass<1, 0, 0>();
   } else {
-    if (correction != Correction::OFF) gradient_pass<0, 1>();
-    else gradient_pass<0, 0>();
+    if (ang) gradient_pass<0, 1, 1>();
+    else if (correction != Correction::OFF) gradient_pass<0, 1, 0>();
+    else gradient_pass<0, 0, 0>();
   }
   if (force->newton_pair) comm->reverse_comm(this);
 
@@ -381,7 +390,7 @@ void PairSSPH::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <int NEWTON, int CORR> void PairSSPH::gradient_pass()
+template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
 {
   double **x = atom->x;
   double *rmass = atom->rmass;
@@ -408,6 +417,7 @@ template <int NEWTON, int CORR> void PairSSPH::gradient_pass()
     const double mi = rmass ? rmass[i] : mass[itype];
     double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double Bi[6] = {0, 0, 0, 0, 0, 0};
+    double Bfi[6] = {0, 0, 0, 0, 0, 0};
     int nni = 0;
 
     const int *jlist = firstneigh[i];
@@ -415,6 +425,19 @@ template <int NEWTON, int CORR> void PairSSPH::gradient_pass()
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
+      if (ANG) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
+        const double fdx = x[i][0] - x[j][0], fdy = x[i][1] - x[j][1], fdz = x[i][2] - x[j][2];
+        const double frsq = fdx * fdx + fdy * fdy + fdz * fdz;
+        if (frsq < cutsq[itype][jtype]) {
+          const double c = -kernel[itype * ntp1 + jtype].dw_over_r(std::sqrt(frsq));
+          const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
+                                c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
+          const double mj = rmass ? rmass[j] : mass[jtype];
+          for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
+          if (NEWTON || j < nlocal)
+            for (int k = 0; k < 6; k++) Bf[j][k] += mi * bf[k];
+        }
+      }
       const double delx = xi - (x[j][0] - hd[j][0]);
       const double dely = yi - (x[j][1] - hd[j][1]);
       const double delz = zi - (x[j][2] - hd[j][2]);
@@ -451,6 +474,8 @@ template <int NEWTON, int CORR> void PairSSPH::gradient_pass()
     for (int k = 0; k < 9; k++) G[i][k] += Gi[k];
     if (CORR)
       for (int k = 0; k < 6; k++) B[i][k] += Bi[k];
+    if (ANG)
+      for (int k = 0; k < 6; k++) Bf[i][k] += Bfi[k];
     nn[i] += nni;
   }
 }
@@ -504,7 +529,7 @@ void PairSSPH::update_state()
     double *s = fix->S[i];
     double *ds = fix->dS[i];
     fix->corrected[i] = 0;
-    Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d C = Eigen::Matrix3d::Identity();    // deviatoric force stress S C^T (consistent)
     if (mat->has_strength()) {
       Eigen::Matrix3d L = Gm;
       if (correction != Correction::OFF) {
@@ -537,7 +562,14 @@ void PairSSPH::update_state()
     // force stress F = (S C^T - p I)/rho^2: the momentum equation is
     // f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
     const Eigen::Matrix3d Snew = ssph::sym_from6(s);
-    const Eigen::Matrix3d F = (Snew * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
+    Eigen::Matrix3d F;
+    if (correction == Correction::ANGULAR && mat->has_strength()) {
+      // P S P K of the force configuration's moment matrix: no torque (physics/correction.h)
+      const auto t = ssph::torque_free_correction(ssph::sym_from6(Bf[i]) / r_sum, dim, correction_limit);
+      F = (t.P * Snew * t.P * t.K - p * Eigen::Matrix3d::Identity()) / (r * r);
+    } else {
+      F = (Snew * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
+    }
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix->fstress[i]) = F;
     if (as_eps > 0.0)
       ssph::sym_to6(ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim), R[i]);
@@ -697,6 +729,8 @@ int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
     for (int k = 0; k < 9; k++) buf[m++] = G[i][k];
     for (int k = 0; k < 6; k++) buf[m++] = B[i][k];
     buf[m++] = fix->nneigh[i];
+    if (correction == Correction::ANGULAR)
+      for (int k = 0; k < 6; k++) buf[m++] = Bf[i][k];
   }
   return m;
 }
@@ -709,6 +743,8 @@ void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
     for (int k = 0; k < 9; k++) G[j][k] += buf[m++];
     for (int k = 0; k < 6; k++) B[j][k] += buf[m++];
     fix->nneigh[j] += static_cast<int>(buf[m++]);
+    if (correction == Correction::ANGULAR)
+      for (int k = 0; k < 6; k++) Bf[j][k] += buf[m++];
   }
 }
 
@@ -726,5 +762,5 @@ void *PairSSPH::extract(const char *str, int &dim)
 
 double PairSSPH::memory_usage()
 {
-  return (double) nmax * (as_eps > 0.0 ? 21 : 15) * sizeof(double);
+  return (double) nmax * (15 + (as_eps > 0.0 ? 6 : 0) + (Bf ? 6 : 0)) * sizeof(double);
 }

@@ -53,8 +53,10 @@ class PairSSPH : public Pair {
   // settings
   // correction tensor: OFF (standard SPH gradient), RATES (the paper: strain
   // and rotation rates only), CONSISTENT (also in the deviatoric force, so
-  // that the stress power and the force work balance: energy-conserving)
-  enum class Correction { OFF, RATES, CONSISTENT } correction;
+  // that the stress power and the force work balance: energy-conserving),
+  // ANGULAR (rates as CONSISTENT; the deviatoric force with the torque-free
+  // correction of the force configuration: angular momentum exact)
+  enum class Correction { OFF, RATES, CONSISTENT, ANGULAR } correction;
   double correction_limit;       // eigenvalues of B must lie in [1/limit, limit]
   ssph::ViscosityMode av_mode;
   // artificial stress (Monaghan 2000): off unless eps > 0
@@ -74,6 +76,7 @@ class PairSSPH : public Pair {
   int nmax;
   double **G;    // sum_j V_j (w_j - w_i) (x) grad_i W_ij   (row-major 3x3)
   double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
+  double **Bf;   // the same at the force configuration x(n+1), only with correction angular
   double **R;    // artificial stress R_i (symmetric, as B), only with as_eps > 0
 
   class FixSSPH *fix;
@@ -92,7 +95,7 @@ class PairSSPH : public Pair {
 
   void allocate();
   void warn_scene();
-  template <int NEWTON, int CORR> void gradient_pass();
+  template <int NEWTON, int CORR, int ANG> void gradient_pass();
   void update_state();
   template <int NEWTON, int ART> void force_pass();
 };

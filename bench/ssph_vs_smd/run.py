@@ -7,14 +7,20 @@ the ratio to smd/ulsph with *GRADIENT_CORRECTION.
 
     bench/ssph_vs_smd/run.py [--repeats 5] [--steps 300] [--lmp build/lmp-ssph]
 """
-import argparse, os, re, statistics, subprocess, sys, tempfile
+import argparse
+import os
+import statistics
+import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
+sys.path.insert(0, os.path.join(top, "scripts"))
+import lmp_runner  # noqa: E402
 
 VARIANTS = [
     ("ssph rates (paper)", "in.ssph", {"corr": "rates"}),
     ("ssph consistent", "in.ssph", {"corr": "consistent"}),
+    ("ssph angular", "in.ssph", {"corr": "angular"}),
     ("ssph off", "in.ssph", {"corr": "off"}),
     ("smd/ulsph GRADIENT_CORRECTION", "in.smd", {"corr": "GRADIENT_CORRECTION"}),
     ("smd/ulsph NO_GRADIENT_CORRECTION", "in.smd", {"corr": "NO_GRADIENT_CORRECTION"}),

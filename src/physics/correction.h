@@ -46,4 +46,65 @@ inline CorrectionResult correction_tensor(const Eigen::Matrix3d &B, int dim, dou
   return res;
 }
 
+// The force correction that keeps angular momentum exact (pair ssph
+// correction angular).  The pair force sum_j m_i m_j (F_i + F_j) grad_i W_ij
+// exerts no net torque when F_i M_i is symmetric for every i, with the moment
+// matrix M_i = sum_j m_j grad_i W_ij (x) x_ij = -rho_i B_i of the *force*
+// configuration (Bonet & Lok 1999, CMAME 180, 97, for the corrected
+// gradient in the momentum equation).  With the deviatoric force stress
+// P S P K (and -p I, which M keeps symmetric by itself):
+//   K = sum_k q_k q_k^T / lambda_k,   P = sum_k q_k q_k^T
+// over the eigenpairs (lambda_k, q_k) of B with lambda_k >= 1/limit (all of
+// them in the interior: K = B^-1, P = I; fewer at a surface with too few
+// neighbours, none for an isolated particle), P S P K M = -rho P S P is
+// symmetric for any S: the stress acts only along the directions the
+// neighbours span, and it acts there with the exactly inverted moment.
+// Eigenvalues above limit are kept (their inverse is small).
+struct TorqueFreeCorrection {
+  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
+  int rank = 0;    // directions kept; dim: the full inverse
+};
+
+inline TorqueFreeCorrection torque_free_correction(const Eigen::Matrix3d &B, int dim, double limit)
+{
+  TorqueFreeCorrection r;
+  const double floor = 1.0 / limit;
+  if (dim == 2) {
+    const Eigen::Matrix2d b = B.topLeftCorner<2, 2>();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(b);
+    const Eigen::Vector2d lam = es.eigenvalues();
+    if (lam(0) >= floor) {
+      r.K.topLeftCorner<2, 2>() = b.inverse();
+      r.P.topLeftCorner<2, 2>().setIdentity();
+      r.rank = 2;
+      return r;
+    }
+    for (int k = 0; k < 2; k++)
+      if (lam(k) >= floor) {
+        const Eigen::Vector2d q = es.eigenvectors().col(k);
+        r.K.topLeftCorner<2, 2>() += q * q.transpose() / lam(k);
+        r.P.topLeftCorner<2, 2>() += q * q.transpose();
+        r.rank++;
+      }
+    return r;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(B);
+  const Eigen::Vector3d lam = es.eigenvalues();    // ascending
+  if (lam(0) >= floor) {
+    r.K = B.inverse();    // cofactor inverse: exact to round-off, also for degenerate eigenvalues
+    r.P.setIdentity();
+    r.rank = 3;
+    return r;
+  }
+  for (int k = 0; k < 3; k++)
+    if (lam(k) >= floor) {
+      const Eigen::Vector3d q = es.eigenvectors().col(k);
+      r.K += q * q.transpose() / lam(k);
+      r.P += q * q.transpose();
+      r.rank++;
+    }
+  return r;
+}
+
 }    // namespace ssph

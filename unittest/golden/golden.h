@@ -10,7 +10,10 @@
 // Regenerating the references (only on purpose; the commit says why):
 //   bash scripts/regenerate_golden.sh
 // (runs test_lammps with SSPH_GOLDEN_WRITE=1: the 1-rank, newton on, straight
-// run of each scene writes its file).
+// run of each scene writes its file).  A new scene alone:
+//   SSPH_GOLDEN_WRITE=1 build/unittest/test_lammps \
+//     --gtest_filter='Scenes/Golden.*/<scene>_newton_on'
+
 #pragma once
 
 #include "ssph_lammps.h"
@@ -113,6 +116,34 @@ inline std::vector<Scene> scenes()
   };
   porous("porous_benz", "benz", "correction consistent viscosity switched");
   porous("porous_radial", "radial", "correction off viscosity standard");
+
+  // A spinning, shearing ball of the non-porous elastic-plastic ice: the
+  // torque-free correction (correction angular) with the radial return and
+  // the switched viscosity; the ball spans the sub-domain boundary at x = 0.
+  {
+    const double a = 0.16, R = 0.45;
+    Scene c;
+    c.name = "plastic_ball_angular";
+    c.atoms = "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
+              "lattice fcc " + fmt("%g", a) + "\nregion box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
+              "region ball sphere 0.013 0.007 0 " + fmt("%g", R) + " units box\n"
+              // each half on one rank of 2 (sub-domains split at x = 0): the same atom IDs as on 1
+              "region left block INF -0.04 INF INF INF INF units box\n"
+              "region right block -0.04 INF INF INF INF INF units box\n"
+              "region b1 intersect 2 ball left\nregion b2 intersect 2 ball right\n"
+              "create_atoms 1 region b1\ncreate_atoms 1 region b2\n"
+              "mass 1 " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
+              "variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
+              "velocity all set v_vx v_vy v_vz\n";
+    c.styles = "pair_style ssph correction angular viscosity switched\n"
+               "pair_coeff * * " + ice + " ice_plastic h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
+               "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
+               "fix state all ssph\nfix yield all ssph/vonmises form radial\nfix dt all ssph/adjust_dt 0.3\n";
+    c.columns = "rho pressure cs cl sxx syy szz sxy sxz syz vmfactor wplastic corrected";
+    c.globals = {"f_state[1]", "f_yield"};
+    c.nsteps = 40;
+    s.push_back(c);
+  }
 
   // The 2D rubber rings (Swegle 1992; Gray et al. 2001) at coarse spacing,
   // touching: artificial stress (Monaghan 2000) with the standard viscosity,

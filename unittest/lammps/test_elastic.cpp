@@ -109,9 +109,10 @@ TEST(Elastic, LinearFieldStrainRate)
   const double mu = 3.0e5;
   const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
   const Eigen::Matrix3d expect = 2 * mu * (eps - eps.trace() / 3.0 * Eigen::Matrix3d::Identity());
-  for (bool corr : {true, false}) {
+  for (const std::string mode : {"rates", "angular", "off"}) {
+    const bool corr = mode != "off";
     Lmp l;
-    l.cmd(ball(0.1134, 0.5, corr ? "ssph correction rates" : "ssph correction off"));
+    l.cmd(ball(0.1134, 0.5, "ssph correction " + mode));
     char buf[512];
     std::snprintf(buf, sizeof(buf),
                   "variable vx atom 0.1+%g*x+%g*y+%g*z\nvariable vy atom -0.2+%g*x+%g*y+%g*z\n"
@@ -143,7 +144,7 @@ TEST(Elastic, LinearFieldStrainRate)
     if (corr) {
       EXPECT_EQ(ncorr, (int) n) << "every particle of a ball is well conditioned";
       EXPECT_LT(err_max, 1e-9);
-      std::printf("corrected: max rel. error %.3g over %zu particles\n", err_max, n);
+      std::printf("corrected (%s): max rel. error %.3g over %zu particles\n", mode.c_str(), err_max, n);
     } else {
       EXPECT_EQ(ncorr, 0);
       EXPECT_GT(err_surface, 0.2);
@@ -239,18 +240,66 @@ TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
   EXPECT_GT(drift[1], 1e-8);
 }
 
+// correction angular keeps the angular momentum of a spinning, shearing
+// elastic-plastic ball (the non-porous ice with von Mises yield stress
+// 1549 Pa, fix ssph/vonmises: it yields within a few steps) to round-off over
+// 500 steps; off, rates and consistent do not (their pair forces exert torques).
+// The linear momentum stays at round-off in every mode.  Bounds: 1e-11
+// (issue target; round-off of the sums over ~1900 particles and 500 steps
+// is ~1e-14), and > 1e-8 for the other modes (the torque is real).
+TEST(Elastic, AngularModeKeepsAngularMomentum)
+{
+  const std::string ice = SSPH_POTENTIALS "/ice.ssph";
+  const char *modes[4] = {"off", "rates", "consistent", "angular"};
+  double dL[4], dP[4];
+  int yielded = 0;
+  for (int k = 0; k < 4; k++) {
+    Lmp l;
+    l.cmd(ball(0.14, 0.5));
+    l.cmd(std::string("pair_style ssph correction ") + modes[k] + "\npair_coeff * * " + ice + " ice_plastic h " +
+          std::to_string(1.3 * 0.14 / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n"
+          "variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
+          "velocity all set v_vx v_vy v_vz\nfix dt all ssph/adjust_dt 0.3\n"
+          "compute f all ssph/atom vmfactor\nrun 0 post no");
+    const Eigen::Vector3d L0 = angular_momentum(l);
+    l.cmd("run 500 post no");
+    const Eigen::Vector3d L1 = angular_momentum(l);
+    dL[k] = (L1 - L0).norm() / L0.norm();
+    const auto v = l.gather("v", 3);
+    Eigen::Vector3d P = Eigen::Vector3d::Zero();
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < v.size(); i += 3) {
+      P += Eigen::Vector3d(v[i], v[i + 1], v[i + 2]);
+      vmax = std::max(vmax, Eigen::Vector3d(v[i], v[i + 1], v[i + 2]).norm());
+    }
+    dP[k] = P.norm() / (vmax * v.size() / 3);
+    const auto f = l.gather("c_f", 1);
+    for (double x : f) yielded += x < 1.0;
+    std::printf("spinning, shearing plastic ball, correction %-10s: |dL|/|L| = %.3g, |P|/(N vmax) = %.3g\n",
+                modes[k], dL[k], dP[k]);
+  }
+  EXPECT_GT(yielded, 100);
+  EXPECT_GT(dL[0], 1e-8);
+  EXPECT_GT(dL[1], 1e-8);
+  EXPECT_GT(dL[2], 1e-8);
+  EXPECT_LT(dL[3], 1e-11);
+  for (int k = 0; k < 4; k++) EXPECT_LT(dP[k], 1e-13);
+}
+
 // Total energy (kinetic + elastic: compression u(rho) and shear S:S/(4 mu rho))
 // of two elastic spheres that collide and ring freely, without artificial
 // viscosity.  "off" and "consistent" pair the stress power with the force
-// work, so only the time discretisation error remains (measured 0.3 % and
-// 1.0 % after 2000 steps); "rates" (the paper's) feeds a corrected strain
-// rate to S but not to the force and gains energy (measured +10.6 %).  Bounds:
-// 2 % for the consistent forms, and "rates" gains more than 3 %.
+// work, so only the time discretisation error remains (measured +0.28 % and
+// -0.57 % after 2000 steps); "angular" pairs the force with the moment matrix
+// of the end configuration instead of the midpoint one (measured -0.70 %);
+// "rates" (the paper's) feeds a corrected strain rate to S but not to the
+// force and gains energy (measured +7.3 %).  Bounds: 2 % for the consistent
+// forms, and "rates" gains more than 3 %.
 TEST(Elastic, EnergyOfFreeRinging)
 {
-  const char *modes[3] = {"off", "rates", "consistent"};
-  double gain[3];
-  for (int m = 0; m < 3; m++) {
+  const char *modes[4] = {"off", "rates", "consistent", "angular"};
+  double gain[4];
+  for (int m = 0; m < 4; m++) {
     Lmp l;
     const double a = 0.15;
     char buf[2048];
@@ -272,6 +321,7 @@ TEST(Elastic, EnergyOfFreeRinging)
   }
   EXPECT_LT(std::fabs(gain[0]), 0.02);
   EXPECT_LT(std::fabs(gain[2]), 0.02);
+  EXPECT_LT(std::fabs(gain[3]), 0.02);
   EXPECT_GT(gain[1], 0.03);
 }
 
