@@ -3,7 +3,9 @@
      compute ID group ssph/atom q1 q2 ...
      q = rho pressure cs cl sxx syy szz sxy sxz syz vonmises nneigh corrected drho
          dsxx dsyy dszz dsxy dsxz dsyz (stress rates of the last evaluation)
-         energy (elastic energy of the atom: m [u(rho) + S:S/(4 mu rho)])
+         energy (elastic energy of the atom: m [u(rho) + S:S/(4 mu rho)]), its parts
+         ebulk (m u(rho)) and eshear (m S:S/(4 mu rho)), wcompact wtensile (the
+         atom's compaction and tensile-yield work of a porous EOS)
          phi yield (rho/rho0 and the yield stress Y(rho) of the material)
          and the quantities of the equation of state (Eos::output_names):
          rho0p (reference density; rho0 for the elastic EOS), and for sirono
@@ -45,6 +47,7 @@ ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
       {"corrected", CORRECTED}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
       {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY},
+      {"ebulk", EBULK}, {"eshear", ESHEAR}, {"wcompact", WCOMPACT}, {"wtensile", WTENSILE},
       {"phi", PHI}, {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}, {"rxx", RXX},
       {"ryy", RYY}, {"rzz", RZZ}, {"rxy", RXY}, {"rxz", RXZ}, {"ryz", RYZ}};
   const auto eos_all = ssph::eos_output_names();
@@ -130,6 +133,15 @@ double ComputeSSPHAtom::value(int q, int i) const
       const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
       return m * mat->specific_elastic_energy(fix->rho[i], fix->eos[i], ss);
     }
+    case EBULK: case ESHEAR: {
+      const auto *mat = pair->material(atom->type[i]);
+      if (!mat) return 0.0;
+      const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+      if (q == EBULK) return m * mat->eos->specific_energy(fix->rho[i], fix->eos[i]);
+      return m * mat->specific_shear_energy(fix->rho[i], 2.0 * ssph::second_invariant(s));
+    }
+    case WCOMPACT: return fix->wcompact[i];
+    case WTENSILE: return fix->wtensile[i];
     case PHI: {
       const auto *mat = pair->material(atom->type[i]);
       return mat ? fix->rho[i] / mat->rho0 : 0.0;

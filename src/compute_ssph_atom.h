@@ -28,7 +28,8 @@ class ComputeSSPHAtom : public Compute {
 
  private:
   enum Quantity { RHO, PRESSURE, CS, CL, SXX, SYY, SZZ, SXY, SXZ, SYZ, VONMISES, NNEIGH, CORRECTED, DRHO,
-                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY, PHI, YIELD, VMFACTOR, WPLASTIC,
+                  DSXX, DSYY, DSZZ, DSXY, DSXZ, DSYZ, ENERGY, EBULK, ESHEAR, WCOMPACT, WTENSILE,
+                  PHI, YIELD, VMFACTOR, WPLASTIC,
                   RXX, RYY, RZZ, RXY, RXZ, RYZ, EOS_OUTPUT };
   // which[k] < EOS_OUTPUT: a quantity of the package; EOS_OUTPUT + n: the
   // quantity eos_names[n] of the equation of state (Eos::output_names)

@@ -29,10 +29,10 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = NENERGY;
   global_freq = 1;
   extvector = 1;
-  energy_local[0] = energy_local[1] = 0.0;
+  for (double &e : energy_local) e = 0.0;
   create_attribute = 1;
 
   // persistent state: the restart record holds the RESTART arrays in this order
@@ -44,6 +44,8 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   peratom.add(fsave, 3, "ssph:fsave", P::EXCHANGE | P::RESTART);
   peratom.add(vsave, 3, "ssph:vsave", P::EXCHANGE | P::RESTART);
   peratom.add(saved, "ssph:saved", P::EXCHANGE | P::RESTART);
+  peratom.add(wcompact, "ssph:wcompact", P::EXCHANGE | P::RESTART);
+  peratom.add(wtensile, "ssph:wtensile", P::EXCHANGE | P::RESTART);
   // per step: live from post_integrate (before the exchange) to the force evaluation
   peratom.add(w, 3, "ssph:w", P::EXCHANGE | grad);
   peratom.add(hd, 3, "ssph:hd", P::EXCHANGE | grad);
@@ -260,18 +262,17 @@ double FixSSPH::compute_vector(int n)
 // the global sums go to rank 0's share on reading
 void FixSSPH::write_restart(FILE *fp)
 {
-  double all[2];
-  MPI_Allreduce(energy_local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  double all[NENERGY];
+  MPI_Allreduce(energy_local, all, NENERGY, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = 2 * sizeof(double);
+    int size = NENERGY * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), 2, fp);
+    fwrite(all, sizeof(double), NENERGY, fp);
   }
 }
 
 void FixSSPH::restart(char *buf)
 {
   const auto *all = reinterpret_cast<double *>(buf);
-  energy_local[0] = comm->me == 0 ? all[0] : 0.0;
-  energy_local[1] = comm->me == 0 ? all[1] : 0.0;
+  for (int k = 0; k < NENERGY; k++) energy_local[k] = comm->me == 0 ? all[k] : 0.0;
 }

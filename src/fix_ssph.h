@@ -92,9 +92,12 @@ class FixSSPH : public Fix {
   double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
   // energy bookkeeping of this rank since the fix was defined (the pair adds
   // to it): [0] heat from the artificial viscosity, [1] work done by the
-  // artificial stress.  Global vector f_ID[1], f_ID[2] = sums over ranks, so
-  // that KE + elastic energy + heat - work is the conserved total.
-  double energy_local[2];
+  // artificial stress, [2] compaction work and [3] tensile-yield work of a
+  // porous EOS.  Global vector f_ID[1..4] = sums over ranks, so that
+  // KE + elastic energy + plastic work + heat + compaction + tensile - artificial
+  // work is the conserved total.
+  static constexpr int NENERGY = 4;
+  double energy_local[NENERGY];
 
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)
@@ -109,6 +112,8 @@ class FixSSPH : public Fix {
   // owned only, set at the end of a step
   double **xprev;
   // transient, filled by the pair style (owned + ghost where communicated)
+  double *wcompact;    // compaction work of the atom (porous EOS), energy
+  double *wtensile;    // tensile-yield work of the atom
   double **fstress;    // force stress (S C^T - p I)/rho^2, row-major 3x3
   double *pressure;    // p
   double *cs;          // bulk sound speed

@@ -523,7 +523,24 @@ void PairSSPH::update_state()
 
     // equation of state first: it may move the history (rho0') of porous materials
     double p, c;
+    const bool tally = dt > 0.0 && mat->eos->dissipative();
+    const double u_old = tally ? mat->eos->specific_energy(r_sum, fix->eos[i]) : 0.0;
     mat->eos->evaluate(r, fix->eos[i], p, c);
+    if (tally) {    // irreversible work of the step: compaction or tensile yield
+      const auto process = mat->eos->process(fix->eos[i]);
+      if (process != ssph::Eos::NONE) {
+        const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+        const double w = mi * ssph::irreversible_work(r_sum, fix->pressure[i], u_old, r, p,
+                                                      mat->eos->specific_energy(r, fix->eos[i]));
+        if (process == ssph::Eos::COMPACTION) {
+          fix->wcompact[i] += w;
+          fix->energy_local[2] += w;
+        } else {
+          fix->wtensile[i] += w;
+          fix->energy_local[3] += w;
+        }
+      }
+    }
     const double mu = mat->shear_modulus(r);
 
     double *s = fix->S[i];

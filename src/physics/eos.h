@@ -37,7 +37,23 @@ class Eos {
   virtual double output(int k, double /*rho*/, const double * /*state*/) const { return k == 0 ? rho0() : 0.0; }
   // reference (stress-free) density of the initial state
   virtual double rho0() const = 0;
+  // Irreversible process of the last evaluation (from its history): NONE for
+  // an elastic step; a porous EOS compacts or yields in tension.
+  enum Process { NONE = 0, COMPACTION = 1, TENSILE_YIELD = 2 };
+  virtual Process process(const double * /*state*/) const { return NONE; }
+  // whether the EOS has irreversible processes (the pair tallies their work)
+  virtual bool dissipative() const { return false; }
 };
+
+// Irreversible work per unit mass of a step of the EOS from (rho_o, p_o,
+// stored energy u_o) to (rho_n, p_n, u_n): the compression work of the step,
+// the trapezoid of p/rho^2 over the density change (the pressure forces do
+// this work in the discrete scheme to second order), less the change of the
+// stored energy u(rho, history).
+inline double irreversible_work(double rho_o, double p_o, double u_o, double rho_n, double p_n, double u_n)
+{
+  return 0.5 * (p_o / (rho_o * rho_o) + p_n / (rho_n * rho_n)) * (rho_n - rho_o) - (u_n - u_o);
+}
 
 class LinearEos final : public Eos {
  public:

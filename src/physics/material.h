@@ -65,11 +65,16 @@ struct Material {
     const double y = eos->yield_strength(rho);
     return y >= 0.0 ? y : (yield > 0.0 ? yield : -1.0);
   }
+  // shear energy per unit mass S:S/(4 mu rho) (SS = S:S)
+  double specific_shear_energy(double rho, double SS) const
+  {
+    const double m = shear_modulus(rho);
+    return m > 0.0 ? SS / (4.0 * m * rho) : 0.0;
+  }
   // elastic energy per unit mass: compression u(rho) plus shear S:S/(4 mu rho)
   double specific_elastic_energy(double rho, const double *state, double SS) const
   {
-    const double m = shear_modulus(rho);
-    return eos->specific_energy(rho, state) + (m > 0.0 ? SS / (4.0 * m * rho) : 0.0);
+    return eos->specific_energy(rho, state) + specific_shear_energy(rho, SS);
   }
 };
 

@@ -92,6 +92,8 @@ class SironoEos final : public Eos {
 
   double bulk_modulus(double rho) const override { return K(rho); }
   double rho0() const override { return q_.rho0; }
+  Process process(const double *state) const override { return static_cast<Process>(static_cast<int>(state[1])); }
+  bool dissipative() const override { return true; }
   // the paper's von Mises yield stress of the porous material, Y = sqrt(2 Sigma T / 3)
   double yield_strength(double rho) const override { return std::sqrt(2.0 * T(rho) * Sigma(rho) / 3.0); }
   // history (rho0', branch: 0 elastic, 1 compacting, 2 tensile yield), then

@@ -295,3 +295,50 @@ TEST(Porous, Errors)
     std::remove("ssph_test_bad_sirono.ssph");
   }
 }
+
+// The energy budget of a porous collision closes with the EOS's irreversible
+// work: two 0.5 m spheres of the paper's ice, head-on at 2 x 10 m/s, quick
+// lattice, 600 steps (0.14 s, the bodies have come to rest).  kinetic +
+// bulk + shear elastic + deviatoric plastic work + viscous heat + compaction
+// + tensile-yield work stays at its start to 0.1-0.2 % (measured) with the
+// energy-consistent corrections (off, consistent, angular); bound 1 %.  The
+// compaction work is about 30 % of the impact energy (without its tally the
+// budget would miss that), so the bound separates.  The paper's rates
+// gains about 30 % (its strain rate does work the forces do not: the energy
+// error of doc/pair_ssph.rst), recorded as > 5 %.
+TEST(Porous, EnergyBudgetCloses)
+{
+  const char *modes[4] = {"off", "consistent", "angular", "rates"};
+  for (const char *mode : modes) {
+    Lmp l;
+    const double a = 0.2235, R = 0.5, g = 0.5 * a / std::sqrt(2.0);
+    char buf[4096];
+    std::snprintf(buf, sizeof(buf),
+                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
+                  "region box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
+                  "region s1 sphere %.17g 0 0 %g units box\nregion s2 sphere %.17g 0 0 %g units box\n"
+                  "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
+                  "group left type 1\ngroup right type 2\n"
+                  "velocity left set 10 0 0 units box\nvelocity right set -10 0 0 units box\n"
+                  "pair_style ssph correction %s\npair_coeff * * %s ice ice h %.17g\n"
+                  "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
+                  "fix state all ssph\nfix yield all ssph/vonmises\nfix dt all ssph/adjust_dt 0.3\n"
+                  "compute s all ssph/atom ebulk eshear wcompact wtensile\n"
+                  "compute sum all reduce sum c_s[1] c_s[2] c_s[3] c_s[4]\n"
+                  "variable etot equal ke+c_sum[1]+c_sum[2]+f_yield+f_state[1]+f_state[3]+f_state[4]-f_state[2]\n"
+                  "variable wc equal f_state[3]\nvariable wcsum equal c_sum[3]\nvariable wt equal f_state[4]\n"
+                  "thermo_style custom step ke v_etot v_wc v_wcsum v_wt\nrun 0 post no\n",
+                  a, -R - g, R, R + g, R, 100.0 * a * a * a / 4.0, mode, ICE.c_str(), 1.3 * a / std::sqrt(2.0), 0.2 * a);
+    l.cmd(buf);
+    const double e0 = l.variable("etot");
+    l.cmd("run 600 post no");
+    const double e1 = l.variable("etot"), wc = l.variable("wc");
+    std::printf("porous head-on, correction %-10s: budget %+.4f, compaction work %.3f, tensile %.3g of the impact energy\n",
+                mode, e1 / e0 - 1.0, wc / e0, l.variable("wt") / e0);
+    EXPECT_NEAR(l.variable("wcsum"), wc, 1e-9 * wc);    // per atom and global tallies agree
+    EXPECT_GT(wc, 0.2 * e0);
+    EXPECT_GE(l.variable("wt"), 0.0);
+    if (std::string(mode) == "rates") EXPECT_GT(e1 / e0 - 1.0, 0.05);
+    else EXPECT_LT(std::fabs(e1 / e0 - 1.0), 0.01);
+  }
+}

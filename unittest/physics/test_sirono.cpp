@@ -276,3 +276,56 @@ TEST(Sirono, MaterialErrors)
   sol.replace(sol.find("solid_density 1000"), 18, "solid_density 50");
   EXPECT_NE(err(head + sol + "end\n").find("solid_density must exceed density"), std::string::npos);
 }
+
+// The irreversible work of monotone compaction from rho0 to 1.5 rho0, summed
+// over 2000 steps with ssph::irreversible_work, equals the compression work
+// of the exact path (elastic up to rho_c where K0 (rho/rho0 - 1) = Sigma(rho),
+// then along Sigma: int Sigma/rho^2 = Sigma0/(rho0 (a-1)) phi^(a-1) + C) less
+// the energy stored on the final elastic line (relative 1e-6: the
+// trapezoid's O(drho^2) error); the steps after rho_c compact.  An elastic
+// (unloading) step has no irreversible work beyond the trapezoid's error,
+// which falls eightfold when the step halves (O(drho^3)).
+TEST(Sirono, IrreversibleWorkOfCompaction)
+{
+  const SironoEos eos(paper_ice());
+  const auto q = paper_ice();
+  double st[2];
+  eos.init_state(st);
+  const int n = 2000;
+  double rho = q.rho0, p = 0.0, u = eos.specific_energy(rho, st), w = 0.0;
+  int compacting = 0;
+  for (int k = 1; k <= n; k++) {
+    const double r = q.rho0 * (1.0 + 0.5 * k / n);
+    double pn, c;
+    eos.evaluate(r, st, pn, c);
+    compacting += eos.process(st) == ssph::Eos::COMPACTION;
+    const double un = eos.specific_energy(r, st);
+    w += ssph::irreversible_work(rho, p, u, r, pn, un);
+    rho = r;
+    p = pn;
+    u = un;
+  }
+  // rho_c by bisection, then the exact work of the path
+  double lo = q.rho0, hi = 1.01 * q.rho0;
+  for (int k = 0; k < 200; k++) {
+    const double m = 0.5 * (lo + hi);
+    (q.K0 * (m / q.rho0 - 1.0) < q.Sigma0 * std::pow(m / q.rho0, q.a) ? lo : hi) = m;
+  }
+  const double rc = lo;
+  const double elastic = q.K0 / q.rho0 * (std::log(rc / q.rho0) + q.rho0 / rc - 1.0);
+  const double along = q.Sigma0 / (q.rho0 * (q.a - 1.0)) * (std::pow(1.5, q.a - 1.0) - std::pow(rc / q.rho0, q.a - 1.0));
+  const double expect = elastic + along - eos.specific_energy(rho, st);
+  EXPECT_GT(compacting, n - 10);    // from the first steps on (rho_c = 100.1)
+  EXPECT_NEAR(w / expect, 1.0, 1e-6);
+  EXPECT_GT(expect, 0.9 * (elastic + along));    // most of the work is dissipated
+  // elastic unloading steps of 0.2 and 0.1 % from the compacted state
+  double we[2];
+  for (int k = 0; k < 2; k++) {
+    double s2[2] = {st[0], st[1]}, pn, c;
+    const double r = rho * (1.0 - 0.002 / (1 << k));
+    eos.evaluate(r, s2, pn, c);
+    EXPECT_EQ(eos.process(s2), ssph::Eos::NONE);
+    we[k] = ssph::irreversible_work(rho, p, u, r, pn, eos.specific_energy(r, s2));
+  }
+  EXPECT_NEAR(we[0] / we[1], 8.0, 0.1);
+}
