@@ -231,6 +231,10 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  if (static_cast<int>(extra[nlocal][m]) != maxsize_restart())
+    error->one(FLERR, "Fix ssph: the restart file holds {} values per atom, this version expects {} "
+               "(a restart file of another version of the plugin)", static_cast<int>(extra[nlocal][m]) - 1,
+               maxsize_restart() - 1);
   peratom.set(nlocal);
   peratom.unpack(SSPHPerAtom::RESTART, nlocal, &extra[nlocal][m + 1]);
 }
@@ -259,20 +263,24 @@ double FixSSPH::compute_vector(int n)
   return all;
 }
 
-// the global sums go to rank 0's share on reading
+// the global sums go to rank 0's share on reading; the record starts with
+// their count, so that a file of another version is recognised
 void FixSSPH::write_restart(FILE *fp)
 {
-  double all[NENERGY];
-  MPI_Allreduce(energy_local, all, NENERGY, MPI_DOUBLE, MPI_SUM, world);
+  double all[1 + NENERGY];
+  all[0] = NENERGY;
+  MPI_Allreduce(energy_local, all + 1, NENERGY, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = NENERGY * sizeof(double);
+    int size = (1 + NENERGY) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(all, sizeof(double), NENERGY, fp);
+    fwrite(all, sizeof(double), 1 + NENERGY, fp);
   }
 }
 
 void FixSSPH::restart(char *buf)
 {
   const auto *all = reinterpret_cast<double *>(buf);
-  for (int k = 0; k < NENERGY; k++) energy_local[k] = comm->me == 0 ? all[k] : 0.0;
+  if (all[0] != NENERGY)
+    error->all(FLERR, "Fix ssph: the restart file's energy record is of another version of the plugin");
+  for (int k = 0; k < NENERGY; k++) energy_local[k] = comm->me == 0 ? all[1 + k] : 0.0;
 }
