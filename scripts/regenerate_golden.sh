@@ -7,6 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${SSPH_BUILD:-$here/build}
 bash "$here/scripts/setup.sh" plugin
-SSPH_GOLDEN_WRITE=1 "$build/unittest/test_lammps" --gtest_filter='Scenes/Golden.*'
+# the writers first (1 rank, newton on, straight), then every variant against them
+SSPH_GOLDEN_WRITE=1 "$build/unittest/test_lammps" --gtest_filter='Scenes/Golden.MatchesReference/*_newton_on'
 ctest --test-dir "$build" --output-on-failure -R 'Golden'
 git -C "$here" status --short unittest/golden

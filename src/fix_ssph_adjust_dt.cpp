@@ -3,7 +3,8 @@
      dt = min( cfl * min h/(c_L + approach speed),      (Courant, per pair)
                force * min sqrt(h m / |f|),             (acceleration)
                strain / max |eps_dot|,                  (strain increment)
-               dtmax )
+               dtmax, growth * dt_previous )
+     below dtmin: ERROR naming the step, the limit and the atom
 ------------------------------------------------------------------------- */
 
 #include "fix_ssph_adjust_dt.h"
@@ -26,8 +27,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPHAdjustDt::FixSSPHAdjustDt(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.3), force_factor(0.25), strain_increment(0.0), dtmax(0.0),
-    limits{0, 0, 0, 0}, have_dt(false)
+    Fix(lmp, narg, arg), cfl(0.3), force_factor(0.25), strain_increment(0.0), dtmax(0.0), growth(1.1),
+    dtmin(0.0), limits{0, 0, 0, 0}, have_dt(false)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix ssph/adjust_dt", error);
   cfl = utils::numeric(FLERR, arg[3], false, lmp);
@@ -40,8 +41,11 @@ FixSSPHAdjustDt::FixSSPHAdjustDt(LAMMPS *lmp, int narg, char **arg) :
     if (key == "force") force_factor = v;
     else if (key == "strain") strain_increment = v;
     else if (key == "max") dtmax = v;
+    else if (key == "growth") growth = v;
+    else if (key == "min") dtmin = v;
     else error->all(FLERR, iarg, "Unknown fix ssph/adjust_dt keyword {}", key);
-    if (v < 0.0) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt {} must be >= 0", key);
+    if (!(v >= 0.0) || !std::isfinite(v)) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt {} must be >= 0", key);
+    if (key == "growth" && !(v > 1.0)) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt growth must be > 1");
     iarg += 2;
   }
   scalar_flag = 1;
@@ -83,10 +87,13 @@ void FixSSPHAdjustDt::adjust()
   int dim;
   const double big = std::numeric_limits<double>::max();
   const double *dtc = (double *) force->pair->extract("ssph/dt_cfl", dim);
+  const auto *dtc_tag = (tagint *) force->pair->extract("ssph/dt_cfl_tag", dim);
   const double *srmax = (double *) force->pair->extract("ssph/strain_rate_max", dim);
   const double *htype = (double *) force->pair->extract("ssph/h", dim);
 
-  double local[3] = {*dtc, big, 0.0};
+  // per limit: this rank's value and the atom that sets it
+  double local[3] = {*dtc, big, -*srmax};    // (the strain limit as -max, so that all three are minima)
+  tagint tag[3] = {*dtc_tag, 0, 0};
   double **f = atom->f;
   double *rmass = atom->rmass;
   double *mass = atom->mass;
@@ -97,20 +104,36 @@ void FixSSPHAdjustDt::adjust()
       if (fsq <= 0.0) continue;
       const double m = rmass ? rmass[i] : mass[type[i]];
       const double t = std::sqrt(htype[type[i]] * m / std::sqrt(fsq));
-      if (t < local[1]) local[1] = t;
+      if (t < local[1]) {
+        local[1] = t;
+        tag[1] = atom->tag[i];
+      }
     }
   }
-  local[2] = -*srmax;    // so that one MIN reduction serves all three
-  double global[3];
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
+  struct {
+    double value;
+    int rank;
+  } in[3], out[3];
+  for (int k = 0; k < 3; k++) in[k] = {local[k], comm->me};
+  MPI_Allreduce(in, out, 3, MPI_DOUBLE_INT, MPI_MINLOC, world);
 
-  limits[0] = cfl * global[0];
-  limits[1] = force_factor > 0.0 ? force_factor * global[1] : big;
-  limits[2] = (strain_increment > 0.0 && global[2] < 0.0) ? strain_increment / (-global[2]) : big;
-  double dt = std::min(limits[0], std::min(limits[1], limits[2]));
+  limits[0] = cfl * out[0].value;
+  limits[1] = force_factor > 0.0 ? force_factor * out[1].value : big;
+  limits[2] = (strain_increment > 0.0 && out[2].value < 0.0) ? strain_increment / (-out[2].value) : big;
+  int which = 0;
+  for (int k = 1; k < 3; k++)
+    if (limits[k] < limits[which]) which = k;
+  double dt = limits[which];
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
-  if (!(dt > 0.0) || !std::isfinite(dt))
-    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt computed an invalid time step {}", dt);
+  if (have_dt) dt = std::min(dt, growth * update->dt);    // grow gradually after a drop
+  if (!(dt > 0.0) || !std::isfinite(dt) || dt < dtmin) {
+    static const char *names[3] = {"Courant (signal speed)", "force", "strain"};
+    tagint who = tag[which];
+    MPI_Bcast(&who, 1, MPI_LMP_TAGINT, out[which].rank, world);
+    error->all(FLERR, Error::NOLASTLINE,
+               "Fix ssph/adjust_dt: time step {} at step {} is below the floor {} or invalid; the {} limit "
+               "of atom {} sets it", dt, update->ntimestep, dtmin, names[which], who);
+  }
   limits[3] = dt;
   have_dt = true;
 

@@ -29,6 +29,8 @@ class FixSSPHAdjustDt : public Fix {
 
  private:
   double cfl, force_factor, strain_increment, dtmax;
+  double growth;    // largest factor by which the step may grow per step
+  double dtmin;     // floor: a smaller step stops the run with an ERROR (0: none)
   double limits[4];    // last dt from: cfl, force, strain, chosen
   bool have_dt;        // dt already set by this fix (continue without re-evaluation)
   void adjust();

@@ -37,7 +37,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), R(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
-    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
+    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -379,6 +379,7 @@ void PairSSPH::compute(int eflag, int vflag)
   comm_stage = 1;
   comm->forward_comm(this);
   dt_cfl = std::numeric_limits<double>::max();
+  dt_cfl_tag = 0;
   if (as_eps > 0.0) {
     if (force->newton_pair) force_pass<1, 1>();
     else force_pass<0, 1>();
@@ -575,7 +576,10 @@ void PairSSPH::update_state()
 
     fix->pressure[i] = p;
     fix->cs[i] = c;
-    fix->cl[i] = std::sqrt(c * c + 4.0 * mu / (3.0 * r));
+    // the time step's P-wave speed with the EOS's fastest (unloading) bulk speed;
+    // the viscosity keeps the EOS's c (the paper's sqrt(dSigma/drho) while compacting)
+    const double cdt = mat->eos->signal_speed(r, fix->eos[i], c);
+    fix->cl[i] = std::sqrt(cdt * cdt + 4.0 * mu / (3.0 * r));
     // force stress F = (S C^T - p I)/rho^2: the momentum equation is
     // f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
     const Eigen::Matrix3d Snew = ssph::sym_from6(s);
@@ -610,6 +614,7 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
   double **fs = fix->fstress;
   double **w = fix->w;
   double dtmin = dt_cfl;
+  tagint limiting = dt_cfl_tag;    // the atom of the smallest signal time
   // energy bookkeeping over the step (velocities w of the step): heat of the
   // viscosity, sum m_i m_j Pi_ij v_ij . grad_i W >= 0, and the power of the
   // artificial stress forces, sum f_ij . v_ij
@@ -630,7 +635,10 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
     const double *Fi = fs[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     // atoms without neighbours still limit the step by their own signal time
-    dtmin = std::min(dtmin, htype[itype] / cl[i]);
+    if (htype[itype] / cl[i] < dtmin) {
+      dtmin = htype[itype] / cl[i];
+      limiting = atom->tag[i];
+    }
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -698,13 +706,17 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
       // time step: signal speed of the pair
       const double approach = vdotx < 0.0 ? -vdotx / r : 0.0;
       const double dtp = h / (0.5 * (cl[i] + cl[j]) + approach);
-      if (dtp < dtmin) dtmin = dtp;
+      if (dtp < dtmin) {
+        dtmin = dtp;
+        limiting = atom->tag[i];
+      }
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
   }
   dt_cfl = dtmin;
+  dt_cfl_tag = limiting;
   fix->energy_local[0] += dt_work * heat;
   fix->energy_local[1] += dt_work * wart;
 }
@@ -769,6 +781,7 @@ void *PairSSPH::extract(const char *str, int &dim)
 {
   dim = 0;
   if (strcmp(str, "ssph/dt_cfl") == 0) return &dt_cfl;
+  if (strcmp(str, "ssph/dt_cfl_tag") == 0) return &dt_cfl_tag;
   if (strcmp(str, "ssph/strain_rate_max") == 0) return &strain_rate_max;
   if (strcmp(str, "ssph/h") == 0) {
     dim = 1;

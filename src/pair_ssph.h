@@ -88,6 +88,7 @@ class PairSSPH : public Pair {
 
   // time-step limits of the last evaluation (this rank)
   double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
+  tagint dt_cfl_tag;         // the atom (ID) of that minimum
   double strain_rate_max;    // max |eps_dot| (Frobenius)
   double dt_work;            // step of the last state update, for the energy bookkeeping
 

@@ -43,6 +43,10 @@ class Eos {
   virtual Process process(const double * /*state*/) const { return NONE; }
   // whether the EOS has irreversible processes (the pair tallies their work)
   virtual bool dissipative() const { return false; }
+  // Bulk sound speed for the time step, given the speed c of evaluate(): the
+  // fastest waves the particle can carry from this state (a porous EOS on its
+  // compaction branch carries unloading waves at the elastic speed).
+  virtual double signal_speed(double /*rho*/, const double * /*state*/, double c) const { return c; }
 };
 
 // Irreversible work per unit mass of a step of the EOS from (rho_o, p_o,

@@ -94,6 +94,11 @@ class SironoEos final : public Eos {
   double rho0() const override { return q_.rho0; }
   Process process(const double *state) const override { return static_cast<Process>(static_cast<int>(state[1])); }
   bool dissipative() const override { return true; }
+  // unloading runs along the elastic line of rho0': sqrt(K(rho0')/rho0')
+  double signal_speed(double, const double *state, double c) const override
+  {
+    return std::max(c, std::sqrt(K(state[0]) / state[0]));
+  }
   // the paper's von Mises yield stress of the porous material, Y = sqrt(2 Sigma T / 3)
   double yield_strength(double rho) const override { return std::sqrt(2.0 * T(rho) * Sigma(rho) / 3.0); }
   // history (rho0', branch: 0 elastic, 1 compacting, 2 tensile yield), then

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 using ssph_test::Lmp;
@@ -593,4 +594,53 @@ TEST(Elastic, PerAtomMassAndNewtonOff)
     std::printf("%s: max rel. difference of x %.3g\n", variant == 1 ? "per-atom mass" : "newton off", d);
     EXPECT_LT(d, 1e-12);
   }
+}
+
+// fix ssph/adjust_dt grows the step by at most its growth factor per step
+// (default 1.1) after a drop, and stops at a floor with an ERROR naming the
+// step, the limit and the atom.  Two particles approach at 2 x 300 m/s, bounce
+// and separate: the approach speed in the Courant limit shrinks the step
+// about sixfold (c_L = 100 m/s), and it would jump back in one step when they
+// separate; with the limit it climbs at 1.1 per step.
+TEST(Elastic, AdjustDtGrowthAndFloor)
+{
+  auto scene = [](const std::string &adjust) {
+    return "units si\nboundary m m m\natom_style atomic\natom_modify map array\n"
+           "region box block -2 2 -2 2 -2 2 units box\ncreate_box 1 box\n"
+           "create_atoms 1 single -0.09 0 0 units box\ncreate_atoms 1 single 0.09 0 0 units box\n"
+           "mass 1 0.036\npair_style ssph\npair_coeff * * " + MAT + " ice_elastic h 0.1\n"
+           "neighbor 0.05 nsq\nneigh_modify every 1 delay 0 check yes\n"
+           "fix state all ssph\nfix dt all ssph/adjust_dt 0.3 " + adjust + "\n"
+           "group a id 1\ngroup b id 2\nvelocity a set 300 0 0 units box\nvelocity b set -300 0 0 units box\n";
+  };
+  Lmp l;
+  l.cmd(scene("") + "variable d equal f_dt\nfix out all print 1 \"${d}\" file ssph_test_dt.dat screen no\n"
+        "run 300 post no");
+  std::ifstream in("ssph_test_dt.dat");
+  std::vector<double> dt;
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') dt.push_back(std::stod(line));
+  std::remove("ssph_test_dt.dat");
+  ASSERT_GT(dt.size(), 200u);
+  double rmax = 0.0, dtmin = dt[0], dtmax = dt[0];
+  int at_limit = 0;
+  for (std::size_t k = 1; k < dt.size(); k++) {
+    rmax = std::max(rmax, dt[k] / dt[k - 1]);
+    at_limit += std::fabs(dt[k] / dt[k - 1] - 1.1) < 1e-12;
+    dtmin = std::min(dtmin, dt[k]);
+    dtmax = std::max(dtmax, dt[k]);
+  }
+  std::printf("adjust_dt: step %.3g .. %.3g, largest growth per step %.6f, %d steps at the limit\n", dtmin, dtmax,
+              rmax, at_limit);
+  EXPECT_GT(dtmax / dtmin, 3.0);    // the approach did shrink the step
+  EXPECT_LE(rmax, 1.1 * (1.0 + 1e-12));
+  EXPECT_GE(at_limit, 5);
+  // a floor above the Courant step: the first step stops with the atom named
+  Lmp f;
+  const std::string msg = ssph_test::error_message(f, scene("min 1e-3") + "run 10 post no");
+  EXPECT_NE(msg.find("is below the floor 0.001"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the Courant (signal speed) limit of atom"), std::string::npos) << msg;
+  EXPECT_NE(ssph_test::error_message(f, "fix d2 all ssph/adjust_dt 0.3 growth 0.9").find("growth must be > 1"),
+            std::string::npos);
 }

@@ -296,6 +296,31 @@ TEST(Porous, Errors)
   }
 }
 
+// The time step of compacting particles uses the unloading (elastic) speed:
+// compute ssph/atom cl of every compacting particle of the compressed block is
+// sqrt(K(rho0')/rho0' + 4 mu/(3 rho)) with mu = K(rho)/2 (relative 1e-12),
+// not the slower sqrt(dSigma/drho + 4 mu/(3 rho)) of the EOS's c.
+TEST(Porous, CompactingParticlesStepWithTheElasticSpeed)
+{
+  Lmp l;
+  l.cmd(block(0.4) + "compute c block ssph/atom rho rho0p branch cl cs\nrun 400 post no");
+  const auto v = l.gather("c_c", 5);
+  int compacting = 0;
+  double err = 0.0;
+  auto K = [](double y) { return 6.0e5 * std::pow(y / 100.0, 4.0); };
+  for (std::size_t i = 0; i < v.size(); i += 5) {
+    if (v[i] == 0.0 || v[i + 2] != 1.0) continue;    // the pistons (no state) and elastic particles
+    compacting++;
+    const double rho = v[i], x = v[i + 1];
+    const double expect = std::sqrt(K(x) / x + 4.0 * 0.5 * K(rho) / (3.0 * rho));
+    err = std::max(err, std::fabs(v[i + 3] / expect - 1.0));
+    EXPECT_LT(v[i + 4], 0.5 * std::sqrt(K(x) / x));    // the EOS's c is the slow compaction speed
+  }
+  std::printf("compacting particles: %d, cl against the elastic speed: %.3g\n", compacting, err);
+  EXPECT_GT(compacting, 10);
+  EXPECT_LT(err, 1e-12);
+}
+
 // The energy budget of a porous collision closes with the EOS's irreversible
 // work: two 0.5 m spheres of the paper's ice, head-on at 2 x 10 m/s, quick
 // lattice, 600 steps (0.14 s, the bodies have come to rest).  kinetic +

@@ -329,3 +329,23 @@ TEST(Sirono, IrreversibleWorkOfCompaction)
   }
   EXPECT_NEAR(we[0] / we[1], 8.0, 0.1);
 }
+
+// The time step's bulk speed: on the compaction branch the EOS's c is
+// sqrt(dSigma/drho) (the paper's, for the viscosity), but the particle can
+// unload at the elastic speed sqrt(K(rho0')/rho0'), which the time step uses.
+TEST(Sirono, SignalSpeedIsTheUnloadingSpeed)
+{
+  const SironoEos eos(paper_ice());
+  double st[2];
+  eos.init_state(st);
+  double p, c;
+  eos.evaluate(130.0, st, p, c);
+  ASSERT_EQ(eos.process(st), ssph::Eos::COMPACTION);
+  EXPECT_NEAR(c, std::sqrt(6.0 * eos.Sigma(130.0) / 130.0), 1e-12 * c);
+  const double ce = std::sqrt(eos.K(st[0]) / st[0]);
+  EXPECT_NEAR(eos.signal_speed(130.0, st, c), ce, 1e-12 * ce);
+  EXPECT_GT(ce, 5.0 * c);
+  eos.evaluate(129.0, st, p, c);    // unloading: elastic, the two agree
+  ASSERT_EQ(eos.process(st), ssph::Eos::NONE);
+  EXPECT_EQ(eos.signal_speed(129.0, st, c), c);
+}
