@@ -37,7 +37,8 @@ class Lmp {
     lmp = new LAMMPS_NS::LAMMPS(args.size(), const_cast<char **>(args.data()), comm);
     // LAMMPS 2026 keeps the plugins of a process and restores them in each
     // new instance (this load is then ignored); LAMMPS 2025 unloads them with
-    // each instance, and this load registers them again.
+    // each instance, and this load registers them again (so with 2025 only
+    // one instance may exist at a time: a second one gets no styles).
     cmd("plugin load " SSPH_PLUGIN);
   }
   ~Lmp() { delete lmp; }

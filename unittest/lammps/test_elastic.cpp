@@ -613,9 +613,11 @@ TEST(Elastic, AdjustDtGrowthAndFloor)
            "fix state all ssph\nfix dt all ssph/adjust_dt 0.3 " + adjust + "\n"
            "group a id 1\ngroup b id 2\nvelocity a set 300 0 0 units box\nvelocity b set -300 0 0 units box\n";
   };
-  Lmp l;
-  l.cmd(scene("") + "variable d equal f_dt\nfix out all print 1 \"${d}\" file ssph_test_dt.dat screen no\n"
-        "run 300 post no");
+  {    // (one instance at a time: LAMMPS 2025 registers a plugin's styles in the first only)
+    Lmp l;
+    l.cmd(scene("") + "variable d equal f_dt\nfix out all print 1 \"${d}\" file ssph_test_dt.dat screen no\n"
+          "run 300 post no");
+  }
   std::ifstream in("ssph_test_dt.dat");
   std::vector<double> dt;
   std::string line;
