@@ -217,6 +217,45 @@ def q_plot(results, path):
     return True
 
 
+ENERGY = [("kinetic", "kinetic (Q)"), ("bulk", "elastic bulk"), ("shear", "elastic shear"),
+          ("plastic", "plastic shear"), ("compaction", "compaction"), ("tensile", "tensile yield"),
+          ("heat", "viscous heat")]
+
+
+def energy_plot(picdir, names, path):
+    """where the impact energy goes over time: one stacked plot per run (fractions of E_kin(0))"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    runs = []
+    for n in names:
+        f = os.path.join(picdir, n + ".q.dat")
+        if os.path.exists(f):
+            q = collision_analysis.read_q(f)
+            if q.shape[1] >= 15:
+                runs.append((n, q))
+    if not runs:
+        return False
+    cols = 4
+    rows = (len(runs) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.6 * rows), squeeze=False)
+    index = {"kinetic": 1, "bulk": 9, "shear": 10, "plastic": 11, "heat": 12, "compaction": 13, "tensile": 14}
+    for ax, (n, q) in zip(axes.flat, runs):
+        ax.stackplot(q[:, 0], *[q[:, index[k]] for k, _ in ENERGY], labels=[lab for _, lab in ENERGY])
+        ax.set_title(n, fontsize=8)
+        ax.set_ylim(0, max(1.05, float(sum(q[-1, index[k]] for k, _ in ENERGY)) * 1.05))
+        ax.tick_params(labelsize=6)
+    for ax in list(axes.flat)[len(runs):]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=5, loc="upper right")
+    fig.supxlabel("time after contact [s]", fontsize=8)
+    fig.supylabel("fraction of the impact energy", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
 def convergence_plot(docdir, path):
     """Q(t) of the head-on and b = 0.8 runs at each resolution reported so far."""
     import matplotlib
@@ -293,6 +332,21 @@ def report(results, res, path, outdir):
         L += ["", "## Resolution: quick, paper, fine", "", f"![Q(t) at each resolution](results_{res}/convergence.png)", "",
               "| run | resolution | particles | Q(end) | outcome | remnant density | interpenetration | remnants | ejecta |",
               "|---|---|---|---|---|---|---|---|---|"] + conv
+    parts = [(n, s) for n, s in results.items() if "energy" in s and "variant" not in s]
+    if parts:
+        plotted = energy_plot(picdir, [n for n, _ in parts], os.path.join(picdir, "energy.png"))
+        L += ["", "## Where the impact energy goes", "",
+              "Fractions of the initial kinetic energy at the end (kinetic = Q; elastic bulk on the current "
+              "elastic line and shear; deviatoric plastic work of fix ssph/vonmises; compaction and "
+              "tensile-yield work of the Sirono EOS and viscous heat, tallied by fix ssph). Their sum is 1 "
+              "when the energy budget closes; the last column is its error.", "",
+              "| run | " + " | ".join(lab for _, lab in ENERGY) + " | budget error |",
+              "|---|" + "---|" * (len(ENERGY) + 1)]
+        for n, s in parts:
+            e = s["energy"]
+            L.append(f"| {n} | " + " | ".join(f"{e[k]:.3f}" for k, _ in ENERGY) + f" | {e['budget_error']:+.3f} |")
+        if plotted:
+            L += ["", f"![energy partition](results_{res}/energy.png)"]
     num = [(n, s) for n, s in results.items() if "variant" in s]
     if num:
         L += ["", "## Numerical choices, one at a time", "",

@@ -180,6 +180,12 @@ def analyse(prefix, vimp):
     out["momentum_drift"] = float(np.abs(P - P[0]).max() / p0)
     Lscale = max(np.linalg.norm(L[0]), p0 * 1.0)
     out["angular_momentum_drift"] = float(np.linalg.norm(L[-1] - L[0]) / Lscale)
+    if q.shape[1] >= 15:    # the energy partition at the end, fractions of the impact energy
+        names = ("bulk", "shear", "plastic", "heat", "compaction", "tensile")
+        e = {"kinetic": float(Q[-1])}
+        e.update({n: float(q[-1, 9 + k]) for k, n in enumerate(names)})
+        e["budget_error"] = sum(e.values()) - 1.0
+        out["energy"] = e
     return out
 
 

@@ -32,12 +32,21 @@ class Campaign(unittest.TestCase):
             self.assertTrue(s["joined"])
             # 20 ms after contact the bodies are in contact and still approaching
             self.assertEqual(s["outcome"], "undecided (in contact, still moving)")
+            # where the impact energy went (fractions of it): some compaction and plastic
+            # work already, and the parts sum to 1 within the budget error of the paper's
+            # rates correction over 20 ms (measured +0.5 %)
+            e = s["energy"]
+            self.assertGreater(e["compaction"], 0.0)
+            self.assertGreater(e["plastic"], 0.0)
+            self.assertAlmostEqual(sum(v for k, v in e.items() if k != "budget_error"), 1.0 + e["budget_error"], places=12)
+            self.assertLess(abs(e["budget_error"]), 0.03)
             # the numerical choices are the paper's unless a run says otherwise
             self.assertEqual([s["meta"][k] for k in ("correction", "viscosity", "form", "hfac")],
                              ["rates", "switched", "benz", "1.3"])
             with open(os.path.join(d, "r.md")) as f:
                 rep = f.read()
             self.assertIn("| test_b0 | ", rep)
+            self.assertIn("## Where the impact energy goes", rep)
             self.assertTrue(os.path.exists(os.path.join(d, "results_quick", "test_b0.png")))
             # a second call reuses the finished run
             r2 = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
