@@ -157,11 +157,17 @@ TEST(Collision, ResumeFromRestart)
   ASSERT_EQ(qa.size(), qb.size());
   for (std::size_t k = 0; k < qa.size(); k++) EXPECT_NEAR(qa[k][0], qb[k][0], 1e-12) << "row " << k;
   const auto &a = qa.back(), &b = qb.back();
-  ASSERT_EQ(a.size(), 9u);
-  ASSERT_EQ(b.size(), 9u);
-  std::printf("resumed vs straight at t = %.4f: Q %.15g vs %.15g, rho %.15g vs %.15g\n", a[0], a[1], b[1], a[8], b[8]);
+  ASSERT_EQ(a.size(), 15u);
+  ASSERT_EQ(b.size(), 15u);
+  std::printf("resumed vs straight at t = %.4f: Q %.15g vs %.15g, rho %.15g vs %.15g, compaction %.15g vs %.15g\n",
+              a[0], a[1], b[1], a[8], b[8], a[13], b[13]);
   EXPECT_NEAR(a[0] / b[0], 1.0, 1e-12);
   EXPECT_NEAR(a[1] / b[1], 1.0, 1e-12);
   EXPECT_NEAR(a[8] / b[8], 1.0, 1e-12);
+  // the energy partition continues across the restart (elastic parts, plastic
+  // work, heat, compaction: tallies of fix ssph and fix ssph/vonmises), to
+  // the round-off of the re-sorted sums; the tensile work is 0 here
+  for (int k = 9; k < 14; k++) EXPECT_NEAR(a[k] / b[k], 1.0, 1e-10) << "column " << k;
+  EXPECT_GT(a[13], 0.01);    // compaction has started
   std::system("rm -f ssph_test_rs.* ssph_test_straight.*");
 }
