@@ -115,16 +115,21 @@ def reasons(docdir):
             return _restitution(s)
         return report_template.nested(s, key)
 
+    kept = {}    # each kept run's summary, read once
+
+    def summary(f):
+        if f not in kept:
+            with open(f) as fh:
+                kept[f] = json.load(fh)
+        return kept[f]
+
     def lookup(ref):
         if ":" not in ref:
             return derived.get(ref)
         where, key = ref.split(":", 1)
         res, run_ = where.split("/", 1)
         files = sorted(glob.glob(os.path.join(docdir, "results_" + res, run_ + ".json")))
-        vals = []
-        for f in files:
-            with open(f) as fh:
-                vals.append(value(json.load(fh), key))
+        vals = [value(summary(f), key) for f in files]
         vals = [v for v in vals if v is not None]
         if "*" in run_:
             return vals

@@ -317,15 +317,6 @@ def plots(results, outdir, picdir):
     return made
 
 
-def _ratio_range(values):
-    """'a-b' (or 'a') of a list of ratios, one decimal"""
-    v = sorted(values)
-    if not v:
-        return None
-    lo, hi = f"{v[0]:.1f}", f"{v[-1]:.1f}"
-    return lo if lo == hi else f"{lo}-{hi}"
-
-
 def derived(r):
     """values of the findings that combine several cases (doc/templates/validation_findings.md)"""
     d = {}
@@ -365,14 +356,15 @@ def derived(r):
              ("wave_bar_consistent", "wave_smd_bar"), ("washers_consistent_standard_as", "washers_smd"),
              ("spin_rates", "spin_smd_tlsph")]
     pairs = [(a, b) for a, b in pairs if a in r and b in r]
-    d["speed_vs_tlsph"] = _ratio_range([r[a]["pss"] / r[b]["pss"] for a, b in pairs])
+    ratio_range = lambda v: report_template.FORMATS["range1"](v) if v else None  # noqa: E731
+    d["speed_vs_tlsph"] = ratio_range([r[a]["pss"] / r[b]["pss"] for a, b in pairs])
     if "spheres_rates" in r:
         for key, n in (("speed_vs_ulsph_corr", "spheres_smd_gradient_correction"),
                        ("speed_vs_ulsph_nocorr", "spheres_smd_no_gradient_correction")):
             if n in r:
                 d[key] = r["spheres_rates"]["pss"] / r[n]["pss"]
         pairs.append(("spheres_rates", "spheres_smd_gradient_correction"))
-    d["smd_steps_ratio"] = _ratio_range([r[b]["steps"] / r[a]["steps"] for a, b in pairs if b in r])
+    d["smd_steps_ratio"] = ratio_range([r[b]["steps"] / r[a]["steps"] for a, b in pairs if b in r])
     return {k: v for k, v in d.items() if v is not None}
 
 

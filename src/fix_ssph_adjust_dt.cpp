@@ -89,11 +89,12 @@ void FixSSPHAdjustDt::adjust()
   const double *dtc = (double *) force->pair->extract("ssph/dt_cfl", dim);
   const auto *dtc_tag = (tagint *) force->pair->extract("ssph/dt_cfl_tag", dim);
   const double *srmax = (double *) force->pair->extract("ssph/strain_rate_max", dim);
+  const auto *srmax_tag = (tagint *) force->pair->extract("ssph/strain_rate_tag", dim);
   const double *htype = (double *) force->pair->extract("ssph/h", dim);
 
   // per limit: this rank's value and the atom that sets it
   double local[3] = {*dtc, big, -*srmax};    // (the strain limit as -max, so that all three are minima)
-  tagint tag[3] = {*dtc_tag, 0, 0};
+  tagint tag[3] = {*dtc_tag, 0, *srmax_tag};
   double **f = atom->f;
   double *rmass = atom->rmass;
   double *mass = atom->mass;

@@ -37,7 +37,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), R(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
-    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), dt_work(0.0), comm_stage(0)
+    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -499,6 +499,7 @@ void PairSSPH::update_state()
   fix->dt_step = 0.0;    // a second evaluation in the same step must not advance again
   dt_work = dt;
   double srmax = 0.0;
+  tagint srtag = 0;
 
   for (int i = 0; i < nlocal; i++) {
     const ssph::Material *mat = material(type[i]);
@@ -569,7 +570,10 @@ void PairSSPH::update_state()
         ssph::sym_to6(ssph::jaumann_stress_rate(L, Sold, mu), ds);
       }
       const double sr = (0.5 * (L + L.transpose())).norm();
-      if (sr > srmax) srmax = sr;
+      if (sr > srmax) {
+        srmax = sr;
+        srtag = atom->tag[i];
+      }
     } else {
       for (int k = 0; k < 6; k++) s[k] = ds[k] = 0.0;
     }
@@ -596,6 +600,7 @@ void PairSSPH::update_state()
       ssph::sym_to6(ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim), R[i]);
   }
   strain_rate_max = srmax;
+  strain_rate_tag = srtag;
 }
 
 template <int NEWTON, int ART> void PairSSPH::force_pass()
@@ -783,6 +788,7 @@ void *PairSSPH::extract(const char *str, int &dim)
   if (strcmp(str, "ssph/dt_cfl") == 0) return &dt_cfl;
   if (strcmp(str, "ssph/dt_cfl_tag") == 0) return &dt_cfl_tag;
   if (strcmp(str, "ssph/strain_rate_max") == 0) return &strain_rate_max;
+  if (strcmp(str, "ssph/strain_rate_tag") == 0) return &strain_rate_tag;
   if (strcmp(str, "ssph/h") == 0) {
     dim = 1;
     return htype.data();

@@ -90,6 +90,7 @@ class PairSSPH : public Pair {
   double dt_cfl;             // min over pairs/atoms of h / (c_L + approach speed)
   tagint dt_cfl_tag;         // the atom (ID) of that minimum
   double strain_rate_max;    // max |eps_dot| (Frobenius)
+  tagint strain_rate_tag;    // the atom (ID) of that maximum
   double dt_work;            // step of the last state update, for the energy bookkeeping
 
   int comm_stage;    // which forward communication: 0 gradient pass, 1 force pass

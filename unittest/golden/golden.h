@@ -95,8 +95,8 @@ inline std::vector<Scene> scenes()
   }
 
   // The paper's porous ice (Sirono EOS), two spheres in contact at 2 x 25 m/s,
-  // oblique: compaction and von Mises plasticity from the first steps.  Two forms of the return, each with its correction and
-  // viscosity mode.  (No "energy" column: the compression energy of the
+  // oblique: compaction and von Mises plasticity from the first steps.  Two
+  // forms of the return, each with its correction and viscosity mode.  (No "energy" column: the compression energy of the
   // many nearly unstrained particles, ~K eps^2/2, carries the round-off of
   // eps relative 1/eps larger: 1e-11 where x, v, rho and S agree to 1e-13.)
   auto porous = [&](const std::string &name, const std::string &form, const std::string &pair) {

@@ -156,6 +156,10 @@ TEST(Elastic, LinearFieldStrainRate)
 
 namespace {
 
+// a rotation plus a shear, with the adaptive step: the ball deforms, neighbours change
+const char *SPIN_AND_SHEAR = "variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
+                             "velocity all set v_vx v_vy v_vz\nfix dt all ssph/adjust_dt 0.3\n";
+
 Eigen::Vector3d angular_momentum(Lmp &l)
 {
   const auto x = l.gather("x", 3), v = l.gather("v", 3);
@@ -224,11 +228,7 @@ TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
   for (int m = 0; m < 2; m++) {
     Lmp l;
     l.cmd(ball(0.14, 0.5, "ssph", materials[m]));
-    // a rotation plus a shear: the ball deforms, neighbours change
-    l.cmd("variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
-          "velocity all set v_vx v_vy v_vz\n"
-          "fix dt all ssph/adjust_dt 0.3\n"
-          "run 0 post no");
+    l.cmd(std::string(SPIN_AND_SHEAR) + "run 0 post no");
     const Eigen::Vector3d L0 = angular_momentum(l);
     l.cmd("run 300 post no");
     const Eigen::Vector3d L1 = angular_momentum(l);
@@ -258,9 +258,7 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
     Lmp l;
     l.cmd(ball(0.14, 0.5));
     l.cmd(std::string("pair_style ssph correction ") + modes[k] + "\npair_coeff * * " + ice + " ice_plastic h " +
-          std::to_string(1.3 * 0.14 / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n"
-          "variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
-          "velocity all set v_vx v_vy v_vz\nfix dt all ssph/adjust_dt 0.3\n"
+          std::to_string(1.3 * 0.14 / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n" + SPIN_AND_SHEAR +
           "compute f all ssph/atom vmfactor\nrun 0 post no");
     const Eigen::Vector3d L0 = angular_momentum(l);
     l.cmd("run 500 post no");
