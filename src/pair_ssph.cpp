@@ -35,7 +35,7 @@ using namespace LAMMPS_NS;
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
-    inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), R(nullptr),
+    inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0)
 {
@@ -52,7 +52,9 @@ PairSSPH::~PairSSPH()
   memory->destroy(G);
   memory->destroy(B);
   memory->destroy(Bf);
+  memory->destroy(Ba);
   memory->destroy(R);
+  memory->destroy(Rf);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -85,6 +87,12 @@ void PairSSPH::allocate()
 
 void PairSSPH::settings(int narg, char **arg)
 {
+  // the optional work arrays follow the settings: compute() allocates them anew
+  memory->destroy(Bf);
+  memory->destroy(Ba);
+  memory->destroy(R);
+  memory->destroy(Rf);
+  nmax = 0;
   correction = Correction::RATES;
   correction_limit = 5.0;
   av_mode = ssph::ViscosityMode::SWITCHED;
@@ -225,8 +233,9 @@ void PairSSPH::init_style()
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
   comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
-                          fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 6 : 0));
-  comm_reverse = 9 + 6 + 1 + (correction == Correction::ANGULAR ? 6 : 0);    // G, B, neighbours, Bf
+                          fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 9 : 0));
+  // G, B, neighbours, Bf, Ba
+  comm_reverse = 9 + 6 + 1 + (correction == Correction::ANGULAR ? (as_eps > 0.0 ? 12 : 6) : 0);
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
   plastic = nullptr;
@@ -320,12 +329,16 @@ void PairSSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  if (atom->nmax > nmax || (as_eps > 0.0 && !R) || (correction == Correction::ANGULAR && !Bf)) {
+  if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->grow(G, nmax, 9, "pair:G");
     memory->grow(B, nmax, 6, "pair:B");
     if (correction == Correction::ANGULAR) memory->grow(Bf, nmax, 6, "pair:Bf");
-    if (as_eps > 0.0) memory->grow(R, nmax, 6, "pair:R");
+    if (correction == Correction::ANGULAR && as_eps > 0.0) memory->grow(Ba, nmax, 6, "pair:Ba");
+    if (as_eps > 0.0) {
+      memory->grow(R, nmax, 6, "pair:R");
+      memory->grow(Rf, nmax, 9, "pair:Rf");
+    }
   }
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -358,6 +371,8 @@ void PairSSPH::compute(int eflag, int vflag)
     for (int k = 0; k < 6; k++) B[i][k] = 0.0;
     if (Bf)
       for (int k = 0; k < 6; k++) Bf[i][k] = 0.0;
+    if (Ba)
+      for (int k = 0; k < 6; k++) Ba[i][k] = 0.0;
     fix->nneigh[i] = 0;
   }
   const bool ang = correction == Correction::ANGULAR;
@@ -419,6 +434,7 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
     double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double Bi[6] = {0, 0, 0, 0, 0, 0};
     double Bfi[6] = {0, 0, 0, 0, 0, 0};
+    double Bai[6] = {0, 0, 0, 0, 0, 0};
     int nni = 0;
 
     const int *jlist = firstneigh[i];
@@ -437,6 +453,13 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
           for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
           if (NEWTON || j < nlocal)
             for (int k = 0; k < 6; k++) Bf[j][k] += mi * bf[k];
+          if (Ba) {    // the same with the artificial stress's weights f^n
+            const double fn = ssph::artificial_stress_factor(
+                kernel[itype * ntp1 + jtype].w(std::sqrt(frsq)), inv_wdp_ij[itype][jtype], as_n);
+            for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
+            if (NEWTON || j < nlocal)
+              for (int k = 0; k < 6; k++) Ba[j][k] += fn * mi * bf[k];
+          }
         }
       }
       const double delx = xi - (x[j][0] - hd[j][0]);
@@ -477,6 +500,8 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
       for (int k = 0; k < 6; k++) B[i][k] += Bi[k];
     if (ANG)
       for (int k = 0; k < 6; k++) Bf[i][k] += Bfi[k];
+    if (ANG && Ba)
+      for (int k = 0; k < 6; k++) Ba[i][k] += Bai[k];
     nn[i] += nni;
   }
 }
@@ -504,8 +529,10 @@ void PairSSPH::update_state()
   for (int i = 0; i < nlocal; i++) {
     const ssph::Material *mat = material(type[i]);
     if (!mat) {
-      if (as_eps > 0.0)
+      if (as_eps > 0.0) {
         for (int k = 0; k < 6; k++) R[i][k] = 0.0;
+        for (int k = 0; k < 9; k++) Rf[i][k] = 0.0;
+      }
       continue;
     }
     // G and B carry the weight 1/rho_i of the density the sums were taken with
@@ -596,8 +623,25 @@ void PairSSPH::update_state()
       F = (Snew * C.transpose() - p * Eigen::Matrix3d::Identity()) / (r * r);
     }
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fix->fstress[i]) = F;
-    if (as_eps > 0.0)
-      ssph::sym_to6(ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim), R[i]);
+    if (as_eps > 0.0) {
+      const Eigen::Matrix3d Ri = ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim);
+      ssph::sym_to6(Ri, R[i]);
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rfi(Rf[i]);
+      if (correction == Correction::ANGULAR) {
+        // the artificial forces have their own weights f^n: P R P K of their moment
+        // matrix, scaled to a mean eigenvalue of one, makes them torque-free as well
+        const Eigen::Matrix3d Ma = ssph::sym_from6(Ba[i]);
+        const double mean = Ma.trace() / dim;
+        if (mean > 0.0) {
+          const auto t = ssph::torque_free_correction(Ma / mean, dim, correction_limit);
+          Rfi = t.P * Ri * t.P * t.K;
+        } else {
+          Rfi.setZero();    // no neighbour within reach of the artificial forces
+        }
+      } else {
+        Rfi = Ri;
+      }
+    }
   }
   strain_rate_max = srmax;
   strain_rate_tag = srtag;
@@ -679,20 +723,17 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
       // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
       const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
       if (pi_ij != 0.0) heat += share * mm * pi_ij * dwr * vdotx;
-      if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp)
+      if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
         const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(r),
                                                          inv_wdp_ij[itype][jtype], as_n);
-        const double *Ri = R[i], *Rj = R[j];
-        const double a[6] = {fn * (Ri[0] + Rj[0]), fn * (Ri[1] + Rj[1]), fn * (Ri[2] + Rj[2]),
-                             fn * (Ri[3] + Rj[3]), fn * (Ri[4] + Rj[4]), fn * (Ri[5] + Rj[5])};
-        t[0] += a[0]; t[4] += a[1]; t[8] += a[2];
-        t[1] += a[3]; t[3] += a[3];
-        t[2] += a[4]; t[6] += a[4];
-        t[5] += a[5]; t[7] += a[5];
+        const double *Ri = Rf[i], *Rj = Rf[j];
+        double a[9];
+        for (int k = 0; k < 9; k++) a[k] = fn * (Ri[k] + Rj[k]);
+        for (int k = 0; k < 9; k++) t[k] += a[k];
         const double dvx = wxi - w[j][0], dvy = wyi - w[j][1], dvz = wzi - w[j][2];
         wart += share * mm *
-            (dvx * (a[0] * gx + a[3] * gy + a[4] * gz) + dvy * (a[3] * gx + a[1] * gy + a[5] * gz) +
-             dvz * (a[4] * gx + a[5] * gy + a[2] * gz));
+            (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) + dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
+             dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
       }
       const double fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
       const double fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
@@ -739,7 +780,7 @@ int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
     const int j = list[ii];
     m += fix->peratom.pack(stage, j, buf + m);
     if (art)
-      for (int k = 0; k < 6; k++) buf[m++] = R[j][k];
+      for (int k = 0; k < 9; k++) buf[m++] = Rf[j][k];
   }
   return m;
 }
@@ -752,7 +793,7 @@ void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; i++) {
     m += fix->peratom.unpack(stage, i, buf + m);
     if (art)
-      for (int k = 0; k < 6; k++) R[i][k] = buf[m++];
+      for (int k = 0; k < 9; k++) Rf[i][k] = buf[m++];
   }
 }
 
@@ -763,8 +804,10 @@ int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
     for (int k = 0; k < 9; k++) buf[m++] = G[i][k];
     for (int k = 0; k < 6; k++) buf[m++] = B[i][k];
     buf[m++] = fix->nneigh[i];
-    if (correction == Correction::ANGULAR)
+    if (Bf)
       for (int k = 0; k < 6; k++) buf[m++] = Bf[i][k];
+    if (Ba)
+      for (int k = 0; k < 6; k++) buf[m++] = Ba[i][k];
   }
   return m;
 }
@@ -777,8 +820,10 @@ void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
     for (int k = 0; k < 9; k++) G[j][k] += buf[m++];
     for (int k = 0; k < 6; k++) B[j][k] += buf[m++];
     fix->nneigh[j] += static_cast<int>(buf[m++]);
-    if (correction == Correction::ANGULAR)
+    if (Bf)
       for (int k = 0; k < 6; k++) Bf[j][k] += buf[m++];
+    if (Ba)
+      for (int k = 0; k < 6; k++) Ba[j][k] += buf[m++];
   }
 }
 
@@ -798,5 +843,5 @@ void *PairSSPH::extract(const char *str, int &dim)
 
 double PairSSPH::memory_usage()
 {
-  return (double) nmax * (15 + (as_eps > 0.0 ? 6 : 0) + (Bf ? 6 : 0)) * sizeof(double);
+  return (double) nmax * (15 + (R ? 15 : 0) + (Bf ? 6 : 0) + (Ba ? 6 : 0)) * sizeof(double);
 }

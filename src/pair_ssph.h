@@ -77,7 +77,9 @@ class PairSSPH : public Pair {
   double **G;    // sum_j V_j (w_j - w_i) (x) grad_i W_ij   (row-major 3x3)
   double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
   double **Bf;   // the same at the force configuration x(n+1), only with correction angular
+  double **Ba;   // Bf with the artificial stress's weights f^n, only with angular and as_eps > 0
   double **R;    // artificial stress R_i (symmetric, as B), only with as_eps > 0
+  double **Rf;   // its force form (row-major 3x3): R, or P R P K of Ba with correction angular
 
   class FixSSPH *fix;
   class SSPHPlasticity *plastic;    // plasticity fix (fix ssph/vonmises); nullptr: none

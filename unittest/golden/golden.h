@@ -118,8 +118,9 @@ inline std::vector<Scene> scenes()
   porous("porous_radial", "radial", "correction off viscosity standard");
 
   // A spinning, shearing ball of the non-porous elastic-plastic ice: the
-  // torque-free correction (correction angular) with the radial return and
-  // the switched viscosity; the ball spans the sub-domain boundary at x = 0.
+  // torque-free correction (correction angular) with the radial return, the
+  // switched viscosity and the artificial stress (its torque-free form); the
+  // ball spans the sub-domain boundary at x = 0.
   {
     const double a = 0.16, R = 0.45;
     Scene c;
@@ -135,12 +136,13 @@ inline std::vector<Scene> scenes()
               "mass 1 " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
               "variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
               "velocity all set v_vx v_vy v_vz\n";
-    c.styles = "pair_style ssph correction angular viscosity switched\n"
+    c.styles = "pair_style ssph correction angular viscosity switched artificial_stress 0.3 4 " +
+               fmt("%.17g", a / std::sqrt(2.0)) + "\n"
                "pair_coeff * * " + ice + " ice_plastic h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
                "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
                "fix state all ssph\nfix yield all ssph/vonmises form radial\nfix dt all ssph/adjust_dt 0.3\n";
-    c.columns = "rho pressure cs cl sxx syy szz sxy sxz syz vmfactor wplastic corrected";
-    c.globals = {"f_state[1]", "f_yield"};
+    c.columns = "rho pressure cs cl sxx syy szz sxy sxz syz vmfactor wplastic corrected rxx ryy rxy";
+    c.globals = {"f_state[1]", "f_state[2]", "f_yield"};
     c.nsteps = 40;
     s.push_back(c);
   }

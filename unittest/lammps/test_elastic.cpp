@@ -251,15 +251,19 @@ TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
 TEST(Elastic, AngularModeKeepsAngularMomentum)
 {
   const std::string ice = SSPH_POTENTIALS "/ice.ssph";
-  const char *modes[4] = {"off", "rates", "consistent", "angular"};
-  double dL[4], dP[4];
+  // the last two: with the artificial stress (Monaghan 2000), whose forces have
+  // their own weights f^n; angular makes them torque-free too
+  const double dx = 0.14;
+  const std::string art = " artificial_stress 0.3 4 " + std::to_string(dx);
+  const std::string modes[6] = {"off", "rates", "consistent", "angular", "rates" + art, "angular" + art};
+  double dL[6], dP[6], rmax[6];
   int yielded = 0;
-  for (int k = 0; k < 4; k++) {
+  for (int k = 0; k < 6; k++) {
     Lmp l;
-    l.cmd(ball(0.14, 0.5));
-    l.cmd(std::string("pair_style ssph correction ") + modes[k] + "\npair_coeff * * " + ice + " ice_plastic h " +
-          std::to_string(1.3 * 0.14 / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n" + SPIN_AND_SHEAR +
-          "compute f all ssph/atom vmfactor\nrun 0 post no");
+    l.cmd(ball(dx, 0.5));
+    l.cmd("pair_style ssph correction " + modes[k] + "\npair_coeff * * " + ice + " ice_plastic h " +
+          std::to_string(1.3 * dx / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n" + SPIN_AND_SHEAR +
+          "compute f all ssph/atom vmfactor rxx ryy rzz\nrun 0 post no");
     const Eigen::Vector3d L0 = angular_momentum(l);
     l.cmd("run 500 post no");
     const Eigen::Vector3d L1 = angular_momentum(l);
@@ -272,17 +276,23 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
       vmax = std::max(vmax, Eigen::Vector3d(v[i], v[i + 1], v[i + 2]).norm());
     }
     dP[k] = P.norm() / (vmax * v.size() / 3);
-    const auto f = l.gather("c_f", 1);
-    for (double x : f) yielded += x < 1.0;
-    std::printf("spinning, shearing plastic ball, correction %-10s: |dL|/|L| = %.3g, |P|/(N vmax) = %.3g\n",
-                modes[k], dL[k], dP[k]);
+    const auto f = l.gather("c_f", 4);
+    rmax[k] = 0.0;
+    for (std::size_t i = 0; i < f.size(); i += 4) {
+      yielded += f[i] < 1.0;
+      for (int c = 1; c < 4; c++) rmax[k] = std::max(rmax[k], std::fabs(f[i + c]));
+    }
+    std::printf("spinning, shearing plastic ball, correction %-10s: |dL|/|L| = %.3g, |P|/(N vmax) = %.3g, "
+                "max |R_aa| = %.3g\n", modes[k].c_str(), dL[k], dP[k], rmax[k]);
   }
   EXPECT_GT(yielded, 100);
   EXPECT_GT(dL[0], 1e-8);
   EXPECT_GT(dL[1], 1e-8);
   EXPECT_GT(dL[2], 1e-8);
   EXPECT_LT(dL[3], 1e-11);
-  for (int k = 0; k < 4; k++) EXPECT_LT(dP[k], 1e-13);
+  EXPECT_GT(rmax[5], 0.0);    // the ball is under tension somewhere: the artificial stress acts
+  EXPECT_LT(dL[5], 1e-11);
+  for (int k = 0; k < 6; k++) EXPECT_LT(dP[k], 1e-13);
 }
 
 // Total energy (kinetic + elastic: compression u(rho) and shear S:S/(4 mu rho))
