@@ -49,7 +49,12 @@ VARIANTS = [("paper", "paper's choices", {}), ("visc_off", "viscosity off", dict
             ("corr_cons", "correction consistent", dict(correction="consistent")),
             ("corr_off", "correction off", dict(correction="off")),
             ("h1.6", "h = 1.6 nn", dict(hfac=1.6)), ("radial", "von Mises radial", dict(form="radial")),
-            ("cfl0.15", "Courant factor 0.15", dict(cfl=0.15))]
+            ("cfl0.15", "Courant factor 0.15", dict(cfl=0.15)),
+            ("corr_ang", "correction angular", dict(correction="angular"))]
+# series A and B again with the accurate end of pair_style ssph (correction
+# angular), beside the paper's scheme in the report
+SERIES["accurate"] = [dict(c, name=c["name"] + "_angular", correction="angular", accurate_of=c["name"])
+                      for c in SERIES["A"] + SERIES["B"]]
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
                       for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 

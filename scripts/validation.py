@@ -61,7 +61,9 @@ def cases(quick):
              ("off", "switched", 0.3, "off, switched viscosity, artificial stress"),
              ("consistent", "standard", 0.3, "consistent, standard viscosity, artificial stress"),
              ("off", "standard", 0.3, "off, standard viscosity, artificial stress"),
-             ("rates", "standard", 0.3, "rates, standard viscosity, artificial stress")]
+             ("rates", "standard", 0.3, "rates, standard viscosity, artificial stress"),
+             ("angular", "switched", 0, "angular, switched viscosity"),
+             ("angular", "standard", 0.3, "angular, standard viscosity, artificial stress")]
     for corr, av, eps, label in rings:
         n = f"rings_{corr}_{av}" + ("_as" if eps else "")
         C[n] = ("rings", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d"),
@@ -91,11 +93,14 @@ def cases(quick):
                 "plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
                 dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=eps),
                 f"H/dx = 10, V_f = 0.05, artificial stress eps = {eps}")
+        C["plate_dx0.002_vf0.05_angular"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
+                                             dict(dx=0.002, vf=0.05, tend=0.6, corr="angular", av="standard",
+                                                  aseps=0.3), "H/dx = 10, V_f = 0.05, correction angular")
         C["plate_dx0.002_vf0.05_noas"] = ("plate", os.path.join(EX, "oscillating_plate", "in.oscillating_plate"),
                                           dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=0),
                                           "H/dx = 10, V_f = 0.05, no artificial stress")
     for n_, corr in ([(4, "consistent")] if quick else [(4, "consistent"), (6, "consistent"), (8, "consistent"),
-                                                        (6, "rates")]):
+                                                        (6, "rates"), (6, "angular")]):
         n = f"rod_n{n_}_{corr}"
         C[n] = ("rod", os.path.join(EX, "rod_tension", "in.rod_tension"),
                 dict(n=n_, len=10 * n_, corr=corr, av="standard", aseps=0.3),
@@ -108,7 +113,7 @@ def cases(quick):
                                        dict(n=6, len=60, corr="consistent", av="standard", aseps=0),
                                        "6 particles across, correction consistent, no artificial stress")
     for kind in ("p", "bar"):
-        for corr in ("off", "rates", "consistent"):
+        for corr in ("off", "rates", "consistent", "angular"):
             C[f"wave_{kind}_{corr}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves"),
                                         dict(kind=kind, corr=corr, n=4), f"{kind} wave, correction {corr}")
         C[f"wave_smd_{kind}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves_smd"),
@@ -119,20 +124,22 @@ def cases(quick):
                                  ("consistent", "switched", 0, "ssph: consistent, switched viscosity"),
                                  ("off", "standard", 0.3, "ssph: off, standard viscosity, artificial stress"),
                                  ("consistent", "standard", 0.3,
-                                  "ssph: consistent, standard viscosity, artificial stress")):
+                                  "ssph: consistent, standard viscosity, artificial stress"),
+                                 ("angular", "switched", 0, "ssph: angular, switched viscosity"),
+                                 ("angular", "standard", 0.3, "ssph: angular, standard viscosity, artificial stress")):
         n = f"washers_{corr}_{av}" + ("_as" if eps else "")
         C[n] = ("washers", os.path.join(EX, "rubber_rings_3d", "in.rubber_rings_3d"),
                 dict(data=data, corr=corr, av=av, aseps=eps, tend=0.35 if quick else 0.7), label)
     C["washers_smd"] = ("washers", os.path.join(EX, "rubber_rings_3d", "in.rubber_rings_3d_smd"),
                         dict(data=data, tend=0.35 if quick else 0.7), "SMD smd/tlsph + smd/hertz (its example)")
     tsph = 0.01 if quick else 0.1
-    for corr in ("rates", "consistent"):
+    for corr in ("rates", "consistent", "angular"):
         C[f"spheres_{corr}"] = ("spheres", os.path.join(EX, "plastic_spheres", "in.plastic_spheres"),
                                 dict(corr=corr, tend=tsph), f"ssph: {corr}, switched viscosity")
     for corr in ("GRADIENT_CORRECTION", "NO_GRADIENT_CORRECTION"):
         C[f"spheres_smd_{corr.lower()}"] = ("spheres", os.path.join(EX, "plastic_spheres", "in.plastic_spheres_smd"),
                                             dict(corr=corr, tend=tsph), f"SMD smd/ulsph *{corr}")
-    for corr in ("off", "rates", "consistent"):
+    for corr in ("off", "rates", "consistent", "angular"):
         C[f"spin_{corr}"] = ("spin", os.path.join(EX, "rotating_body", "in.rotating_body"), dict(corr=corr),
                              f"ssph, correction {corr}")
     for model, label in (("ulsph_corr", "SMD smd/ulsph *GRADIENT_CORRECTION"),

@@ -14,6 +14,8 @@
 #include "update.h"
 
 #include "physics/eos.h"
+#include "physics/material.h"
+#include "physics/yield.h"
 
 #include <cstring>
 
@@ -21,7 +23,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), materials(nullptr)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -29,7 +31,7 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = NENERGY;
+  size_vector = NVECTOR;
   global_freq = 1;
   extvector = 1;
   for (double &e : energy_local) e = 0.0;
@@ -258,9 +260,45 @@ double FixSSPH::memory_usage()
 
 double FixSSPH::compute_vector(int n)
 {
-  double all = 0.0;
-  MPI_Allreduce(&energy_local[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all;
+  if (n < NENERGY) {
+    double all = 0.0;
+    MPI_Allreduce(&energy_local[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    return all;
+  }
+  if (n == PLASTIC || n == TOTAL) {
+    double w = 0.0;    // every plasticity fix's own tally
+    for (auto *f : modify->get_fix_list())
+      if (auto *p = dynamic_cast<SSPHPlasticity *>(f)) w += p->plastic_work();
+    if (n == PLASTIC) return w;
+    double all[NENERGY + 3];
+    state_energies(all + NENERGY);
+    MPI_Allreduce(energy_local, all, NENERGY, MPI_DOUBLE, MPI_SUM, world);
+    return all[0] - all[1] + all[2] + all[3] + all[KINETIC] + all[BULK] + all[SHEAR] + w;
+  }
+  double e[3];
+  state_energies(e);
+  return e[n - KINETIC];
+}
+
+// kinetic, elastic bulk and elastic shear energy of the fix group's SPH atoms,
+// summed over the ranks (the elastic energies as compute ssph/atom ebulk, eshear)
+void FixSSPH::state_energies(double *e)
+{
+  double local[3] = {0.0, 0.0, 0.0};
+  if (!materials) error->all(FLERR, Error::NOLASTLINE, "Fix ssph energies are used before a run");
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const ssph::Material *mat = materials->material(atom->type[i]);
+    if (!mat) continue;
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (rho[i] <= 0.0) continue;    // not yet evaluated by the pair
+    local[1] += m * mat->eos->specific_energy(rho[i], eos[i]);
+    local[2] += m * mat->specific_shear_energy(rho[i], 2.0 * ssph::second_invariant(S[i]));
+  }
+  local[0] *= force->mvv2e;
+  MPI_Allreduce(local, e, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 
 // the global sums go to rank 0's share on reading; the record starts with

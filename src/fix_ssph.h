@@ -37,9 +37,22 @@ class SSPHPlasticity {
   // S: trial deviatoric stress in, returned stress out; S_old: at the start
   // of the step (both xx yy zz xy xz yz)
   virtual void plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) = 0;
+  // plastic work of the fix's atoms, summed over the ranks (fix ssph's global vector)
+  virtual double plastic_work() = 0;
 
  protected:
   ~SSPHPlasticity() = default;    // deleted as the Fix it is
+};
+
+// The pair style's side of the contract with fix ssph: the material of an
+// atom type (nullptr for a type mapped to NULL), for the stored elastic
+// energies of the fix's global vector.  pair ssph sets FixSSPH::materials.
+class SSPHMaterials {
+ public:
+  virtual const ssph::Material *material(int itype) const = 0;
+
+ protected:
+  ~SSPHMaterials() = default;
 };
 
 // Owns the per-atom SPH state (density, deviatoric stress) and integrates
@@ -83,6 +96,7 @@ class FixSSPH : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void state_energies(double *);
 
   // the per-atom arrays below, declared once (what each is, where it travels)
   SSPHPerAtom peratom;
@@ -93,11 +107,13 @@ class FixSSPH : public Fix {
   // energy bookkeeping of this rank since the fix was defined (the pair adds
   // to it): [0] heat from the artificial viscosity, [1] work done by the
   // artificial stress, [2] compaction work and [3] tensile-yield work of a
-  // porous EOS.  Global vector f_ID[1..4] = sums over ranks, so that
-  // KE + elastic energy + plastic work + heat + compaction + tensile - artificial
-  // work is the conserved total.
+  // porous EOS.  The global vector adds the state of now: [4] kinetic,
+  // [5] elastic bulk, [6] elastic shear energy, [7] plastic work, and
+  // [8] the conserved total [0] + [2..7] - [1] (doc/fix_ssph.rst).
   static constexpr int NENERGY = 4;
+  enum { KINETIC = NENERGY, BULK, SHEAR, PLASTIC, TOTAL, NVECTOR };
   double energy_local[NENERGY];
+  SSPHMaterials *materials;    // set by pair ssph (init_style)
 
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)

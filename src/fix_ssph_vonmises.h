@@ -29,6 +29,7 @@ class FixSSPHVonMises : public Fix, public SSPHPlasticity {
   void init() override;
   double compute_scalar() override;
   void plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) override;
+  double plastic_work() override { return compute_scalar(); }
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;

@@ -49,6 +49,9 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
 
 PairSSPH::~PairSSPH()
 {
+  // fix ssph may outlive the pair (e.g. another pair style is set)
+  for (auto *f : modify->get_fix_by_style("^ssph$"))
+    if (auto *fs = dynamic_cast<FixSSPH *>(f); fs && fs->materials == this) fs->materials = nullptr;
   memory->destroy(G);
   memory->destroy(B);
   memory->destroy(Bf);
@@ -232,6 +235,7 @@ void PairSSPH::init_style()
                "Pair style ssph requires fix ssph (it holds the per-atom SPH state)");
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
+  fix->materials = this;
   comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
                           fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 9 : 0));
   // G, B, neighbours, Bf, Ba

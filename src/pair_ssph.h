@@ -11,6 +11,7 @@ PairStyle(ssph,PairSSPH);
 #ifndef LMP_PAIR_SSPH_H
 #define LMP_PAIR_SSPH_H
 
+#include "fix_ssph.h"
 #include "pair.h"
 
 #include <Eigen/Dense>
@@ -24,7 +25,7 @@ PairStyle(ssph,PairSSPH);
 
 namespace LAMMPS_NS {
 
-class PairSSPH : public Pair {
+class PairSSPH : public Pair, public SSPHMaterials {
  public:
   PairSSPH(class LAMMPS *);
   ~PairSSPH() override;
@@ -41,7 +42,7 @@ class PairSSPH : public Pair {
   double memory_usage() override;
 
   // material of an atom type (nullptr if the type is mapped to NULL)
-  const ssph::Material *material(int itype) const
+  const ssph::Material *material(int itype) const override
   {
     return type2mat[itype] < 0 ? nullptr : &materials[type2mat[itype]];
   }

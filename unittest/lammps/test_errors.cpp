@@ -101,6 +101,9 @@ TEST(Errors, MissingStateFixAndPair)
   EXPECT_ERROR("fix s all ssph extra", "Illegal fix ssph command: unknown keyword extra");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
                "fix s all ssph\nfix t all ssph\nrun 0", "There must be only one fix ssph");
+  // the stored energies of the global vector need the pair's materials: known after a run's set-up
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
+               "fix s all ssph\nvariable e equal f_s[6]\nprint \"$e\"", "Fix ssph energies are used before a run");
 }
 
 TEST(Errors, AdjustDtAndCompute)
