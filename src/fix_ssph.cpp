@@ -273,7 +273,8 @@ double FixSSPH::compute_vector(int n)
     double all[NENERGY + 3];
     state_energies(all + NENERGY);
     MPI_Allreduce(energy_local, all, NENERGY, MPI_DOUBLE, MPI_SUM, world);
-    return all[0] - all[1] + all[2] + all[3] + all[KINETIC] + all[BULK] + all[SHEAR] + w;
+    return all[HEAT] - all[ART] + all[COMPACTION] + all[TENSILE] - all[STRESS_RATE] + all[KINETIC] + all[BULK] +
+        all[SHEAR] + w;
   }
   double e[3];
   state_energies(e);

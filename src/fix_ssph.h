@@ -35,8 +35,9 @@ struct SSPHStressPoint {
 class SSPHPlasticity {
  public:
   // S: trial deviatoric stress in, returned stress out; S_old: at the start
-  // of the step (both xx yy zz xy xz yz)
-  virtual void plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) = 0;
+  // of the step (both xx yy zz xy xz yz).  Returns the plastic work of the
+  // step (energy; what the fix adds to its tally), for the pair's budget.
+  virtual double plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) = 0;
   // plastic work of the fix's atoms, summed over the ranks (fix ssph's global vector)
   virtual double plastic_work() = 0;
 
@@ -105,12 +106,17 @@ class FixSSPH : public Fix {
   double dtv, dtf;
   double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
   // energy bookkeeping of this rank since the fix was defined (the pair adds
-  // to it): [0] heat from the artificial viscosity, [1] work done by the
-  // artificial stress, [2] compaction work and [3] tensile-yield work of a
-  // porous EOS.  The global vector adds the state of now: [4] kinetic,
-  // [5] elastic bulk, [6] elastic shear energy, [7] plastic work, and
-  // [8] the conserved total [0] + [2..7] - [1] (doc/fix_ssph.rst).
-  static constexpr int NENERGY = 4;
+  // to it): the heat from the artificial viscosity, the work done by the
+  // artificial stress, the compaction and tensile-yield work of a porous EOS,
+  // and the stress-rate work: the change of the stored shear energy
+  // S:S/(4 mu rho) over the elastic step beyond the stress power S:D/rho.
+  // The Jaumann rate of the Cauchy stress has no exactly conserved energy
+  // (the difference is S:S tr(D)/(4 mu rho) at constant mu, first order in
+  // the volumetric strain); the tally keeps the budget closed to the time
+  // discretisation.  The global vector adds the state of now: kinetic,
+  // elastic bulk and shear energy, plastic work, and the conserved total
+  // HEAT - ART + COMPACTION + TENSILE - STRESS_RATE + the state (doc/fix_ssph.rst).
+  enum { HEAT, ART, COMPACTION, TENSILE, STRESS_RATE, NENERGY };
   enum { KINETIC = NENERGY, BULK, SHEAR, PLASTIC, TOTAL, NVECTOR };
   double energy_local[NENERGY];
   SSPHMaterials *materials;    // set by pair ssph (init_style)

@@ -62,14 +62,15 @@ void FixSSPHVonMises::init()
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
 }
 
-void FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at)
+double FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at)
 {
   const auto ret = ssph::von_mises_return(form, S_old, S, at.mat->yield_strength(at.rho), at.mu, at.rho);
   factor[i] = ret.factor;
-  if (ret.factor < 1.0) {
-    for (int k = 0; k < 6; k++) S[k] *= ret.factor;
-    wplastic[i] += (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]) * ret.work;
-  }
+  if (ret.factor >= 1.0) return 0.0;
+  for (int k = 0; k < 6; k++) S[k] *= ret.factor;
+  const double w = (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]) * ret.work;
+  wplastic[i] += w;
+  return w;
 }
 
 double FixSSPHVonMises::compute_scalar()

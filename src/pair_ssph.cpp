@@ -567,10 +567,10 @@ void PairSSPH::update_state()
                                                       mat->eos->specific_energy(r, fix->eos[i]));
         if (process == ssph::Eos::COMPACTION) {
           fix->wcompact[i] += w;
-          fix->energy_local[2] += w;
+          fix->energy_local[FixSSPH::COMPACTION] += w;
         } else {
           fix->wtensile[i] += w;
-          fix->energy_local[3] += w;
+          fix->energy_local[FixSSPH::TENSILE] += w;
         }
       }
     }
@@ -595,7 +595,18 @@ void PairSSPH::update_state()
         double s_old[6];
         for (int k = 0; k < 6; k++) s_old[k] = s[k];
         ssph::sym_to6(ssph::jaumann_stress_update(L, Sold, mu, dt), s);
-        if (plastic && (atom->mask[i] & plastic_groupbit)) plastic->plastic_return(i, s, s_old, {r, p, mu, mat});
+        double wplastic = 0.0;
+        if (plastic && (atom->mask[i] & plastic_groupbit))
+          wplastic = plastic->plastic_return(i, s, s_old, {r, p, mu, mat});
+        // stress-rate work of the step: the change of the stored shear energy and the
+        // plastic work, less the stress power of the trapezoid stress (fix_ssph.h)
+        const Eigen::Matrix3d Snew = ssph::sym_from6(s);
+        const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+        const double power = 0.5 * (Sold + Snew).cwiseProduct(0.5 * (L + L.transpose())).sum() *
+            0.5 * (1.0 / r_sum + 1.0 / r);
+        fix->energy_local[FixSSPH::STRESS_RATE] +=
+            mi * (mat->specific_shear_energy(r, Snew.squaredNorm()) -
+                  mat->specific_shear_energy(r_sum, Sold.squaredNorm()) - power * dt) + wplastic;
         ssph::sym_to6((ssph::sym_from6(s) - Sold) / dt, ds);
       } else {
         ssph::sym_to6(ssph::jaumann_stress_rate(L, Sold, mu), ds);
@@ -767,8 +778,8 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
   }
   dt_cfl = dtmin;
   dt_cfl_tag = limiting;
-  fix->energy_local[0] += dt_work * heat;
-  fix->energy_local[1] += dt_work * wart;
+  fix->energy_local[FixSSPH::HEAT] += dt_work * heat;
+  fix->energy_local[FixSSPH::ART] += dt_work * wart;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -295,20 +295,25 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
   for (int k = 0; k < 6; k++) EXPECT_LT(dP[k], 1e-13);
 }
 
-// Total energy (kinetic + elastic: compression u(rho) and shear S:S/(4 mu rho))
-// of two elastic spheres that collide and ring freely, without artificial
-// viscosity.  "off" and "consistent" pair the stress power with the force
-// work, so only the time discretisation error remains (measured +0.28 % and
-// -0.57 % after 2000 steps); "angular" pairs the force with the moment matrix
-// of the end configuration instead of the midpoint one (measured -0.70 %);
-// "rates" (the paper's) feeds a corrected strain rate to S but not to the
-// force and gains energy (measured +7.3 %).  Bounds: 2 % for the consistent
-// forms, and "rates" gains more than 3 %.
+// Total energy of two elastic spheres (c_L = 100 m/s) that collide at
+// 2 x 5 m/s and ring freely, without artificial viscosity: fix ssph's
+// conserved total f_state[10] (kinetic + elastic bulk and shear - the
+// stress-rate work: the Jaumann rate of the Cauchy stress has no exactly
+// conserved energy; untallied it costs -0.3 .. -0.9 % here, first order in the
+// volumetric strain and independent of the step).  A fixed step 4e-4 s
+// (Courant factor 0.29 at the start) for 2000 steps, and 2e-4 s for 4000.
+// "off", "consistent" and "angular" pair the stress power with the force
+// work, so the time discretisation error remains, second order: measured
+// -0.148 / -0.029 % (consistent, ratio 5.1), +0.056 / +0.015 % (off, 3.8),
+// -0.355 / -0.096 % (angular, 3.7; its force takes the moment matrix of the
+// end configuration, its strain rate the midpoint one).  The paper's "rates"
+// feeds a corrected strain rate to S but not to the force: +7 %.  Bounds: 0.3 %
+// (the target; angular 0.5 %), a ratio above 2.5 (first order gives
+// 2), and "rates" above 3 %.
 TEST(Elastic, EnergyOfFreeRinging)
 {
-  const char *modes[4] = {"off", "rates", "consistent", "angular"};
-  double gain[4];
-  for (int m = 0; m < 4; m++) {
+  const char *modes[4] = {"off", "consistent", "angular", "rates"};
+  auto ringing = [](const char *mode, double dt, int steps) {
     Lmp l;
     const double a = 0.15;
     char buf[2048];
@@ -316,22 +321,27 @@ TEST(Elastic, EnergyOfFreeRinging)
                   "pair_style ssph correction %s viscosity off\n"
                   "pair_coeff * * %s ice_elastic ice_elastic h %.17g\n"
                   "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
-                  "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n"
-                  "compute s all ssph/atom energy\ncompute eel all reduce sum c_s\n"
-                  "variable etot equal ke+c_eel\nthermo_style custom step ke v_etot\nrun 0 post no\n",
-                  modes[m], MAT.c_str(), 1.3 * a / std::sqrt(2.0), 0.2 * a);
+                  "fix state all ssph\ntimestep %g\n"
+                  "variable etot equal f_state[10]\nthermo_style custom step ke v_etot\nrun 0 post no\n",
+                  mode, MAT.c_str(), 1.3 * a / std::sqrt(2.0), 0.2 * a, dt);
     l.cmd(ssph_test::two_spheres(a, 0.5, 5, 0));
     l.cmd(buf);
     const double e0 = l.variable("etot");
-    l.cmd("run 2000 post no");
-    const double e1 = l.variable("etot");
-    gain[m] = e1 / e0 - 1.0;
-    std::printf("free ringing, correction %-10s: energy change %+.3f %%\n", modes[m], 100.0 * gain[m]);
+    l.cmd("run " + std::to_string(steps) + " post no");
+    return l.variable("etot") / e0 - 1.0;
+  };
+  double gain[4], half[3];
+  for (int m = 0; m < 4; m++) {
+    gain[m] = ringing(modes[m], 4e-4, 2000);
+    if (m < 3) half[m] = ringing(modes[m], 2e-4, 4000);
+    std::printf("free ringing, correction %-10s: energy change %+.4f %% (dt 4e-4), %+.4f %% (dt 2e-4)\n", modes[m],
+                100.0 * gain[m], m < 3 ? 100.0 * half[m] : 0.0);
   }
-  EXPECT_LT(std::fabs(gain[0]), 0.02);
-  EXPECT_LT(std::fabs(gain[2]), 0.02);
-  EXPECT_LT(std::fabs(gain[3]), 0.02);
-  EXPECT_GT(gain[1], 0.03);
+  EXPECT_LT(std::fabs(gain[0]), 0.003);
+  EXPECT_LT(std::fabs(gain[1]), 0.003);
+  EXPECT_LT(std::fabs(gain[2]), 0.005);
+  for (int m = 0; m < 3; m++) EXPECT_GT(std::fabs(gain[m] / half[m]), 2.5) << modes[m];
+  EXPECT_GT(gain[3], 0.03);
 }
 
 // A pre-stressed body in prescribed rigid rotation (fix move; fix ssph then

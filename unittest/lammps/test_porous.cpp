@@ -325,8 +325,10 @@ TEST(Porous, CompactingParticlesStepWithTheElasticSpeed)
 // work: two 0.5 m spheres of the paper's ice, head-on at 2 x 10 m/s, quick
 // lattice, 600 steps (0.14 s, the bodies have come to rest).  kinetic +
 // bulk + shear elastic + deviatoric plastic work + viscous heat + compaction
-// + tensile-yield work stays at its start to 0.01-0.08 % (measured) with the
-// energy-consistent corrections (off, consistent, angular); bound 1 %.  The
+// + tensile-yield work - stress-rate work (fix ssph's total) stays at its start
+// to 0.20-0.26 % (measured; first order in the step: 0.13 % at half the
+// Courant factor) with the energy-consistent corrections (off, consistent,
+// angular); bound 1 % (the target).  The
 // compaction work is about 30 % of the impact energy (without its tally the
 // budget would miss that), so the bound separates.  The paper's rates
 // gains about 30 % (its strain rate does work the forces do not: the energy
@@ -350,19 +352,20 @@ TEST(Porous, EnergyBudgetCloses)
                   "fix state all ssph\nfix yield all ssph/vonmises\nfix dt all ssph/adjust_dt 0.3\n"
                   "compute s all ssph/atom ebulk eshear wcompact wtensile\n"
                   "compute sum all reduce sum c_s[1] c_s[2] c_s[3] c_s[4]\n"
-                  "variable etot equal ke+c_sum[1]+c_sum[2]+f_yield+f_state[1]+f_state[3]+f_state[4]-f_state[2]\n"
+                  "variable etot equal ke+c_sum[1]+c_sum[2]+f_yield+f_state[1]+f_state[3]+f_state[4]-f_state[2]-f_state[5]\n"
                   "variable wc equal f_state[3]\nvariable wcsum equal c_sum[3]\nvariable wt equal f_state[4]\n"
                   // the fix's own terms and total: the same sums, formed by the fix
-                  "variable dke equal f_state[5]-ke\nvariable del equal f_state[6]+f_state[7]-c_sum[1]-c_sum[2]\n"
-                  "variable dpl equal f_state[8]-f_yield\nvariable dtot equal f_state[9]-v_etot\n"
+                  "variable dke equal f_state[6]-ke\nvariable del equal f_state[7]+f_state[8]-c_sum[1]-c_sum[2]\n"
+                  "variable dpl equal f_state[9]-f_yield\nvariable dtot equal f_state[10]-v_etot\nvariable wsr equal f_state[5]\n"
                   "thermo_style custom step ke v_etot v_wc v_wcsum v_wt\nrun 0 post no\n",
                   a, -R - g, R, R + g, R, 100.0 * a * a * a / 4.0, mode, ICE.c_str(), 1.3 * a / std::sqrt(2.0), 0.2 * a);
     l.cmd(buf);
     const double e0 = l.variable("etot");
     l.cmd("run 600 post no");
     const double e1 = l.variable("etot"), wc = l.variable("wc");
-    std::printf("porous head-on, correction %-10s: budget %+.4f, compaction work %.3f, tensile %.3g of the impact energy\n",
-                mode, e1 / e0 - 1.0, wc / e0, l.variable("wt") / e0);
+    std::printf("porous head-on, correction %-10s: budget %+.4f, compaction work %.3f, tensile %.3g, "
+                "stress-rate work %+.3g of the impact energy\n",
+                mode, e1 / e0 - 1.0, wc / e0, l.variable("wt") / e0, l.variable("wsr") / e0);
     EXPECT_NEAR(l.variable("wcsum"), wc, 1e-9 * wc);    // per atom and global tallies agree
     // fix ssph's vector against the same sums the long way (round-off of sums over ~2000 atoms)
     for (const char *d : {"dke", "del", "dpl", "dtot"}) EXPECT_LT(std::fabs(l.variable(d)), 1e-12 * e0) << d;
