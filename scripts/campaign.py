@@ -53,8 +53,8 @@ VARIANTS = [("paper", "paper's choices", {}), ("visc_off", "viscosity off", dict
             ("corr_ang", "correction angular", dict(correction="angular"))]
 # series A and B again with the accurate end of pair_style ssph (correction
 # angular), beside the paper's scheme in the report
-SERIES["accurate"] = [dict(c, name=c["name"] + "_angular", correction="angular", accurate_of=c["name"])
-                      for c in SERIES["A"] + SERIES["B"]]
+ACCURATE = "_angular"
+SERIES["accurate"] = [dict(c, name=c["name"] + ACCURATE, correction="angular") for c in SERIES["A"] + SERIES["B"]]
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
                       for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 
@@ -208,11 +208,17 @@ def q_plot(results, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    pts = sorted((float(s["meta"]["b"]), s["Q_end"]) for n, s in results.items() if n.startswith("A_"))
-    if not pts:
+    def points(accurate):
+        return sorted((float(s["meta"]["b"]), s["Q_end"]) for n, s in results.items()
+                      if n.startswith("A_") and n.endswith(ACCURATE) == accurate)
+    pts, acc = points(False), points(True)
+    if not pts and not acc:
         return False
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
-    ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label="ours")
+    if pts:
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label="ours (the paper's scheme)")
+    if acc:
+        ax.plot([p[0] for p in acc], [p[1] for p in acc], "s--", label="ours, correction angular")
     # the paper's statements as bounds
     ax.plot([0.0], [0.003], "kv", label="paper: upper bound")
     ax.plot([0.2, 0.4], [0.1, 0.1], "kv")
@@ -357,6 +363,22 @@ def report(results, res, path, outdir):
             L.append(f"| {n} | " + " | ".join(f"{e[k]:.3f}" for k, _ in ENERGY) + f" | {e['budget_error']:+.3f} |")
         if plotted:
             L += ["", f"![energy partition](results_{res}/energy.png)"]
+    pairs = [(n, s, results[n + ACCURATE]) for n, s in results.items() if n + ACCURATE in results]
+    if pairs:
+        L += ["", "## The paper's scheme beside correction angular", "",
+              "Each run of series A and B once more with `pair_style ssph correction angular` (torque-free and "
+              "energy-consistent; doc/pair_ssph.rst), all else the paper's. Pairs of values: the paper's scheme "
+              "(correction rates) / angular. Energy fractions of the impact energy at the end.", "",
+              "| run | Q(end) | outcome | remnant density [kg/m^3] | plastic shear | compaction | viscous heat | "
+              "ang. mom. drift | budget error |", "|---|---|---|---|---|---|---|---|---|"]
+        for n, a, b in pairs:
+            def two(key, fmt):
+                return " / ".join(format(report_template.nested(x, key), fmt) if report_template.nested(x, key)
+                                  is not None else "-" for x in (a, b))
+            L.append(f"| {n} | {two('Q_end', '.4f')} | {a['outcome']} / {b['outcome']} | "
+                     f"{two('rho_mean_remnants', '.0f')} | {two('energy.plastic', '.2f')} | "
+                     f"{two('energy.compaction', '.2f')} | {two('energy.heat', '.3f')} | "
+                     f"{two('angular_momentum_drift', '.1e')} | {two('energy.budget_error', '+.3f')} |")
     num = [(n, s) for n, s in results.items() if "variant" in s]
     if num:
         L += ["", "## Numerical choices, one at a time", "",

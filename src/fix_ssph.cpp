@@ -17,13 +17,14 @@
 #include "physics/material.h"
 #include "physics/yield.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), materials(nullptr)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), materials(nullptr), warned_courant(false)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -148,6 +149,12 @@ void FixSSPH::initial_integrate(int)
   }
 }
 
+void FixSSPH::stop_invalid(int i, const char *quantity, double value)
+{
+  error->one(FLERR, Error::NOLASTLINE, "Fix ssph: atom {} has a {} {} {} at step {}", atom->tag[i],
+             std::isfinite(value) ? "non-positive" : "non-finite", quantity, value, update->ntimestep);
+}
+
 // After every fix has moved its atoms: the displacement of the step.
 void FixSSPH::post_integrate()
 {
@@ -155,6 +162,7 @@ void FixSSPH::post_integrate()
   const double idt = 1.0 / dtv;
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) {
+      if (!std::isfinite(x[i][k])) stop_invalid(i, "position", x[i][k]);
       const double d = x[i][k] - xprev[i][k];
       w[i][k] = d * idt;
       hd[i][k] = 0.5 * d;
@@ -167,6 +175,30 @@ void FixSSPH::post_force(int)
   double **f = atom->f;
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) fsave[i][k] = f[i][k];
+  if (!warned_courant) check_courant();
+}
+
+// A step above the signal-time limit h/(c_L + approach speed) of the pair
+// (Courant factor 1) is unstable: WARNING once, naming the atom and the step.
+void FixSSPH::check_courant()
+{
+  int dim;
+  const auto *dtc = (double *) force->pair->extract("ssph/dt_cfl", dim);
+  const auto *tag = (tagint *) force->pair->extract("ssph/dt_cfl_tag", dim);
+  if (!dtc || !tag) return;
+  struct {
+    double value;
+    int rank;
+  } in{*dtc, comm->me}, out{};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  if (update->dt <= out.value) return;
+  tagint atom_id = *tag;
+  MPI_Bcast(&atom_id, 1, MPI_LMP_TAGINT, out.rank, world);
+  if (comm->me == 0)
+    error->warning(FLERR, "Fix ssph: the time step {} exceeds the signal-time limit {} of atom {} at step {} "
+                   "(Courant factor {:.3g}): the integration is unstable; use fix ssph/adjust_dt or a smaller "
+                   "timestep", update->dt, out.value, atom_id, update->ntimestep, update->dt / out.value);
+  warned_courant = true;
 }
 
 void FixSSPH::final_integrate()
@@ -181,7 +213,10 @@ void FixSSPH::final_integrate()
   for (int i = 0; i < atom->nlocal; i++) {
     if (mask[i] & groupbit) {
       const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
-      for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
+      for (int k = 0; k < 3; k++) {
+        v[i][k] += dtfm * f[i][k];
+        if (!std::isfinite(v[i][k])) stop_invalid(i, "velocity", v[i][k]);
+      }
     }
     for (int k = 0; k < 3; k++) {
       vsave[i][k] = v[i][k];

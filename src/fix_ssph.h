@@ -98,6 +98,9 @@ class FixSSPH : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   void state_energies(double *);
+  // the guard: stops the run at the step a state turns non-finite (or a density
+  // non-positive), with an ERROR naming the atom, the step and the quantity
+  [[noreturn]] void stop_invalid(int i, const char *quantity, double value);
 
   // the per-atom arrays below, declared once (what each is, where it travels)
   SSPHPerAtom peratom;
@@ -144,6 +147,10 @@ class FixSSPH : public Fix {
   double **dS;
   int *nneigh;       // neighbours within the kernel support
   int *corrected;    // 1 if the correction tensor was applied
+
+ protected:
+  bool warned_courant;    // the step exceeded the Courant limit (WARNING once)
+  void check_courant();
 };
 
 }    // namespace LAMMPS_NS

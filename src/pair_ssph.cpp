@@ -551,8 +551,7 @@ void PairSSPH::update_state()
     } else {
       fix->drho[i] = -r * div;
     }
-    if (!std::isfinite(r))
-      error->one(FLERR, "Pair ssph: atom {} has a non-finite density", atom->tag[i]);
+    if (!(r > 0.0) || !std::isfinite(r)) fix->stop_invalid(i, "density", r);
 
     // equation of state first: it may move the history (rho0') of porous materials
     double p, c;
@@ -620,6 +619,10 @@ void PairSSPH::update_state()
       for (int k = 0; k < 6; k++) s[k] = ds[k] = 0.0;
     }
 
+    if (!std::isfinite(p)) fix->stop_invalid(i, "pressure", p);
+    if (!std::isfinite(c)) fix->stop_invalid(i, "sound speed", c);
+    if (!std::isfinite(s[0] + s[1] + s[2] + s[3] + s[4] + s[5]))
+      fix->stop_invalid(i, "deviatoric stress", s[0] + s[1] + s[2] + s[3] + s[4] + s[5]);
     fix->pressure[i] = p;
     fix->cs[i] = c;
     // the time step's P-wave speed with the EOS's fastest (unloading) bulk speed;

@@ -149,3 +149,40 @@ TEST(Warnings, MissingModelAndSkin)
   EXPECT_EQ(w.find("skin 0.015 is tiny"), std::string::npos) << w;
   EXPECT_NE(w.find("the neighbor lists were rebuilt on each of the last 100 steps"), std::string::npos) << w;
 }
+
+// The guard: a state that turns non-finite (or a density non-positive) stops
+// the run at that step, naming the atom and the quantity.  A light particle
+// (1 kg) beside a heavy one (1e9 kg) at 1 m/s: its volume weight m_j/rho_i
+// makes dt div v ~ 1e6, so rho exp(-dt div v) underflows to 0 when they part
+// and overflows when they approach, in the first step.  Without the guard
+// the density 0 passed, the forces turned infinite a step later.
+TEST(Errors, GuardStopsAtTheFirstInvalidState)
+{
+  const std::string pair = "units si\nboundary f f f\natom_style atomic\natom_modify map array\n"
+                           "region box block -1 1 -1 1 -1 1 units box\ncreate_box 2 box\n"
+                           "create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 0.1 0 0 units box\n"
+                           "mass 1 1e9\nmass 2 1\npair_style ssph\npair_coeff * * " + MAT +
+                           " ice_elastic ice_elastic h 0.1\nneighbor 0.05 nsq\nfix state all ssph\ntimestep 1e-4\n";
+  for (const char *v : {"1", "-1"}) {
+    Lmp l;
+    const std::string msg = error_message(l, pair + "set atom 2 vx " + v + "\nrun 5 post no");
+    const char *expect = v[0] == '-' ? "Fix ssph: atom 2 has a non-finite density inf at step 1"
+                                     : "Fix ssph: atom 2 has a non-positive density 0 at step 1";
+    EXPECT_NE(msg.find(expect), std::string::npos) << "message: " << msg;
+  }
+}
+
+// A fixed step above the signal-time limit h / c_L of the pair (Courant factor
+// 1) gets a WARNING with the factor, the atom and the step; below, none.  One
+// particle of the elastic ice: c_L = 100 m/s, h = 0.1 m, limit 1e-3 s.
+TEST(Warnings, TimeStepAboveTheCourantLimit)
+{
+  using ssph_test::warnings_of;
+  const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
+                            " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
+  auto w = warnings_of(scene + "timestep 0.004\nrun 3 post no");
+  EXPECT_NE(w.find("Fix ssph: the time step 0.004 exceeds the signal-time limit 0.001 of atom 1 at step 1 "
+                   "(Courant factor 4)"), std::string::npos) << w;
+  w = warnings_of(scene + "timestep 0.0009\nrun 3 post no");
+  EXPECT_EQ(w.find("exceeds the signal-time limit"), std::string::npos) << w;
+}
