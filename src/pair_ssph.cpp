@@ -26,6 +26,9 @@
 #include "utils.h"
 
 #include <algorithm>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -37,7 +40,8 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
-    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0)
+    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
+    thread_nmax(0), thread_fmax(0)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -52,6 +56,8 @@ PairSSPH::~PairSSPH()
   // fix ssph may outlive the pair (e.g. another pair style is set)
   for (auto *f : modify->get_fix_by_style("^ssph$"))
     if (auto *fs = dynamic_cast<FixSSPH *>(f); fs && fs->materials == this) fs->materials = nullptr;
+  grow_thread_sums(1, 0);
+  grow_thread_forces(1, 0);
   memory->destroy(G);
   memory->destroy(B);
   memory->destroy(Bf);
@@ -329,6 +335,50 @@ double PairSSPH::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+// the sums of threads 1..n-1 for atoms 0..n-1 (owned + ghost); (1, 0) frees them
+void PairSSPH::grow_thread_sums(int nthreads, int n)
+{
+  const bool need_bf = Bf != nullptr, need_ba = Ba != nullptr;
+  const bool fits = (int) thread_sums.size() == nthreads - 1 && n <= thread_nmax &&
+      (thread_sums.empty() || ((thread_sums[0].Bf != nullptr) == need_bf && (thread_sums[0].Ba != nullptr) == need_ba));
+  if (fits && n > 0) return;
+  for (auto &t : thread_sums) {
+    memory->destroy(t.G);
+    memory->destroy(t.B);
+    memory->destroy(t.Bf);
+    memory->destroy(t.Ba);
+    memory->destroy(t.nn);
+  }
+  thread_sums.clear();
+  if (n == 0) return;
+  thread_nmax = std::max(n, atom->nmax);
+  for (int t = 1; t < nthreads; t++) {
+    GradientSums g{nullptr, nullptr, nullptr, nullptr, nullptr};
+    memory->create(g.G, thread_nmax, 9, "pair:thread_G");
+    memory->create(g.B, thread_nmax, 6, "pair:thread_B");
+    if (need_bf) memory->create(g.Bf, thread_nmax, 6, "pair:thread_Bf");
+    if (need_ba) memory->create(g.Ba, thread_nmax, 6, "pair:thread_Ba");
+    memory->create(g.nn, thread_nmax, "pair:thread_nn");
+    thread_sums.push_back(g);
+  }
+}
+
+void PairSSPH::grow_thread_forces(int nthreads, int n)
+{
+  if ((int) thread_f.size() == nthreads - 1 && n > 0 && n <= thread_fmax) return;
+  for (auto &f : thread_f) memory->destroy(f);
+  thread_f.clear();
+  if (n == 0) return;
+  thread_fmax = std::max(n, atom->nmax);
+  for (int t = 1; t < nthreads; t++) {
+    double **f = nullptr;
+    memory->create(f, thread_fmax, 3, "pair:thread_f");
+    thread_f.push_back(f);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairSSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -366,51 +416,147 @@ void PairSSPH::compute(int eflag, int vflag)
     }
   }
 
+  // threads (package omp N): each its share of the list, its own sums of the
+  // pairs it writes to j, reduced after the pass; one thread is the serial path
+  const int nthreads = std::max(1, comm->nthreads);
+  const int inum = list->inum;
+  auto range = [inum, nthreads](int tid, int &from, int &to) {
+    const int chunk = (inum + nthreads - 1) / nthreads;
+    from = std::min(inum, tid * chunk);
+    to = std::min(inum, from + chunk);
+  };
+
   // 1) gradient pass: velocity gradient of the step at the midpoint configuration
   comm_stage = 0;
   comm->forward_comm(this);
   const int nclear = force->newton_pair ? nall : nlocal;
-  for (int i = 0; i < nclear; i++) {
-    for (int k = 0; k < 9; k++) G[i][k] = 0.0;
-    for (int k = 0; k < 6; k++) B[i][k] = 0.0;
-    if (Bf)
-      for (int k = 0; k < 6; k++) Bf[i][k] = 0.0;
-    if (Ba)
-      for (int k = 0; k < 6; k++) Ba[i][k] = 0.0;
-    fix->nneigh[i] = 0;
-  }
-  const bool ang = correction == Correction::ANGULAR;
-  if (force->newton_pair) {
-    if (ang) gradient_pass<1, 1, 1>();
-    else if (correction != Correction::OFF) gradient_pass<1, 1, 0>();
-    else gradient_pass<1, 0, 0>();
-  } else {
-    if (ang) gradient_pass<0, 1, 1>();
-    else if (correction != Correction::OFF) gradient_pass<0, 1, 0>();
-    else gradient_pass<0, 0, 0>();
+  const GradientSums own{G, B, Bf, Ba, fix->nneigh};
+  if (nthreads > 1) grow_thread_sums(nthreads, nall);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+#endif
+  {
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    const GradientSums acc = tid == 0 ? own : thread_sums[tid - 1];
+    for (int i = 0; i < nclear; i++) {
+      for (int k = 0; k < 9; k++) acc.G[i][k] = 0.0;
+      for (int k = 0; k < 6; k++) acc.B[i][k] = 0.0;
+      if (acc.Bf)
+        for (int k = 0; k < 6; k++) acc.Bf[i][k] = 0.0;
+      if (acc.Ba)
+        for (int k = 0; k < 6; k++) acc.Ba[i][k] = 0.0;
+      acc.nn[i] = 0;
+    }
+    int from, to;
+    range(tid, from, to);
+    const bool ang = correction == Correction::ANGULAR;
+    if (force->newton_pair) {
+      if (ang) gradient_pass<1, 1, 1>(from, to, acc);
+      else if (correction != Correction::OFF) gradient_pass<1, 1, 0>(from, to, acc);
+      else gradient_pass<1, 0, 0>(from, to, acc);
+    } else {
+      if (ang) gradient_pass<0, 1, 1>(from, to, acc);
+      else if (correction != Correction::OFF) gradient_pass<0, 1, 0>(from, to, acc);
+      else gradient_pass<0, 0, 0>(from, to, acc);
+    }
+#if defined(_OPENMP)
+#pragma omp barrier
+#pragma omp for
+#endif
+    for (int i = 0; i < nclear; i++)
+      for (int t = 0; t < nthreads - 1; t++) {
+        const GradientSums &o = thread_sums[t];
+        for (int k = 0; k < 9; k++) G[i][k] += o.G[i][k];
+        for (int k = 0; k < 6; k++) B[i][k] += o.B[i][k];
+        if (Bf)
+          for (int k = 0; k < 6; k++) Bf[i][k] += o.Bf[i][k];
+        if (Ba)
+          for (int k = 0; k < 6; k++) Ba[i][k] += o.Ba[i][k];
+        fix->nneigh[i] += o.nn[i];
+      }
   }
   if (force->newton_pair) comm->reverse_comm(this);
 
   // 2) advance rho and S of the owned atoms, equation of state, sigma/rho^2
-  update_state();
+  const double dt = fix->dt_step;
+  fix->dt_step = 0.0;    // a second evaluation in the same step must not advance again
+  dt_work = dt;
+  std::vector<StepTally> tally(nthreads);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
+#endif
+  for (int t = 0; t < nthreads; t++) {
+    const int chunk = (nlocal + nthreads - 1) / nthreads;
+    update_state(std::min(nlocal, t * chunk), std::min(nlocal, (t + 1) * chunk), dt, tally[t]);
+  }
+  for (int t = 1; t < nthreads; t++) {
+    tally[0].add(tally[t]);
+    tally[t] = StepTally();
+  }
+  if (tally[0].invalid >= 0) fix->stop_invalid(tally[0].invalid, tally[0].invalid_what, tally[0].invalid_value);
+  strain_rate_max = tally[0].srmax;
+  strain_rate_tag = tally[0].srtag;
 
-  // 3) force pass with the new stress
+  // 3) force pass with the new stress (threads: their own forces, reduced;
+  // the per-pair virial tally, global with newton off or per atom, runs on one)
   comm_stage = 1;
   comm->forward_comm(this);
+  const int nforce = vflag_either ? 1 : nthreads;
+  if (nforce > 1) grow_thread_forces(nforce, nall);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nforce)
+#endif
+  {
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    double **f = tid == 0 ? atom->f : thread_f[tid - 1];
+    if (tid > 0)
+      for (int i = 0; i < nclear; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    int from, to;
+    if (nforce == 1) {
+      from = 0;
+      to = inum;
+    } else {
+      range(tid, from, to);
+    }
+    if (as_eps > 0.0) {
+      if (force->newton_pair) force_pass<1, 1>(from, to, f, tally[tid]);
+      else force_pass<0, 1>(from, to, f, tally[tid]);
+    } else {
+      if (force->newton_pair) force_pass<1, 0>(from, to, f, tally[tid]);
+      else force_pass<0, 0>(from, to, f, tally[tid]);
+    }
+#if defined(_OPENMP)
+#pragma omp barrier
+#pragma omp for
+#endif
+    for (int i = 0; i < nclear; i++)
+      for (int t = 0; t < nforce - 1; t++)
+        for (int k = 0; k < 3; k++) atom->f[i][k] += thread_f[t][i][k];
+  }
   dt_cfl = std::numeric_limits<double>::max();
   dt_cfl_tag = 0;
-  if (as_eps > 0.0) {
-    if (force->newton_pair) force_pass<1, 1>();
-    else force_pass<0, 1>();
-  } else {
-    if (force->newton_pair) force_pass<1, 0>();
-    else force_pass<0, 0>();
+  for (int t = 0; t < nforce; t++) {
+    if (tally[t].dtmin < dt_cfl) {
+      dt_cfl = tally[t].dtmin;
+      dt_cfl_tag = tally[t].dttag;
+    }
+    if (t > 0) tally[0].add(tally[t]);
   }
+  for (int k = 0; k < FixSSPH::NENERGY; k++) fix->energy_local[k] += tally[0].energy[k];
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
+template <int NEWTON, int CORR, int ANG>
+void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
 {
   double **x = atom->x;
   double *rmass = atom->rmass;
@@ -420,14 +566,13 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
   const int ntp1 = atom->ntypes + 1;
   double **w = fix->w;
   double **hd = fix->hd;
-  int *nn = fix->nneigh;
+  int *nn = acc.nn;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
@@ -456,13 +601,13 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
           const double mj = rmass ? rmass[j] : mass[jtype];
           for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
           if (NEWTON || j < nlocal)
-            for (int k = 0; k < 6; k++) Bf[j][k] += mi * bf[k];
-          if (Ba) {    // the same with the artificial stress's weights f^n
+            for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
+          if (acc.Ba) {    // the same with the artificial stress's weights f^n
             const double fn = ssph::artificial_stress_factor(
                 kernel[itype * ntp1 + jtype].w(std::sqrt(frsq)), inv_wdp_ij[itype][jtype], as_n);
             for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
             if (NEWTON || j < nlocal)
-              for (int k = 0; k < 6; k++) Ba[j][k] += fn * mi * bf[k];
+              for (int k = 0; k < 6; k++) acc.Ba[j][k] += fn * mi * bf[k];
           }
         }
       }
@@ -490,22 +635,22 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
       }
       nni++;
       if (NEWTON || j < nlocal) {
-        double *Gj = G[j];
+        double *Gj = acc.G[j];
         for (int k = 0; k < 9; k++) Gj[k] += mi * o[k];
         if (CORR) {
-          double *Bj = B[j];
+          double *Bj = acc.B[j];
           for (int k = 0; k < 6; k++) Bj[k] += mi * b[k];
         }
         nn[j]++;
       }
     }
-    for (int k = 0; k < 9; k++) G[i][k] += Gi[k];
+    for (int k = 0; k < 9; k++) acc.G[i][k] += Gi[k];
     if (CORR)
-      for (int k = 0; k < 6; k++) B[i][k] += Bi[k];
+      for (int k = 0; k < 6; k++) acc.B[i][k] += Bi[k];
     if (ANG)
-      for (int k = 0; k < 6; k++) Bf[i][k] += Bfi[k];
-    if (ANG && Ba)
-      for (int k = 0; k < 6; k++) Ba[i][k] += Bai[k];
+      for (int k = 0; k < 6; k++) acc.Bf[i][k] += Bfi[k];
+    if (ANG && acc.Ba)
+      for (int k = 0; k < 6; k++) acc.Ba[i][k] += Bai[k];
     nn[i] += nni;
   }
 }
@@ -519,18 +664,12 @@ template <int NEWTON, int CORR, int ANG> void PairSSPH::gradient_pass()
 // Corrected velocity gradient L = G C; continuity rho' = rho exp(-dt div v)
 // with the uncorrected divergence (the paper corrects only the strain and
 // rotation rates); Hooke/Jaumann step of S; equation of state.
-void PairSSPH::update_state()
+void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
 {
-  const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   int *type = atom->type;
-  const double dt = fix->dt_step;
-  fix->dt_step = 0.0;    // a second evaluation in the same step must not advance again
-  dt_work = dt;
-  double srmax = 0.0;
-  tagint srtag = 0;
 
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = ifrom; i < ito; i++) {
     const ssph::Material *mat = material(type[i]);
     if (!mat) {
       if (as_eps > 0.0) {
@@ -551,14 +690,17 @@ void PairSSPH::update_state()
     } else {
       fix->drho[i] = -r * div;
     }
-    if (!(r > 0.0) || !std::isfinite(r)) fix->stop_invalid(i, "density", r);
+    if (!(r > 0.0) || !std::isfinite(r)) {
+      tally.invalidate(i, "density", r);
+      continue;
+    }
 
     // equation of state first: it may move the history (rho0') of porous materials
     double p, c;
-    const bool tally = dt > 0.0 && mat->eos->dissipative();
-    const double u_old = tally ? mat->eos->specific_energy(r_sum, fix->eos[i]) : 0.0;
+    const bool dissipates = dt > 0.0 && mat->eos->dissipative();
+    const double u_old = dissipates ? mat->eos->specific_energy(r_sum, fix->eos[i]) : 0.0;
     mat->eos->evaluate(r, fix->eos[i], p, c);
-    if (tally) {    // irreversible work of the step: compaction or tensile yield
+    if (dissipates) {    // irreversible work of the step: compaction or tensile yield
       const auto process = mat->eos->process(fix->eos[i]);
       if (process != ssph::Eos::NONE) {
         const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
@@ -566,10 +708,10 @@ void PairSSPH::update_state()
                                                       mat->eos->specific_energy(r, fix->eos[i]));
         if (process == ssph::Eos::COMPACTION) {
           fix->wcompact[i] += w;
-          fix->energy_local[FixSSPH::COMPACTION] += w;
+          tally.energy[FixSSPH::COMPACTION] += w;
         } else {
           fix->wtensile[i] += w;
-          fix->energy_local[FixSSPH::TENSILE] += w;
+          tally.energy[FixSSPH::TENSILE] += w;
         }
       }
     }
@@ -603,7 +745,7 @@ void PairSSPH::update_state()
         const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
         const double power = 0.5 * (Sold + Snew).cwiseProduct(0.5 * (L + L.transpose())).sum() *
             0.5 * (1.0 / r_sum + 1.0 / r);
-        fix->energy_local[FixSSPH::STRESS_RATE] +=
+        tally.energy[FixSSPH::STRESS_RATE] +=
             mi * (mat->specific_shear_energy(r, Snew.squaredNorm()) -
                   mat->specific_shear_energy(r_sum, Sold.squaredNorm()) - power * dt) + wplastic;
         ssph::sym_to6((ssph::sym_from6(s) - Sold) / dt, ds);
@@ -611,18 +753,18 @@ void PairSSPH::update_state()
         ssph::sym_to6(ssph::jaumann_stress_rate(L, Sold, mu), ds);
       }
       const double sr = (0.5 * (L + L.transpose())).norm();
-      if (sr > srmax) {
-        srmax = sr;
-        srtag = atom->tag[i];
+      if (sr > tally.srmax) {
+        tally.srmax = sr;
+        tally.srtag = atom->tag[i];
       }
     } else {
       for (int k = 0; k < 6; k++) s[k] = ds[k] = 0.0;
     }
 
-    if (!std::isfinite(p)) fix->stop_invalid(i, "pressure", p);
-    if (!std::isfinite(c)) fix->stop_invalid(i, "sound speed", c);
+    if (!std::isfinite(p)) tally.invalidate(i, "pressure", p);
+    if (!std::isfinite(c)) tally.invalidate(i, "sound speed", c);
     if (!std::isfinite(s[0] + s[1] + s[2] + s[3] + s[4] + s[5]))
-      fix->stop_invalid(i, "deviatoric stress", s[0] + s[1] + s[2] + s[3] + s[4] + s[5]);
+      tally.invalidate(i, "deviatoric stress", s[0] + s[1] + s[2] + s[3] + s[4] + s[5]);
     fix->pressure[i] = p;
     fix->cs[i] = c;
     // the time step's P-wave speed with the EOS's fastest (unloading) bulk speed;
@@ -661,14 +803,12 @@ void PairSSPH::update_state()
       }
     }
   }
-  strain_rate_max = srmax;
-  strain_rate_tag = srtag;
 }
 
-template <int NEWTON, int ART> void PairSSPH::force_pass()
+template <int NEWTON, int ART>
+void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
 {
   double **x = atom->x;
-  double **f = atom->f;
   double *rmass = atom->rmass;
   double *mass = atom->mass;
   int *type = atom->type;
@@ -680,19 +820,18 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
   const double *cl = fix->cl;
   double **fs = fix->fstress;
   double **w = fix->w;
-  double dtmin = dt_cfl;
-  tagint limiting = dt_cfl_tag;    // the atom of the smallest signal time
+  double dtmin = tally.dtmin;
+  tagint limiting = tally.dttag;    // the atom of the smallest signal time
   // energy bookkeeping over the step (velocities w of the step): heat of the
   // viscosity, sum m_i m_j Pi_ij v_ij . grad_i W >= 0, and the power of the
   // artificial stress forces, sum f_ij . v_ij
   double heat = 0.0, wart = 0.0;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
@@ -779,10 +918,10 @@ template <int NEWTON, int ART> void PairSSPH::force_pass()
     f[i][1] += fyi;
     f[i][2] += fzi;
   }
-  dt_cfl = dtmin;
-  dt_cfl_tag = limiting;
-  fix->energy_local[FixSSPH::HEAT] += dt_work * heat;
-  fix->energy_local[FixSSPH::ART] += dt_work * wart;
+  tally.dtmin = dtmin;
+  tally.dttag = limiting;
+  tally.energy[FixSSPH::HEAT] += dt_work * heat;
+  tally.energy[FixSSPH::ART] += dt_work * wart;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -20,6 +20,7 @@ PairStyle(ssph,PairSSPH);
 #include "physics/material.h"
 #include "physics/viscosity.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -98,11 +99,49 @@ class PairSSPH : public Pair, public SSPHMaterials {
 
   int comm_stage;    // which forward communication: 0 gradient pass, 1 force pass
 
+  // the sums of the gradient pass: the members, or a thread's own
+  struct GradientSums {
+    double **G, **B, **Bf, **Ba;
+    int *nn;
+  };
+  std::vector<GradientSums> thread_sums;    // threads 1..n-1 (thread 0 sums into the members)
+  std::vector<double **> thread_f;          // their forces
+  int thread_nmax, thread_fmax;
+  void grow_thread_sums(int nthreads, int n);
+  void grow_thread_forces(int nthreads, int n);
+  // what a thread's share of the state update and the force pass adds up
+  struct StepTally {
+    double energy[FixSSPH::NENERGY] = {};
+    double srmax = 0.0;    // largest strain rate, and its atom
+    tagint srtag = 0;
+    double dtmin = std::numeric_limits<double>::max();    // smallest signal time, and its atom
+    tagint dttag = 0;
+    int invalid = -1;    // the first atom whose state is not valid (the guard of fix ssph)
+    const char *invalid_what = "";
+    double invalid_value = 0.0;
+    void invalidate(int i, const char *what, double value)
+    {
+      if (invalid >= 0) return;
+      invalid = i;
+      invalid_what = what;
+      invalid_value = value;
+    }
+    void add(const StepTally &o)
+    {
+      for (int k = 0; k < FixSSPH::NENERGY; k++) energy[k] += o.energy[k];
+      if (o.srmax > srmax) {
+        srmax = o.srmax;
+        srtag = o.srtag;
+      }
+      if (invalid < 0 && o.invalid >= 0) invalidate(o.invalid, o.invalid_what, o.invalid_value);
+    }
+  };
+
   void allocate();
   void warn_scene();
-  template <int NEWTON, int CORR, int ANG> void gradient_pass();
-  void update_state();
-  template <int NEWTON, int ART> void force_pass();
+  template <int NEWTON, int CORR, int ANG> void gradient_pass(int iifrom, int iito, const GradientSums &);
+  void update_state(int ifrom, int ito, double dt, StepTally &);
+  template <int NEWTON, int ART> void force_pass(int iifrom, int iito, double **f, StepTally &);
 };
 
 }    // namespace LAMMPS_NS

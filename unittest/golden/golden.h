@@ -226,11 +226,12 @@ inline Record record(ssph_test::Lmp &l, const Scene &sc)
 
 // Runs the scene on `comm`: straight through, or half, write_restart, a new
 // instance that reads it and redefines the styles, and the other half.
-inline Record run(const Scene &sc, bool newton, bool restart, MPI_Comm comm)
+// threads > 1: pair ssph with that many OpenMP threads (package omp)
+inline Record run(const Scene &sc, bool newton, bool restart, MPI_Comm comm, int threads = 1)
 {
   const std::string nw = std::string("newton ") + (newton ? "on" : "off") + "\n";
   const std::string styles = sc.styles + "compute golden all ssph/atom " + sc.columns + "\n";
-  const std::string pre = "processors * 1 1\n" + nw;
+  const std::string pre = "processors * 1 1\n" + nw + (threads > 1 ? "package omp " + std::to_string(threads) + "\n" : "");
   if (!restart) {
     ssph_test::Lmp l(comm);
     l.cmd(pre + sc.atoms + styles + "run " + std::to_string(sc.nsteps) + " post no");

@@ -59,4 +59,35 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                                             ::testing::Bool(), ::testing::Bool()),
                          name);
 
+// The same scenes with pair ssph on 2 OpenMP threads (package omp 2): the
+// threads split the neighbour list and sum their shares of the pairs apart,
+// so only the order of the sums differs (round-off, within TOL).
+class GoldenThreads : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(GoldenThreads, MatchesReference)
+{
+  const auto all = ssph_golden::scenes();
+  const auto &sc = all[std::get<0>(GetParam())];
+  const bool newton = std::get<1>(GetParam());
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const auto r = ssph_golden::run(sc, newton, false, MPI_COMM_WORLD, 2);
+  std::string where;
+  const double d = ssph_golden::compare(ssph_golden::read_ref(sc), r, where);
+  if (me == 0)
+    std::printf("golden %s, 2 threads, newton %s: worst difference %.3g (%s)\n", sc.name.c_str(),
+                newton ? "on" : "off", d, where.c_str());
+  EXPECT_LE(d, TOL) << "at " << where;
+}
+
+std::string thread_name(const ::testing::TestParamInfo<GoldenThreads::ParamType> &info)
+{
+  return ssph_golden::scenes()[std::get<0>(info.param)].name + (std::get<1>(info.param) ? "_newton_on" : "_newton_off");
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GoldenThreads,
+                         ::testing::Combine(::testing::Range(0, static_cast<int>(ssph_golden::scenes().size())),
+                                            ::testing::Bool()),
+                         thread_name);
+
 }    // namespace
