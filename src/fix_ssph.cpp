@@ -24,7 +24,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), materials(nullptr), warned_courant(false)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -175,30 +175,6 @@ void FixSSPH::post_force(int)
   double **f = atom->f;
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) fsave[i][k] = f[i][k];
-  if (!warned_courant) check_courant();
-}
-
-// A step above the signal-time limit h/(c_L + approach speed) of the pair
-// (Courant factor 1) is unstable: WARNING once, naming the atom and the step.
-void FixSSPH::check_courant()
-{
-  int dim;
-  const auto *dtc = (double *) force->pair->extract("ssph/dt_cfl", dim);
-  const auto *tag = (tagint *) force->pair->extract("ssph/dt_cfl_tag", dim);
-  if (!dtc || !tag) return;
-  struct {
-    double value;
-    int rank;
-  } in{*dtc, comm->me}, out{};
-  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
-  if (update->dt <= out.value) return;
-  tagint atom_id = *tag;
-  MPI_Bcast(&atom_id, 1, MPI_LMP_TAGINT, out.rank, world);
-  if (comm->me == 0)
-    error->warning(FLERR, "Fix ssph: the time step {} exceeds the signal-time limit {} of atom {} at step {} "
-                   "(Courant factor {:.3g}): the integration is unstable; use fix ssph/adjust_dt or a smaller "
-                   "timestep", update->dt, out.value, atom_id, update->ntimestep, update->dt / out.value);
-  warned_courant = true;
 }
 
 void FixSSPH::final_integrate()
@@ -321,11 +297,11 @@ double FixSSPH::compute_vector(int n)
 void FixSSPH::state_energies(double *e)
 {
   double local[3] = {0.0, 0.0, 0.0};
-  if (!materials) error->all(FLERR, Error::NOLASTLINE, "Fix ssph energies are used before a run");
+  if (type_material.empty()) error->all(FLERR, Error::NOLASTLINE, "Fix ssph energies are used before a run");
   double **v = atom->v;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const ssph::Material *mat = materials->material(atom->type[i]);
+    const ssph::Material *mat = type_material[atom->type[i]];
     if (!mat) continue;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);

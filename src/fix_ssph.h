@@ -14,6 +14,8 @@ FixStyle(ssph,FixSSPH);
 #include "fix.h"
 #include "ssph_peratom.h"
 
+#include <vector>
+
 namespace ssph {
 struct Material;
 }
@@ -43,17 +45,6 @@ class SSPHPlasticity {
 
  protected:
   ~SSPHPlasticity() = default;    // deleted as the Fix it is
-};
-
-// The pair style's side of the contract with fix ssph: the material of an
-// atom type (nullptr for a type mapped to NULL), for the stored elastic
-// energies of the fix's global vector.  pair ssph sets FixSSPH::materials.
-class SSPHMaterials {
- public:
-  virtual const ssph::Material *material(int itype) const = 0;
-
- protected:
-  ~SSPHMaterials() = default;
 };
 
 // Owns the per-atom SPH state (density, deviatoric stress) and integrates
@@ -122,7 +113,9 @@ class FixSSPH : public Fix {
   enum { HEAT, ART, COMPACTION, TENSILE, STRESS_RATE, NENERGY };
   enum { KINETIC = NENERGY, BULK, SHEAR, PLASTIC, TOTAL, NVECTOR };
   double energy_local[NENERGY];
-  SSPHMaterials *materials;    // set by pair ssph (init_style)
+  // material of each atom type (nullptr: mapped to NULL), for the stored
+  // elastic energies of the global vector; set by pair ssph (init_style)
+  std::vector<const ssph::Material *> type_material;
 
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)
@@ -147,10 +140,6 @@ class FixSSPH : public Fix {
   double **dS;
   int *nneigh;       // neighbours within the kernel support
   int *corrected;    // 1 if the correction tensor was applied
-
- protected:
-  bool warned_courant;    // the step exceeded the Courant limit (WARNING once)
-  void check_courant();
 };
 
 }    // namespace LAMMPS_NS

@@ -40,7 +40,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
-    warned_rebuild(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
+    warned_rebuild(false), warned_courant(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
     thread_nmax(0), thread_fmax(0)
 {
   single_enable = 0;
@@ -55,7 +55,7 @@ PairSSPH::~PairSSPH()
 {
   // fix ssph may outlive the pair (e.g. another pair style is set)
   for (auto *f : modify->get_fix_by_style("^ssph$"))
-    if (auto *fs = dynamic_cast<FixSSPH *>(f); fs && fs->materials == this) fs->materials = nullptr;
+    if (auto *fs = dynamic_cast<FixSSPH *>(f)) fs->type_material.clear();
   grow_thread_sums(1, 0);
   grow_thread_forces(1, 0);
   memory->destroy(G);
@@ -241,7 +241,8 @@ void PairSSPH::init_style()
                "Pair style ssph requires fix ssph (it holds the per-atom SPH state)");
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
-  fix->materials = this;
+  fix->type_material.assign(atom->ntypes + 1, nullptr);
+  for (int t = 1; t <= atom->ntypes; t++) fix->type_material[t] = material(t);
   comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
                           fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 9 : 0));
   // G, B, neighbours, Bf, Ba
@@ -551,8 +552,28 @@ void PairSSPH::compute(int eflag, int vflag)
     if (t > 0) tally[0].add(tally[t]);
   }
   for (int k = 0; k < FixSSPH::NENERGY; k++) fix->energy_local[k] += tally[0].energy[k];
+  if (!warned_courant && dt > 0.0) check_courant();
 
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+// A step above the signal-time limit h/(c_L + approach speed) of the pairs
+// (Courant factor 1) is unstable: WARNING once, naming the atom and the step.
+void PairSSPH::check_courant()
+{
+  struct {
+    double value;
+    int rank;
+  } in{dt_cfl, comm->me}, out{};
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  if (update->dt <= out.value) return;
+  tagint atom_id = dt_cfl_tag;
+  MPI_Bcast(&atom_id, 1, MPI_LMP_TAGINT, out.rank, world);
+  if (comm->me == 0)
+    error->warning(FLERR, "Pair style ssph: the time step {} exceeds the signal-time limit {} of atom {} at step {} "
+                   "(Courant factor {:.3g}): the integration is unstable; use fix ssph/adjust_dt or a smaller "
+                   "timestep", update->dt, out.value, atom_id, update->ntimestep, update->dt / out.value);
+  warned_courant = true;
 }
 
 template <int NEWTON, int CORR, int ANG>

@@ -26,7 +26,7 @@ PairStyle(ssph,PairSSPH);
 
 namespace LAMMPS_NS {
 
-class PairSSPH : public Pair, public SSPHMaterials {
+class PairSSPH : public Pair {
  public:
   PairSSPH(class LAMMPS *);
   ~PairSSPH() override;
@@ -43,7 +43,7 @@ class PairSSPH : public Pair, public SSPHMaterials {
   double memory_usage() override;
 
   // material of an atom type (nullptr if the type is mapped to NULL)
-  const ssph::Material *material(int itype) const override
+  const ssph::Material *material(int itype) const
   {
     return type2mat[itype] < 0 ? nullptr : &materials[type2mat[itype]];
   }
@@ -87,7 +87,7 @@ class PairSSPH : public Pair, public SSPHMaterials {
   class SSPHPlasticity *plastic;    // plasticity fix (fix ssph/vonmises); nullptr: none
   class Fix *plastic_fix;           // the same, as a fix
   int plastic_groupbit;
-  bool warned_skin, warned_plastic, warned_rebuild;    // each WARNING once
+  bool warned_skin, warned_plastic, warned_rebuild, warned_courant;    // each WARNING once
   int rebuilds_in_row;                                 // steps in a row with new neighbour lists
 
   // time-step limits of the last evaluation (this rank)
@@ -139,6 +139,7 @@ class PairSSPH : public Pair, public SSPHMaterials {
 
   void allocate();
   void warn_scene();
+  void check_courant();
   template <int NEWTON, int CORR, int ANG> void gradient_pass(int iifrom, int iito, const GradientSums &);
   void update_state(int ifrom, int ito, double dt, StepTally &);
   template <int NEWTON, int ART> void force_pass(int iifrom, int iito, double **f, StepTally &);

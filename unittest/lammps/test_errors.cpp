@@ -181,7 +181,7 @@ TEST(Warnings, TimeStepAboveTheCourantLimit)
   const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
                             " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
   auto w = warnings_of(scene + "timestep 0.004\nrun 3 post no");
-  EXPECT_NE(w.find("Fix ssph: the time step 0.004 exceeds the signal-time limit 0.001 of atom 1 at step 1 "
+  EXPECT_NE(w.find("Pair style ssph: the time step 0.004 exceeds the signal-time limit 0.001 of atom 1 at step 1 "
                    "(Courant factor 4)"), std::string::npos) << w;
   w = warnings_of(scene + "timestep 0.0009\nrun 3 post no");
   EXPECT_EQ(w.find("exceeds the signal-time limit"), std::string::npos) << w;
