@@ -40,7 +40,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
-    warned_rebuild(false), warned_courant(false), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
+    warned_rebuild(false), warned_courant(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
     thread_nmax(0), thread_fmax(0)
 {
   single_enable = 0;
@@ -242,7 +242,11 @@ void PairSSPH::init_style()
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
   fix->type_material.assign(atom->ntypes + 1, nullptr);
-  for (int t = 1; t <= atom->ntypes; t++) fix->type_material[t] = material(t);
+  any_strength = false;
+  for (int t = 1; t <= atom->ntypes; t++) {
+    fix->type_material[t] = material(t);
+    if (material(t) && material(t)->has_strength()) any_strength = true;
+  }
   comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
                           fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 9 : 0));
   // G, B, neighbours, Bf, Ba
@@ -454,14 +458,16 @@ void PairSSPH::compute(int eflag, int vflag)
     }
     int from, to;
     range(tid, from, to);
+    // only the materials with strength use the correction (a fluid scene sums no B)
     const bool ang = correction == Correction::ANGULAR;
+    const bool corr = correction != Correction::OFF && any_strength;
     if (force->newton_pair) {
       if (ang) gradient_pass<1, 1, 1>(from, to, acc);
-      else if (correction != Correction::OFF) gradient_pass<1, 1, 0>(from, to, acc);
+      else if (corr) gradient_pass<1, 1, 0>(from, to, acc);
       else gradient_pass<1, 0, 0>(from, to, acc);
     } else {
       if (ang) gradient_pass<0, 1, 1>(from, to, acc);
-      else if (correction != Correction::OFF) gradient_pass<0, 1, 0>(from, to, acc);
+      else if (corr) gradient_pass<0, 1, 0>(from, to, acc);
       else gradient_pass<0, 0, 0>(from, to, acc);
     }
 #if defined(_OPENMP)

@@ -88,6 +88,7 @@ class PairSSPH : public Pair {
   class Fix *plastic_fix;           // the same, as a fix
   int plastic_groupbit;
   bool warned_skin, warned_plastic, warned_rebuild, warned_courant;    // each WARNING once
+  bool any_strength;    // a material of the scene has a shear modulus (init_style)
   int rebuilds_in_row;                                 // steps in a row with new neighbour lists
 
   // time-step limits of the last evaluation (this rank)

@@ -664,3 +664,29 @@ TEST(Elastic, AdjustDtGrowthAndFloor)
   EXPECT_NE(ssph_test::error_message(f, "fix d2 all ssph/adjust_dt 0.3 growth 0.9").find("growth must be > 1"),
             std::string::npos);
 }
+
+// A strengthless (fluid) scene has no deviatoric stress for a correction to
+// act on: every correction mode gives the same motion, to the bit (the pair
+// then sums no correction matrix at all: a scene pays only for what it uses).
+TEST(Elastic, FluidIsTheSameInEveryCorrectionMode)
+{
+  const char *modes[4] = {"off", "rates", "consistent", "angular"};
+  std::vector<double> ref;
+  for (const char *mode : modes) {
+    Lmp l;
+    const double a = 0.15;
+    l.cmd(ssph_test::two_spheres(a, 0.4, 5, 0));
+    l.cmd(std::string("pair_style ssph correction ") + mode + "\npair_coeff * * " + MAT + " ice_fluid ice_fluid h " +
+          std::to_string(1.3 * a / std::sqrt(2.0)) + "\nneighbor " + std::to_string(0.2 * a) +
+          " bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\ntimestep 2e-4\nrun 300 post no");
+    auto x = l.gather("x", 3);
+    const auto v = l.gather("v", 3);
+    x.insert(x.end(), v.begin(), v.end());
+    if (ref.empty()) ref = x;
+    ASSERT_EQ(x.size(), ref.size());
+    double d = 0.0;
+    for (std::size_t k = 0; k < x.size(); k++) d = std::max(d, std::fabs(x[k] - ref[k]));
+    std::printf("fluid spheres, correction %-10s: largest difference from off %.3g\n", mode, d);
+    EXPECT_EQ(d, 0.0) << mode;
+  }
+}
