@@ -379,6 +379,18 @@ def report(results, res, path, outdir):
                      f"{two('rho_mean_remnants', '.0f')} | {two('energy.plastic', '.2f')} | "
                      f"{two('energy.compaction', '.2f')} | {two('energy.heat', '.3f')} | "
                      f"{two('angular_momentum_drift', '.1e')} | {two('energy.budget_error', '+.3f')} |")
+        gain = [a["energy"]["budget_error"] for _, a, _ in pairs if "energy" in a]
+        closed = [b["energy"]["budget_error"] for _, _, b in pairs if "energy" in b]
+        dplastic = [a["energy"]["plastic"] - b["energy"]["plastic"] for _, a, b in pairs if "energy" in a and "energy" in b]
+        dq = [b["Q_end"] - a["Q_end"] for _, a, b in pairs]
+        same = sum(a["outcome"] == b["outcome"] for _, a, b in pairs)
+        if gain and closed and dplastic:
+            L += ["", f"What the paper's scheme itself contributes: its energy budget gains "
+                      f"{min(gain):+.3f} .. {max(gain):+.3f} of the impact energy (angular: {min(closed):+.3f} .. "
+                      f"{max(closed):+.3f}), and that gain shows up as plastic shear work ({min(dplastic):+.2f} .. "
+                      f"{max(dplastic):+.2f} more than with angular); Q changes by {min(dq):+.4f} .. {max(dq):+.4f}, "
+                      f"the outcome label in {len(pairs) - same} of {len(pairs)} runs: the scheme accounts for little of "
+                      f"the differences from the paper below (the two values of each run side by side)."]
     num = [(n, s) for n, s in results.items() if "variant" in s]
     if num:
         L += ["", "## Numerical choices, one at a time", "",

@@ -36,7 +36,7 @@
 using namespace LAMMPS_NS;
 
 PairSSPH::PairSSPH(LAMMPS *lmp) :
-    Pair(lmp), correction(Correction::RATES), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
+    Pair(lmp), correction(Correction::ANGULAR), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
@@ -102,7 +102,7 @@ void PairSSPH::settings(int narg, char **arg)
   memory->destroy(R);
   memory->destroy(Rf);
   nmax = 0;
-  correction = Correction::RATES;
+  correction = Correction::ANGULAR;    // the default decided in doc/pair_ssph.rst
   correction_limit = 5.0;
   av_mode = ssph::ViscosityMode::SWITCHED;
   as_eps = 0.0;

@@ -216,18 +216,20 @@ TEST(Elastic, SpinningSphereAngularMomentum)
   EXPECT_GT(drift[0], 100.0 * drift[1]);
 }
 
-// Angular momentum is exact only where the stress is isotropic: a body without
-// strength (pressure and viscosity only) has central pair forces, so a spinning,
-// shearing fluid ball keeps L to round-off; the same ball with a shear modulus
-// has non-central pair forces (S_i + S_j is anisotropic), and L changes by far
-// more than round-off (doc/pair_ssph.rst; the oblique collisions drift 1e-3..1e-2).
+// With the paper's scheme (correction rates) angular momentum is exact only
+// where the stress is isotropic: a body without strength (pressure and
+// viscosity only) has central pair forces, so a spinning, shearing fluid ball
+// keeps L to round-off; the same ball with a shear modulus has non-central pair
+// forces (S_i + S_j is anisotropic), and L changes by far more than round-off
+// (doc/pair_ssph.rst; the oblique collisions drift 1e-3..1e-2).  The default,
+// correction angular, is exact in both (AngularModeKeepsAngularMomentum).
 TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
 {
   const char *materials[2] = {"ice_fluid", "ice_elastic"};
   double drift[2];
   for (int m = 0; m < 2; m++) {
     Lmp l;
-    l.cmd(ball(0.14, 0.5, "ssph", materials[m]));
+    l.cmd(ball(0.14, 0.5, "ssph correction rates", materials[m]));
     l.cmd(std::string(SPIN_AND_SHEAR) + "run 0 post no");
     const Eigen::Vector3d L0 = angular_momentum(l);
     l.cmd("run 300 post no");
