@@ -51,6 +51,12 @@ add_test(NAME mpi.Golden
           $<TARGET_FILE:test_mpi> --gtest_filter=Scenes/Golden.*)
 set_tests_properties(mpi.Golden PROPERTIES LABELS mpi TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+# and on 2 ranks of 2 OpenMP threads each (package omp 2 in the scene)
+add_test(NAME mpi.GoldenThreads
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+          $<TARGET_FILE:test_mpi> --gtest_filter=Scenes/GoldenThreads.*)
+set_tests_properties(mpi.GoldenThreads PROPERTIES LABELS mpi TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # the collision campaign on a tiny scene (Debian's python3 with numpy and matplotlib)
 add_test(NAME scripts.Campaign COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_campaign.py)
