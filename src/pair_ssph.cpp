@@ -35,6 +35,26 @@
 
 using namespace LAMMPS_NS;
 
+namespace {
+// the OpenMP thread of the calling code (0 outside a parallel region or without OpenMP)
+int thread_id()
+{
+#if defined(_OPENMP)
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+// part t of n items split into `parts` contiguous shares: [from, to)
+void share(int n, int parts, int t, int &from, int &to)
+{
+  const int chunk = (n + parts - 1) / parts;
+  from = std::min(n, t * chunk);
+  to = std::min(n, from + chunk);
+}
+}    // namespace
+
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::ANGULAR), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
@@ -425,11 +445,6 @@ void PairSSPH::compute(int eflag, int vflag)
   // pairs it writes to j, reduced after the pass; one thread is the serial path
   const int nthreads = std::max(1, comm->nthreads);
   const int inum = list->inum;
-  auto range = [inum, nthreads](int tid, int &from, int &to) {
-    const int chunk = (inum + nthreads - 1) / nthreads;
-    from = std::min(inum, tid * chunk);
-    to = std::min(inum, from + chunk);
-  };
 
   // 1) gradient pass: velocity gradient of the step at the midpoint configuration
   comm_stage = 0;
@@ -441,11 +456,7 @@ void PairSSPH::compute(int eflag, int vflag)
 #pragma omp parallel num_threads(nthreads)
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = thread_id();
     const GradientSums acc = tid == 0 ? own : thread_sums[tid - 1];
     for (int i = 0; i < nclear; i++) {
       for (int k = 0; k < 9; k++) acc.G[i][k] = 0.0;
@@ -457,7 +468,7 @@ void PairSSPH::compute(int eflag, int vflag)
       acc.nn[i] = 0;
     }
     int from, to;
-    range(tid, from, to);
+    share(inum, nthreads, tid, from, to);
     // only the materials with strength use the correction (a fluid scene sums no B)
     const bool ang = correction == Correction::ANGULAR;
     const bool corr = correction != Correction::OFF && any_strength;
@@ -497,8 +508,9 @@ void PairSSPH::compute(int eflag, int vflag)
 #pragma omp parallel for num_threads(nthreads) schedule(static, 1)
 #endif
   for (int t = 0; t < nthreads; t++) {
-    const int chunk = (nlocal + nthreads - 1) / nthreads;
-    update_state(std::min(nlocal, t * chunk), std::min(nlocal, (t + 1) * chunk), dt, tally[t]);
+    int from, to;
+    share(nlocal, nthreads, t, from, to);
+    update_state(from, to, dt, tally[t]);
   }
   for (int t = 1; t < nthreads; t++) {
     tally[0].add(tally[t]);
@@ -518,21 +530,12 @@ void PairSSPH::compute(int eflag, int vflag)
 #pragma omp parallel num_threads(nforce)
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = thread_id();
     double **f = tid == 0 ? atom->f : thread_f[tid - 1];
     if (tid > 0)
       for (int i = 0; i < nclear; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
     int from, to;
-    if (nforce == 1) {
-      from = 0;
-      to = inum;
-    } else {
-      range(tid, from, to);
-    }
+    share(inum, nforce, tid, from, to);
     if (as_eps > 0.0) {
       if (force->newton_pair) force_pass<1, 1>(from, to, f, tally[tid]);
       else force_pass<0, 1>(from, to, f, tally[tid]);
@@ -548,15 +551,9 @@ void PairSSPH::compute(int eflag, int vflag)
       for (int t = 0; t < nforce - 1; t++)
         for (int k = 0; k < 3; k++) atom->f[i][k] += thread_f[t][i][k];
   }
-  dt_cfl = std::numeric_limits<double>::max();
-  dt_cfl_tag = 0;
-  for (int t = 0; t < nforce; t++) {
-    if (tally[t].dtmin < dt_cfl) {
-      dt_cfl = tally[t].dtmin;
-      dt_cfl_tag = tally[t].dttag;
-    }
-    if (t > 0) tally[0].add(tally[t]);
-  }
+  for (int t = 1; t < nforce; t++) tally[0].add(tally[t]);
+  dt_cfl = tally[0].dtmin;
+  dt_cfl_tag = tally[0].dttag;
   for (int k = 0; k < FixSSPH::NENERGY; k++) fix->energy_local[k] += tally[0].energy[k];
   if (!warned_courant && dt > 0.0) check_courant();
 
@@ -622,7 +619,8 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
         const double fdx = x[i][0] - x[j][0], fdy = x[i][1] - x[j][1], fdz = x[i][2] - x[j][2];
         const double frsq = fdx * fdx + fdy * fdy + fdz * fdz;
         if (frsq < cutsq[itype][jtype]) {
-          const double c = -kernel[itype * ntp1 + jtype].dw_over_r(std::sqrt(frsq));
+          const double fr = std::sqrt(frsq);
+          const double c = -kernel[itype * ntp1 + jtype].dw_over_r(fr);
           const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
                                 c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
           const double mj = rmass ? rmass[j] : mass[jtype];
@@ -631,7 +629,7 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
             for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
           if (acc.Ba) {    // the same with the artificial stress's weights f^n
             const double fn = ssph::artificial_stress_factor(
-                kernel[itype * ntp1 + jtype].w(std::sqrt(frsq)), inv_wdp_ij[itype][jtype], as_n);
+                kernel[itype * ntp1 + jtype].w(fr), inv_wdp_ij[itype][jtype], as_n);
             for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
             if (NEWTON || j < nlocal)
               for (int k = 0; k < 6; k++) acc.Ba[j][k] += fn * mi * bf[k];

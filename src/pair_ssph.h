@@ -134,6 +134,10 @@ class PairSSPH : public Pair {
         srmax = o.srmax;
         srtag = o.srtag;
       }
+      if (o.dtmin < dtmin) {
+        dtmin = o.dtmin;
+        dttag = o.dttag;
+      }
       if (invalid < 0 && o.invalid >= 0) invalidate(o.invalid, o.invalid_what, o.invalid_value);
     }
   };
