@@ -53,7 +53,9 @@ add_library(ssphplugin MODULE
   src/fix_ssph_vonmises.cpp
   src/compute_ssph_atom.cpp)
 target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
-target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# no errno from sqrt, exp or pow and no floating-point traps (nothing reads either): lets
+# the pair loops' roots, divisions and kernel branches vectorise
+target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math)
 set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")
 

@@ -57,11 +57,11 @@ void share(int n, int parts, int t, int &from, int &to)
 
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::ANGULAR), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
-    as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
+    as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), inv_hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), warned_courant(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
-    thread_nmax(0), thread_fmax(0)
+    thread_nmax(0), thread_fmax(0), uniform_kernel(false)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -88,6 +88,7 @@ PairSSPH::~PairSSPH()
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(hij);
+    memory->destroy(inv_hij);
     memory->destroy(alpha_ij);
     memory->destroy(beta_ij);
     memory->destroy(inv_wdp_ij);
@@ -101,6 +102,7 @@ void PairSSPH::allocate()
   memory->create(setflag, n, n, "pair:setflag");
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(hij, n, n, "pair:hij");
+  memory->create(inv_hij, n, n, "pair:inv_hij");
   memory->create(alpha_ij, n, n, "pair:alpha_ij");
   memory->create(beta_ij, n, n, "pair:beta_ij");
   memory->create(inv_wdp_ij, n, n, "pair:inv_wdp_ij");
@@ -289,6 +291,10 @@ void PairSSPH::init_style()
 
   const int n = atom->ntypes + 1;
   kernel.assign(n * n, ssph::CubicSpline(domain->dimension, 1.0));
+  uniform_kernel = true;
+  for (int t = 1; t <= atom->ntypes; t++)
+    for (int u = 1; u <= atom->ntypes; u++)
+      if (type2mat[t] >= 0 && type2mat[u] >= 0 && htype[t] != htype[u]) uniform_kernel = false;
 }
 
 // WARNINGs (once) for a scene that misses what its materials need or whose
@@ -343,6 +349,7 @@ double PairSSPH::init_one(int i, int j)
   const auto &mi = materials[type2mat[i]];
   const auto &mj = materials[type2mat[j]];
   hij[i][j] = hij[j][i] = 0.5 * (htype[i] + htype[j]);
+  inv_hij[i][j] = inv_hij[j][i] = 1.0 / hij[i][j];
   alpha_ij[i][j] = alpha_ij[j][i] = 0.5 * (mi.av_alpha + mj.av_alpha);
   beta_ij[i][j] = beta_ij[j][i] = 0.5 * (mi.av_beta + mj.av_beta);
   const int n = atom->ntypes + 1;
@@ -445,6 +452,10 @@ void PairSSPH::compute(int eflag, int vflag)
   // pairs it writes to j, reduced after the pass; one thread is the serial path
   const int nthreads = std::max(1, comm->nthreads);
   const int inum = list->inum;
+  int maxneigh = 0;
+  for (int ii = 0; ii < inum; ii++) maxneigh = std::max(maxneigh, list->numneigh[list->ilist[ii]]);
+  thread_pairs.resize(nthreads);
+  for (auto &p : thread_pairs) p.fit(maxneigh);
 
   // 1) gradient pass: velocity gradient of the step at the midpoint configuration
   comm_stage = 0;
@@ -579,6 +590,74 @@ void PairSSPH::check_courant()
   warned_courant = true;
 }
 
+void PairSSPH::Pairs::fit(int n)
+{
+  if ((int) j.size() >= n) return;
+  for (auto *v : {&j, &jtype}) v->resize(n);
+  for (auto *v : {&dx, &dy, &dz, &rsq, &dwr, &rinv}) v->resize(n);
+}
+
+// the neighbours of i within the support at the positions xj - shift (flat
+// arrays of 3 per atom; shift may be nullptr); returns their number.  Every
+// neighbour is written and kept only when inside, so that the loop has no
+// branch to mispredict.
+int PairSSPH::gather_pairs(int i, int itype, double xi, double yi, double zi, const double *xj,
+                           const double *shift, Pairs &p) const
+{
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  const int *type = atom->type;
+  const double *cut = cutsq[itype];
+  const double cut0 = cut[itype];
+  int *pj = p.j.data(), *pt = p.jtype.data();
+  double *pdx = p.dx.data(), *pdy = p.dy.data(), *pdz = p.dz.data(), *prsq = p.rsq.data();
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double *xjj = xj + 3 * j;
+    double dx = xi - xjj[0], dy = yi - xjj[1], dz = zi - xjj[2];
+    if (shift) {
+      const double *s = shift + 3 * j;
+      dx += s[0];
+      dy += s[1];
+      dz += s[2];
+    }
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const int jtype = type[j];
+    pj[n] = j;
+    pt[n] = jtype;
+    pdx[n] = dx;
+    pdy[n] = dy;
+    pdz[n] = dz;
+    prsq[n] = rsq;
+    n += rsq < (uniform_kernel ? cut0 : cut[jtype]);
+  }
+  return n;
+}
+
+// (dW/dr)/r and 1/r of the gathered pairs
+void PairSSPH::kernel_gradients(int itype, int n, Pairs &p) const
+{
+  const int ntp1 = atom->ntypes + 1;
+  const double *rsq = p.rsq.data();
+  double *dwr = p.dwr.data(), *rinv = p.rinv.data();
+  if (uniform_kernel) {
+    const ssph::CubicSpline k = kernel[itype * ntp1 + itype];
+    for (int m = 0; m < n; m++) {
+      const double r = std::sqrt(rsq[m]);
+      rinv[m] = 1.0 / r;
+      dwr[m] = k.dw_over_r(r, rinv[m]);
+    }
+  } else {
+    const ssph::CubicSpline *k = &kernel[itype * ntp1];
+    for (int m = 0; m < n; m++) {
+      const double r = std::sqrt(rsq[m]);
+      rinv[m] = 1.0 / r;
+      dwr[m] = k[p.jtype[m]].dw_over_r(r, rinv[m]);
+    }
+  }
+}
+
 template <int NEWTON, int CORR, int ANG>
 void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
 {
@@ -591,61 +670,57 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
   double **w = fix->w;
   double **hd = fix->hd;
   int *nn = acc.nn;
-
+  Pairs &p = thread_pairs[thread_id()];
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
 
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
-    // midpoint configuration x(n+1/2) = x(n+1) - hd
-    const double xi = x[i][0] - hd[i][0], yi = x[i][1] - hd[i][1], zi = x[i][2] - hd[i][2];
-    const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
     const double mi = rmass ? rmass[i] : mass[itype];
-    double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    double Bi[6] = {0, 0, 0, 0, 0, 0};
-    double Bfi[6] = {0, 0, 0, 0, 0, 0};
-    double Bai[6] = {0, 0, 0, 0, 0, 0};
-    int nni = 0;
-
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      if (ANG) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
-        const double fdx = x[i][0] - x[j][0], fdy = x[i][1] - x[j][1], fdz = x[i][2] - x[j][2];
-        const double frsq = fdx * fdx + fdy * fdy + fdz * fdz;
-        if (frsq < cutsq[itype][jtype]) {
-          const double fr = std::sqrt(frsq);
-          const double c = -kernel[itype * ntp1 + jtype].dw_over_r(fr);
-          const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
-                                c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
-          const double mj = rmass ? rmass[j] : mass[jtype];
-          for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
+    if (ANG) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
+      const int n = gather_pairs(i, itype, x[i][0], x[i][1], x[i][2], x[0], nullptr, p);
+      kernel_gradients(itype, n, p);
+      double Bfi[6] = {0, 0, 0, 0, 0, 0};
+      double Bai[6] = {0, 0, 0, 0, 0, 0};
+      for (int m = 0; m < n; m++) {
+        const int j = p.j[m];
+        const int jtype = p.jtype[m];
+        const double fdx = p.dx[m], fdy = p.dy[m], fdz = p.dz[m];
+        const double c = -p.dwr[m];
+        const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
+                              c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
+        const double mj = rmass ? rmass[j] : mass[jtype];
+        for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
+        if (NEWTON || j < nlocal)
+          for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
+        if (acc.Ba) {    // the same with the artificial stress's weights f^n
+          const double fn = ssph::artificial_stress_factor(
+              kernel[itype * ntp1 + jtype].w(std::sqrt(p.rsq[m])), inv_wdp_ij[itype][jtype], as_n);
+          for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
           if (NEWTON || j < nlocal)
-            for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
-          if (acc.Ba) {    // the same with the artificial stress's weights f^n
-            const double fn = ssph::artificial_stress_factor(
-                kernel[itype * ntp1 + jtype].w(fr), inv_wdp_ij[itype][jtype], as_n);
-            for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
-            if (NEWTON || j < nlocal)
-              for (int k = 0; k < 6; k++) acc.Ba[j][k] += fn * mi * bf[k];
-          }
+            for (int k = 0; k < 6; k++) acc.Ba[j][k] += fn * mi * bf[k];
         }
       }
-      const double delx = xi - (x[j][0] - hd[j][0]);
-      const double dely = yi - (x[j][1] - hd[j][1]);
-      const double delz = zi - (x[j][2] - hd[j][2]);
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      if (rsq >= cutsq[itype][jtype]) continue;
+      for (int k = 0; k < 6; k++) acc.Bf[i][k] += Bfi[k];
+      if (acc.Ba)
+        for (int k = 0; k < 6; k++) acc.Ba[i][k] += Bai[k];
+    }
 
-      const double dwr = kernel[itype * ntp1 + jtype].dw_over_r(std::sqrt(rsq));
+    // midpoint configuration x(n+1/2) = x(n+1) - hd
+    const int n = gather_pairs(i, itype, x[i][0] - hd[i][0], x[i][1] - hd[i][1], x[i][2] - hd[i][2], x[0], hd[0], p);
+    kernel_gradients(itype, n, p);
+    const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
+    double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double Bi[6] = {0, 0, 0, 0, 0, 0};
+    int nni = 0;
+    for (int m = 0; m < n; m++) {
+      const int j = p.j[m];
+      const double delx = p.dx[m], dely = p.dy[m], delz = p.dz[m];
+      const double dwr = p.dwr[m];
       const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
       const double dvx = w[j][0] - wxi, dvy = w[j][1] - wyi, dvz = w[j][2] - wzi;
-      const double mj = rmass ? rmass[j] : mass[jtype];
+      const double mj = rmass ? rmass[j] : mass[p.jtype[m]];
 
       // i and j share the outer products: (w_i - w_j) (x) grad_j W_ji = dv (x) g
       const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
@@ -672,10 +747,6 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
     for (int k = 0; k < 9; k++) acc.G[i][k] += Gi[k];
     if (CORR)
       for (int k = 0; k < 6; k++) acc.B[i][k] += Bi[k];
-    if (ANG)
-      for (int k = 0; k < 6; k++) acc.Bf[i][k] += Bfi[k];
-    if (ANG && acc.Ba)
-      for (int k = 0; k < 6; k++) acc.Ba[i][k] += Bai[k];
     nn[i] += nni;
   }
 }
@@ -853,45 +924,41 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
   double heat = 0.0, wart = 0.0;
 
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
 
+  Pairs &p = thread_pairs[thread_id()];
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
     const double mi = rmass ? rmass[i] : mass[itype];
     const double *Fi = fs[i];
+    const double cli = cl[i], csi = cs[i], rhoi = rho[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     // atoms without neighbours still limit the step by their own signal time
-    if (htype[itype] / cl[i] < dtmin) {
-      dtmin = htype[itype] / cl[i];
+    if (htype[itype] / cli < dtmin) {
+      dtmin = htype[itype] / cli;
       limiting = atom->tag[i];
     }
+    // the largest signal speed over h of i's pairs: one division per atom, not per pair
+    double rate_max = 0.0;
 
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      if (rsq >= cutsq[itype][jtype]) continue;
-
-      const double r = std::sqrt(rsq);
+    const int n = gather_pairs(i, itype, x[i][0], x[i][1], x[i][2], x[0], nullptr, p);
+    kernel_gradients(itype, n, p);
+    for (int m = 0; m < n; m++) {
+      const int j = p.j[m];
+      const int jtype = p.jtype[m];
+      const double delx = p.dx[m], dely = p.dy[m], delz = p.dz[m];
+      const double rsq = p.rsq[m];
       const double h = hij[itype][jtype];
-      const double dwr = kernel[itype * ntp1 + jtype].dw_over_r(r);
+      const double dwr = p.dwr[m];
       const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
 
       // v_ij . x_ij with the step's velocities
       const double vdotx =
           (wxi - w[j][0]) * delx + (wyi - w[j][1]) * dely + (wzi - w[j][2]) * delz;
-      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, 0.5 * (cs[i] + cs[j]),
-                                             0.5 * (rho[i] + rho[j]), alpha_ij[itype][jtype],
+      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, 0.5 * (csi + cs[j]),
+                                             0.5 * (rhoi + rho[j]), alpha_ij[itype][jtype],
                                              beta_ij[itype][jtype]);
 
       // dv_i/dt = sum_j m_j (F_i + F_j - Pi_ij I) grad_i W_ij, F = sigma C^T/rho^2
@@ -906,7 +973,7 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
       const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
       if (pi_ij != 0.0) heat += share * mm * pi_ij * dwr * vdotx;
       if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
-        const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(r),
+        const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(rsq * p.rinv[m]),
                                                          inv_wdp_ij[itype][jtype], as_n);
         const double *Ri = Rf[i], *Rj = Rf[j];
         double a[9];
@@ -931,17 +998,17 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
       // virial of the pair force (global with newton off, per atom): compute stress/atom
       if (vflag_either) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
 
-      // time step: signal speed of the pair
-      const double approach = vdotx < 0.0 ? -vdotx / r : 0.0;
-      const double dtp = h / (0.5 * (cl[i] + cl[j]) + approach);
-      if (dtp < dtmin) {
-        dtmin = dtp;
-        limiting = atom->tag[i];
-      }
+      // time step: signal speed of the pair over its h
+      const double approach = vdotx < 0.0 ? -vdotx * p.rinv[m] : 0.0;
+      rate_max = std::max(rate_max, (0.5 * (cli + cl[j]) + approach) * inv_hij[itype][jtype]);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
+    if (rate_max * dtmin > 1.0) {
+      dtmin = 1.0 / rate_max;
+      limiting = atom->tag[i];
+    }
   }
   tally.dtmin = dtmin;
   tally.dttag = limiting;

@@ -71,7 +71,7 @@ class PairSSPH : public Pair {
   std::vector<int> type2mat;         // -1 = NULL
   std::vector<double> htype;         // smoothing length per type
   std::vector<ssph::CubicSpline> kernel;    // per type pair, h_ij = (h_i + h_j)/2
-  double **hij, **alpha_ij, **beta_ij;
+  double **hij, **inv_hij, **alpha_ij, **beta_ij;
   double **inv_wdp_ij;    // 1 / W(dp) of the pair's kernel (artificial stress)
 
   // per-atom work arrays (owned + ghost)
@@ -141,6 +141,21 @@ class PairSSPH : public Pair {
       if (invalid < 0 && o.invalid >= 0) invalidate(o.invalid, o.invalid_what, o.invalid_value);
     }
   };
+
+  // the pairs of one atom i within the kernel support, gathered before the
+  // work on them so that the roots, divisions and kernel branches of all pairs
+  // overlap instead of standing on the critical path of each: neighbour j,
+  // x_i - x_j, r^2, (dW/dr)/r, 1/r (force pass only); one set per thread
+  struct Pairs {
+    std::vector<int> j, jtype;
+    std::vector<double> dx, dy, dz, rsq, dwr, rinv;
+    void fit(int n);
+  };
+  std::vector<Pairs> thread_pairs;
+  bool uniform_kernel;    // every type pair has the same h (init_one): one kernel for all pairs
+  int gather_pairs(int i, int itype, double xi, double yi, double zi, const double *xj, const double *shift,
+                   Pairs &p) const;
+  void kernel_gradients(int itype, int n, Pairs &p) const;
 
   void allocate();
   void warn_scene();

@@ -47,6 +47,19 @@ class CubicSpline {
     return -s * 0.75 * t * t / q;
   }
 
+  // The same for a given 1/r, without a branch or a division: for the pair
+  // loops, which see q < 1 and q >= 1 in no predictable order (0 at q >= 2).
+  double dw_over_r(double r, double inv_r) const
+  {
+    const double q = r * inv_h_;
+    const double s = norm_ * inv_h_ * inv_h_;
+    const double t = 2.0 - q;
+    const double inner = s * (-3.0 + 2.25 * q);
+    const double outer = -s * 0.75 * t * t * h_ * inv_r;
+    const double v = q < 1.0 ? inner : outer;
+    return q < 2.0 ? v : 0.0;
+  }
+
  private:
   int dim_;
   double h_, inv_h_, norm_;
