@@ -61,7 +61,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), warned_courant(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
-    thread_nmax(0), thread_fmax(0), uniform_kernel(false)
+    thread_nmax(0), thread_fmax(0), uniform_kernel(false), grec(nullptr), frec(nullptr), force_components(9)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -80,6 +80,8 @@ PairSSPH::~PairSSPH()
   grow_thread_forces(1, 0);
   memory->destroy(G);
   memory->destroy(B);
+  memory->destroy(grec);
+  memory->destroy(frec);
   memory->destroy(Bf);
   memory->destroy(Ba);
   memory->destroy(R);
@@ -291,6 +293,11 @@ void PairSSPH::init_style()
 
   const int n = atom->ntypes + 1;
   kernel.assign(n * n, ssph::CubicSpline(domain->dimension, 1.0));
+  // the force stress is p I without strength, symmetric unless a correction acts on it
+  if (!any_strength) force_components = 1;
+  else if (correction == Correction::OFF || correction == Correction::RATES) force_components = 6;
+  else force_components = 9;
+  if (as_eps > 0.0) force_components = 9;
   uniform_kernel = true;
   for (int t = 1; t <= atom->ntypes; t++)
     for (int u = 1; u <= atom->ntypes; u++)
@@ -417,6 +424,10 @@ void PairSSPH::compute(int eflag, int vflag)
 
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
+    memory->destroy(grec);
+    memory->destroy(frec);
+    memory->create(grec, (bigint) nmax * GREC, "pair:grec");
+    memory->create(frec, (bigint) nmax * force_stride(9), "pair:frec");
     memory->grow(G, nmax, 9, "pair:G");
     memory->grow(B, nmax, 6, "pair:B");
     if (correction == Correction::ANGULAR) memory->grow(Bf, nmax, 6, "pair:Bf");
@@ -460,6 +471,14 @@ void PairSSPH::compute(int eflag, int vflag)
   // 1) gradient pass: velocity gradient of the step at the midpoint configuration
   comm_stage = 0;
   comm->forward_comm(this);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+#endif
+  {
+    int from, to;
+    share(nall, nthreads, thread_id(), from, to);
+    pack_gradient_records(from, to);
+  }
   const int nclear = force->newton_pair ? nall : nlocal;
   const GradientSums own{G, B, Bf, Ba, fix->nneigh};
   if (nthreads > 1) grow_thread_sums(nthreads, nall);
@@ -535,6 +554,14 @@ void PairSSPH::compute(int eflag, int vflag)
   // the per-pair virial tally, global with newton off or per atom, runs on one)
   comm_stage = 1;
   comm->forward_comm(this);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+#endif
+  {
+    int from, to;
+    share(nall, nthreads, thread_id(), from, to);
+    pack_force_records(from, to);
+  }
   const int nforce = vflag_either ? 1 : nthreads;
   if (nforce > 1) grow_thread_forces(nforce, nall);
 #if defined(_OPENMP)
@@ -547,12 +574,19 @@ void PairSSPH::compute(int eflag, int vflag)
       for (int i = 0; i < nclear; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
     int from, to;
     share(inum, nforce, tid, from, to);
+    const bool newton = force->newton_pair;
     if (as_eps > 0.0) {
-      if (force->newton_pair) force_pass<1, 1>(from, to, f, tally[tid]);
-      else force_pass<0, 1>(from, to, f, tally[tid]);
+      if (newton) force_pass<1, 1, 9>(from, to, f, tally[tid]);
+      else force_pass<0, 1, 9>(from, to, f, tally[tid]);
+    } else if (force_components == 1) {
+      if (newton) force_pass<1, 0, 1>(from, to, f, tally[tid]);
+      else force_pass<0, 0, 1>(from, to, f, tally[tid]);
+    } else if (force_components == 6) {
+      if (newton) force_pass<1, 0, 6>(from, to, f, tally[tid]);
+      else force_pass<0, 0, 6>(from, to, f, tally[tid]);
     } else {
-      if (force->newton_pair) force_pass<1, 0>(from, to, f, tally[tid]);
-      else force_pass<0, 0>(from, to, f, tally[tid]);
+      if (newton) force_pass<1, 0, 9>(from, to, f, tally[tid]);
+      else force_pass<0, 0, 9>(from, to, f, tally[tid]);
     }
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -597,12 +631,11 @@ void PairSSPH::Pairs::fit(int n)
   for (auto *v : {&dx, &dy, &dz, &rsq, &dwr, &rinv}) v->resize(n);
 }
 
-// the neighbours of i within the support at the positions xj - shift (flat
-// arrays of 3 per atom; shift may be nullptr); returns their number.  Every
-// neighbour is written and kept only when inside, so that the loop has no
-// branch to mispredict.
-int PairSSPH::gather_pairs(int i, int itype, double xi, double yi, double zi, const double *xj,
-                           const double *shift, Pairs &p) const
+// the neighbours of i within the support, their positions at pos + STRIDE j;
+// returns their number.  Every neighbour is written and kept only when
+// inside, so that the loop has no branch to mispredict.
+template <int STRIDE>
+int PairSSPH::gather_pairs(int i, int itype, const double *xi, const double *pos, Pairs &p) const
 {
   const int *jlist = list->firstneigh[i];
   const int jnum = list->numneigh[i];
@@ -611,17 +644,12 @@ int PairSSPH::gather_pairs(int i, int itype, double xi, double yi, double zi, co
   const double cut0 = cut[itype];
   int *pj = p.j.data(), *pt = p.jtype.data();
   double *pdx = p.dx.data(), *pdy = p.dy.data(), *pdz = p.dz.data(), *prsq = p.rsq.data();
+  const double x0 = xi[0], y0 = xi[1], z0 = xi[2];
   int n = 0;
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
-    const double *xjj = xj + 3 * j;
-    double dx = xi - xjj[0], dy = yi - xjj[1], dz = zi - xjj[2];
-    if (shift) {
-      const double *s = shift + 3 * j;
-      dx += s[0];
-      dy += s[1];
-      dz += s[2];
-    }
+    const double *xj = pos + STRIDE * j;
+    const double dx = x0 - xj[0], dy = y0 - xj[1], dz = z0 - xj[2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     const int jtype = type[j];
     pj[n] = j;
@@ -662,13 +690,10 @@ template <int NEWTON, int CORR, int ANG>
 void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
 {
   double **x = atom->x;
-  double *rmass = atom->rmass;
-  double *mass = atom->mass;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
-  double **w = fix->w;
-  double **hd = fix->hd;
+  const double *rec = grec;
   int *nn = acc.nn;
   Pairs &p = thread_pairs[thread_id()];
   const int *ilist = list->ilist;
@@ -677,9 +702,10 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
     const int i = ilist[ii];
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
-    const double mi = rmass ? rmass[i] : mass[itype];
+    const double *reci = rec + GREC * i;
+    const double mi = reci[GM];
     if (ANG) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
-      const int n = gather_pairs(i, itype, x[i][0], x[i][1], x[i][2], x[0], nullptr, p);
+      const int n = gather_pairs<3>(i, itype, x[i], x[0], p);
       kernel_gradients(itype, n, p);
       double Bfi[6] = {0, 0, 0, 0, 0, 0};
       double Bai[6] = {0, 0, 0, 0, 0, 0};
@@ -690,7 +716,7 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
         const double c = -p.dwr[m];
         const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
                               c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
-        const double mj = rmass ? rmass[j] : mass[jtype];
+        const double mj = rec[GREC * j + GM];
         for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
         if (NEWTON || j < nlocal)
           for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
@@ -708,9 +734,9 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
     }
 
     // midpoint configuration x(n+1/2) = x(n+1) - hd
-    const int n = gather_pairs(i, itype, x[i][0] - hd[i][0], x[i][1] - hd[i][1], x[i][2] - hd[i][2], x[0], hd[0], p);
+    const int n = gather_pairs<GREC>(i, itype, reci + GX, rec + GX, p);
     kernel_gradients(itype, n, p);
-    const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
+    const double wxi = reci[GW], wyi = reci[GW + 1], wzi = reci[GW + 2];
     double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double Bi[6] = {0, 0, 0, 0, 0, 0};
     int nni = 0;
@@ -719,8 +745,9 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
       const double delx = p.dx[m], dely = p.dy[m], delz = p.dz[m];
       const double dwr = p.dwr[m];
       const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
-      const double dvx = w[j][0] - wxi, dvy = w[j][1] - wyi, dvz = w[j][2] - wzi;
-      const double mj = rmass ? rmass[j] : mass[p.jtype[m]];
+      const double *recj = rec + GREC * j;
+      const double dvx = recj[GW] - wxi, dvy = recj[GW + 1] - wyi, dvz = recj[GW + 2] - wzi;
+      const double mj = recj[GM];
 
       // i and j share the outer products: (w_i - w_j) (x) grad_j W_ji = dv (x) g
       const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
@@ -901,21 +928,16 @@ void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
   }
 }
 
-template <int NEWTON, int ART>
+// NF components of the force stress F per atom in the records: 1 (F = f I,
+// no strength), 6 (symmetric: correction off or rates), 9 (row-major)
+template <int NEWTON, int ART, int NF>
 void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
 {
-  double **x = atom->x;
-  double *rmass = atom->rmass;
-  double *mass = atom->mass;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
-
-  const double *rho = fix->rho;
-  const double *cs = fix->cs;
-  const double *cl = fix->cl;
-  double **fs = fix->fstress;
-  double **w = fix->w;
+  constexpr int stride = force_stride(NF);
+  const double *rec = frec;
   double dtmin = tally.dtmin;
   tagint limiting = tally.dttag;    // the atom of the smallest signal time
   // energy bookkeeping over the step (velocities w of the step): heat of the
@@ -924,16 +946,16 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
   double heat = 0.0, wart = 0.0;
 
   const int *ilist = list->ilist;
-
   Pairs &p = thread_pairs[thread_id()];
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (type2mat[itype] < 0) continue;
-    const double wxi = w[i][0], wyi = w[i][1], wzi = w[i][2];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const double *Fi = fs[i];
-    const double cli = cl[i], csi = cs[i], rhoi = rho[i];
+    const double *reci = rec + stride * i;
+    const double wxi = reci[FW], wyi = reci[FW + 1], wzi = reci[FW + 2];
+    const double mi = reci[FM];
+    const double *Fi = reci + FF;
+    const double cli = reci[FCL], csi = reci[FCS], rhoi = reci[FRHO];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     // atoms without neighbours still limit the step by their own signal time
     if (htype[itype] / cli < dtmin) {
@@ -943,11 +965,12 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
     // the largest signal speed over h of i's pairs: one division per atom, not per pair
     double rate_max = 0.0;
 
-    const int n = gather_pairs(i, itype, x[i][0], x[i][1], x[i][2], x[0], nullptr, p);
+    const int n = gather_pairs<force_stride(NF)>(i, itype, reci + FX, rec + FX, p);
     kernel_gradients(itype, n, p);
     for (int m = 0; m < n; m++) {
       const int j = p.j[m];
       const int jtype = p.jtype[m];
+      const double *recj = rec + stride * j;
       const double delx = p.dx[m], dely = p.dy[m], delz = p.dz[m];
       const double rsq = p.rsq[m];
       const double h = hij[itype][jtype];
@@ -955,38 +978,54 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
       const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
 
       // v_ij . x_ij with the step's velocities
-      const double vdotx =
-          (wxi - w[j][0]) * delx + (wyi - w[j][1]) * dely + (wzi - w[j][2]) * delz;
-      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, 0.5 * (csi + cs[j]),
-                                             0.5 * (rhoi + rho[j]), alpha_ij[itype][jtype],
+      const double dvx = wxi - recj[FW], dvy = wyi - recj[FW + 1], dvz = wzi - recj[FW + 2];
+      const double vdotx = dvx * delx + dvy * dely + dvz * delz;
+      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, 0.5 * (csi + recj[FCS]),
+                                             0.5 * (rhoi + recj[FRHO]), alpha_ij[itype][jtype],
                                              beta_ij[itype][jtype]);
 
       // dv_i/dt = sum_j m_j (F_i + F_j - Pi_ij I) grad_i W_ij, F = sigma C^T/rho^2
-      const double *Fj = fs[j];
-      double t[9];
-      for (int k = 0; k < 9; k++) t[k] = Fi[k] + Fj[k];
-      t[0] -= pi_ij;
-      t[4] -= pi_ij;
-      t[8] -= pi_ij;
-      const double mm = mi * (rmass ? rmass[j] : mass[jtype]);
+      const double *Fj = recj + FF;
+      const double mm = mi * recj[FM];
       // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
       const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
-      if (pi_ij != 0.0) heat += share * mm * pi_ij * dwr * vdotx;
-      if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
-        const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(rsq * p.rinv[m]),
-                                                         inv_wdp_ij[itype][jtype], as_n);
-        const double *Ri = Rf[i], *Rj = Rf[j];
-        double a[9];
-        for (int k = 0; k < 9; k++) a[k] = fn * (Ri[k] + Rj[k]);
-        for (int k = 0; k < 9; k++) t[k] += a[k];
-        const double dvx = wxi - w[j][0], dvy = wyi - w[j][1], dvz = wzi - w[j][2];
-        wart += share * mm *
-            (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) + dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
-             dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
+      heat += share * mm * pi_ij * dwr * vdotx;
+      double fx, fy, fz;
+      if (NF == 1) {
+        const double t = Fi[0] + Fj[0] - pi_ij;
+        fx = mm * t * gx;
+        fy = mm * t * gy;
+        fz = mm * t * gz;
+      } else if (NF == 6) {    // xx yy zz xy xz yz
+        double t[6];
+        for (int k = 0; k < 6; k++) t[k] = Fi[k] + Fj[k];
+        t[0] -= pi_ij;
+        t[1] -= pi_ij;
+        t[2] -= pi_ij;
+        fx = mm * (t[0] * gx + t[3] * gy + t[4] * gz);
+        fy = mm * (t[3] * gx + t[1] * gy + t[5] * gz);
+        fz = mm * (t[4] * gx + t[5] * gy + t[2] * gz);
+      } else {
+        double t[9];
+        for (int k = 0; k < 9; k++) t[k] = Fi[k] + Fj[k];
+        t[0] -= pi_ij;
+        t[4] -= pi_ij;
+        t[8] -= pi_ij;
+        if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
+          const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(rsq * p.rinv[m]),
+                                                           inv_wdp_ij[itype][jtype], as_n);
+          const double *Ri = Rf[i], *Rj = Rf[j];
+          double a[9];
+          for (int k = 0; k < 9; k++) a[k] = fn * (Ri[k] + Rj[k]);
+          for (int k = 0; k < 9; k++) t[k] += a[k];
+          wart += share * mm *
+              (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) + dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
+               dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
+        }
+        fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
+        fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
+        fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);
       }
-      const double fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
-      const double fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
-      const double fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);
       fxi += fx;
       fyi += fy;
       fzi += fz;
@@ -1000,7 +1039,7 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
 
       // time step: signal speed of the pair over its h
       const double approach = vdotx < 0.0 ? -vdotx * p.rinv[m] : 0.0;
-      rate_max = std::max(rate_max, (0.5 * (cli + cl[j]) + approach) * inv_hij[itype][jtype]);
+      rate_max = std::max(rate_max, (0.5 * (cli + recj[FCL]) + approach) * inv_hij[itype][jtype]);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
@@ -1014,6 +1053,55 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
   tally.dttag = limiting;
   tally.energy[FixSSPH::HEAT] += dt_work * heat;
   tally.energy[FixSSPH::ART] += dt_work * wart;
+}
+
+// the records of the passes (owned + ghost atoms), after the forward
+// communication of the pass: gradient pass x(n+1/2) = x(n+1) - hd, m, w;
+// force pass x(n+1), m, w, rho, cs, cl and F in force_components
+void PairSSPH::pack_gradient_records(int from, int to)
+{
+  double **x = atom->x, **hd = fix->hd, **w = fix->w;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type;
+  for (int i = from; i < to; i++) {
+    double *r = grec + GREC * i;
+    for (int k = 0; k < 3; k++) r[GX + k] = x[i][k] - hd[i][k];
+    r[GM] = rmass ? rmass[i] : mass[type[i]];
+    for (int k = 0; k < 3; k++) r[GW + k] = w[i][k];
+    r[GREC - 1] = 0.0;
+  }
+}
+
+void PairSSPH::pack_force_records(int from, int to)
+{
+  double **x = atom->x, **w = fix->w, **fs = fix->fstress;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type;
+  const int nf = force_components;
+  const int stride = force_stride(nf);
+  for (int i = from; i < to; i++) {
+    double *r = frec + stride * i;
+    for (int k = 0; k < 3; k++) r[FX + k] = x[i][k];
+    r[FM] = rmass ? rmass[i] : mass[type[i]];
+    for (int k = 0; k < 3; k++) r[FW + k] = w[i][k];
+    r[FRHO] = fix->rho[i];
+    r[FCS] = fix->cs[i];
+    r[FCL] = fix->cl[i];
+    const double *F = fs[i];
+    if (nf == 1) {
+      r[FF] = F[0];
+    } else if (nf == 6) {
+      r[FF] = F[0];
+      r[FF + 1] = F[4];
+      r[FF + 2] = F[8];
+      r[FF + 3] = F[1];
+      r[FF + 4] = F[2];
+      r[FF + 5] = F[5];
+    } else {
+      for (int k = 0; k < 9; k++) r[FF + k] = F[k];
+    }
+    for (int k = FF + nf; k < stride; k++) r[k] = 0.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

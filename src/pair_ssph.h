@@ -153,16 +153,27 @@ class PairSSPH : public Pair {
   };
   std::vector<Pairs> thread_pairs;
   bool uniform_kernel;    // every type pair has the same h (init_one): one kernel for all pairs
-  int gather_pairs(int i, int itype, double xi, double yi, double zi, const double *xj, const double *shift,
-                   Pairs &p) const;
+  template <int STRIDE> int gather_pairs(int i, int itype, const double *xi, const double *pos, Pairs &p) const;
   void kernel_gradients(int itype, int n, Pairs &p) const;
+
+  // per-atom records of the pair passes (owned + ghost), packed after each
+  // forward communication so that what a pass reads of a neighbour lies
+  // together: gradient pass x(n+1/2), m, w (GREC values); force pass x, m, w,
+  // rho, cs, cl and the force stress F with force_components values
+  enum { GX = 0, GM = 3, GW = 4, GREC = 8 };
+  enum { FX = 0, FM = 3, FW = 4, FRHO = 7, FCS = 8, FCL = 9, FF = 10 };
+  static constexpr int force_stride(int nf) { return nf == 1 ? 12 : (nf == 6 ? 16 : 20); }
+  double *grec, *frec;
+  int force_components;    // 1 (F = f I: no strength), 6 (symmetric: correction off or rates), 9
+  void pack_gradient_records(int from, int to);
+  void pack_force_records(int from, int to);
 
   void allocate();
   void warn_scene();
   void check_courant();
   template <int NEWTON, int CORR, int ANG> void gradient_pass(int iifrom, int iito, const GradientSums &);
   void update_state(int ifrom, int ito, double dt, StepTally &);
-  template <int NEWTON, int ART> void force_pass(int iifrom, int iito, double **f, StepTally &);
+  template <int NEWTON, int ART, int NF> void force_pass(int iifrom, int iito, double **f, StepTally &);
 };
 
 }    // namespace LAMMPS_NS
