@@ -8,6 +8,8 @@
 // The elastic EOS have no history; their reference density rho0p is rho0.
 #pragma once
 
+#include "power.h"
+
 #include <cmath>
 #include <memory>
 #include <string>
@@ -81,25 +83,26 @@ class LinearEos final : public Eos {
 
 class MurnaghanEos final : public Eos {
  public:
-  MurnaghanEos(double rho0, double K0, double n) : rho0_(rho0), K0_(K0), n_(n) {}
+  MurnaghanEos(double rho0, double K0, double n) : rho0_(rho0), K0_(K0), n_(n), pow_n_(n), pow_n1_(n - 1.0) {}
   void evaluate(double rho, double *, double &p, double &c) const override
   {
     const double phi = rho / rho0_;
-    const double phin1 = std::pow(phi, n_ - 1.0);
+    const double phin1 = pow_n1_(phi);
     p = K0_ / n_ * (phin1 * phi - 1.0);
     c = std::sqrt(K0_ / rho0_ * phin1);
   }
   // tangent modulus rho dp/drho = K0 (rho/rho0)^n
-  double bulk_modulus(double rho) const override { return K0_ * std::pow(rho / rho0_, n_); }
+  double bulk_modulus(double rho) const override { return K0_ * pow_n_(rho / rho0_); }
   double specific_energy(double rho, const double *) const override
   {
     const double phi = rho / rho0_;
-    return K0_ / (n_ * rho0_) * ((std::pow(phi, n_ - 1.0) - 1.0) / (n_ - 1.0) + 1.0 / phi - 1.0);
+    return K0_ / (n_ * rho0_) * ((pow_n1_(phi) - 1.0) / (n_ - 1.0) + 1.0 / phi - 1.0);
   }
   double rho0() const override { return rho0_; }
 
  private:
   double rho0_, K0_, n_;
+  Power pow_n_, pow_n1_;    // phi^n, phi^(n-1)
 };
 
 }    // namespace ssph

@@ -30,6 +30,7 @@
 #pragma once
 
 #include "eos.h"
+#include "power.h"
 
 #include <cmath>
 
@@ -47,7 +48,11 @@ struct SironoParams {
 
 class SironoEos final : public Eos {
  public:
-  explicit SironoEos(const SironoParams &q) : q_(q), c_(q.K0 / std::pow(q.rho0, q.g)) {}
+  explicit SironoEos(const SironoParams &q) :
+      q_(q), c_(q.K0 / std::pow(q.rho0, q.g)), pow_g_(q.g), pow_a_(q.a), pow_b_(q.b), pow_g1_(q.g - 1.0),
+      pow_g2_(q.g - 2.0)
+  {
+  }
 
   // state: rho0', branch of the last evaluation (max_eos_state = 2)
   void init_state(double *state) const override
@@ -56,9 +61,9 @@ class SironoEos final : public Eos {
     state[1] = 0.0;
   }
 
-  double K(double rho) const { return q_.K0 * std::pow(rho / q_.rho0, q_.g); }
-  double Sigma(double rho) const { return q_.Sigma0 * std::pow(rho / q_.rho0, q_.a); }
-  double T(double rho) const { return q_.T0 * std::pow(rho / q_.rho0, q_.b); }
+  double K(double rho) const { return q_.K0 * pow_g_(rho / q_.rho0); }
+  double Sigma(double rho) const { return q_.Sigma0 * pow_a_(rho / q_.rho0); }
+  double T(double rho) const { return q_.T0 * pow_b_(rho / q_.rho0); }
   const SironoParams &params() const { return q_; }
 
   // elastic-line pressure of reference density x at density rho
@@ -127,6 +132,7 @@ class SironoEos final : public Eos {
  private:
   SironoParams q_;
   double c_;    // K0 / rho0^g
+  Power pow_g_, pow_a_, pow_b_, pow_g1_, pow_g2_;    // phi^g, phi^a, phi^b; x^(g-1), x^(g-2) of the roots
 
   // Root of K(x)(rho/x - 1) = target on [lo, hi], where the left side is
   // monotone and changes sign relative to target.  Newton steps kept inside
@@ -134,7 +140,7 @@ class SironoEos final : public Eos {
   // bracket of 1e-14 (at most 100 steps, typically 4-6).
   double root(double rho, double target, double lo, double hi) const
   {
-    auto f = [&](double x) { return c_ * std::pow(x, q_.g - 1.0) * (rho - x) - target; };
+    auto f = [&](double x) { return c_ * pow_g1_(x) * (rho - x) - target; };
     double flo = f(lo), fhi = f(hi);
     if (flo == 0.0) return lo;
     if (fhi == 0.0) return hi;
@@ -149,7 +155,7 @@ class SironoEos final : public Eos {
       } else {
         hi = x;
       }
-      const double df = c_ * std::pow(x, q_.g - 2.0) * ((q_.g - 1.0) * (rho - x) - x);
+      const double df = c_ * pow_g2_(x) * ((q_.g - 1.0) * (rho - x) - x);
       double xn = df != 0.0 ? x - fx / df : 0.5 * (lo + hi);
       if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
       if (std::fabs(xn - x) <= 1e-15 * x) return xn;

@@ -1,8 +1,10 @@
 #include "physics/material.h"
+#include "physics/power.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 using namespace ssph;
@@ -116,4 +118,20 @@ TEST(Material, Errors)
   EXPECT_NE(error_of("material a\n density 1\n eos linear\n bulk_modulus 1\nend\n", "a").find("UNITS"),
             std::string::npos);
   EXPECT_NE(error_of(hdr + "material a\n density 1 2\nend\n", "a").find("line 3"), std::string::npos);
+}
+
+// The material exponents' powers by repeated squaring agree with std::pow to
+// a few ulp (each squaring or product rounds once: at most 2 log2(e) + 1
+// roundings, 11 for e = 32); other exponents are std::pow itself.
+TEST(Power, WholeExponentsAgreeWithPowToAFewUlp)
+{
+  for (int e = 0; e <= 32; e++) {
+    const ssph::Power pw(e);
+    for (double x : {1e-3, 0.37, 0.999, 1.0, 1.0001, 1.7, 9.5, 1000.0}) {
+      const double ref = std::pow(x, e);
+      EXPECT_NEAR(pw(x), ref, 12.0 * std::numeric_limits<double>::epsilon() * ref) << "x = " << x << ", e = " << e;
+    }
+  }
+  for (double e : {-1.0, 0.5, 4.25, 33.0})
+    for (double x : {0.37, 1.7}) EXPECT_EQ(ssph::Power(e)(x), std::pow(x, e)) << "x = " << x << ", e = " << e;
 }
