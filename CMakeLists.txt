@@ -56,6 +56,12 @@ target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
 # no errno from sqrt, exp or pow and no floating-point traps (nothing reads either): lets
 # the pair loops' roots, divisions and kernel branches vectorise
 target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math)
+# the instruction set of the machine that builds (wider vectors); empty for a
+# portable build.  No fused multiply-adds: the results stay those of any build.
+set(SSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, ...; empty: the compiler's default)")
+if(SSPH_ARCH)
+  target_compile_options(ssphplugin PRIVATE -march=${SSPH_ARCH} -ffp-contract=off)
+endif()
 set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")
 
