@@ -60,7 +60,8 @@ target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -f
 # portable build.  No fused multiply-adds: the results stay those of any build.
 set(SSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, ...; empty: the compiler's default)")
 if(SSPH_ARCH)
-  target_compile_options(ssphplugin PRIVATE -march=${SSPH_ARCH} -ffp-contract=off)
+  # (GCC 12 reports Eigen 3.4's AVX-512 self-adjoint product as maybe uninitialised: a false positive)
+  target_compile_options(ssphplugin PRIVATE -march=${SSPH_ARCH} -ffp-contract=off -Wno-maybe-uninitialized)
 endif()
 set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")

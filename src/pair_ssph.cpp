@@ -58,7 +58,7 @@ void share(int n, int parts, int t, int &from, int &to)
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), correction(Correction::ANGULAR), correction_limit(5.0), av_mode(ssph::ViscosityMode::SWITCHED),
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), inv_hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
-    inv_wdp_ij(nullptr), nmax(0), G(nullptr), B(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
+    inv_wdp_ij(nullptr), nmax(0), GB(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), warned_courant(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
     thread_nmax(0), thread_fmax(0), uniform_kernel(false), grec(nullptr), frec(nullptr), force_components(9)
@@ -78,8 +78,7 @@ PairSSPH::~PairSSPH()
     if (auto *fs = dynamic_cast<FixSSPH *>(f)) fs->type_material.clear();
   grow_thread_sums(1, 0);
   grow_thread_forces(1, 0);
-  memory->destroy(G);
-  memory->destroy(B);
+  memory->destroy(GB);
   memory->destroy(grec);
   memory->destroy(frec);
   memory->destroy(Bf);
@@ -382,8 +381,7 @@ void PairSSPH::grow_thread_sums(int nthreads, int n)
       (thread_sums.empty() || ((thread_sums[0].Bf != nullptr) == need_bf && (thread_sums[0].Ba != nullptr) == need_ba));
   if (fits && n > 0) return;
   for (auto &t : thread_sums) {
-    memory->destroy(t.G);
-    memory->destroy(t.B);
+    memory->destroy(t.GB);
     memory->destroy(t.Bf);
     memory->destroy(t.Ba);
     memory->destroy(t.nn);
@@ -392,9 +390,8 @@ void PairSSPH::grow_thread_sums(int nthreads, int n)
   if (n == 0) return;
   thread_nmax = std::max(n, atom->nmax);
   for (int t = 1; t < nthreads; t++) {
-    GradientSums g{nullptr, nullptr, nullptr, nullptr, nullptr};
-    memory->create(g.G, thread_nmax, 9, "pair:thread_G");
-    memory->create(g.B, thread_nmax, 6, "pair:thread_B");
+    GradientSums g{nullptr, nullptr, nullptr, nullptr};
+    memory->create(g.GB, thread_nmax, NGB, "pair:thread_GB");
     if (need_bf) memory->create(g.Bf, thread_nmax, 6, "pair:thread_Bf");
     if (need_ba) memory->create(g.Ba, thread_nmax, 6, "pair:thread_Ba");
     memory->create(g.nn, thread_nmax, "pair:thread_nn");
@@ -428,8 +425,7 @@ void PairSSPH::compute(int eflag, int vflag)
     memory->destroy(frec);
     memory->create(grec, (bigint) nmax * GREC, "pair:grec");
     memory->create(frec, (bigint) nmax * force_stride(9), "pair:frec");
-    memory->grow(G, nmax, 9, "pair:G");
-    memory->grow(B, nmax, 6, "pair:B");
+    memory->grow(GB, nmax, NGB, "pair:GB");
     if (correction == Correction::ANGULAR) memory->grow(Bf, nmax, 6, "pair:Bf");
     if (correction == Correction::ANGULAR && as_eps > 0.0) memory->grow(Ba, nmax, 6, "pair:Ba");
     if (as_eps > 0.0) {
@@ -480,7 +476,7 @@ void PairSSPH::compute(int eflag, int vflag)
     pack_gradient_records(from, to);
   }
   const int nclear = force->newton_pair ? nall : nlocal;
-  const GradientSums own{G, B, Bf, Ba, fix->nneigh};
+  const GradientSums own{GB, Bf, Ba, fix->nneigh};
   if (nthreads > 1) grow_thread_sums(nthreads, nall);
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthreads)
@@ -489,8 +485,7 @@ void PairSSPH::compute(int eflag, int vflag)
     const int tid = thread_id();
     const GradientSums acc = tid == 0 ? own : thread_sums[tid - 1];
     for (int i = 0; i < nclear; i++) {
-      for (int k = 0; k < 9; k++) acc.G[i][k] = 0.0;
-      for (int k = 0; k < 6; k++) acc.B[i][k] = 0.0;
+      for (int k = 0; k < NGB; k++) acc.GB[i][k] = 0.0;
       if (acc.Bf)
         for (int k = 0; k < 6; k++) acc.Bf[i][k] = 0.0;
       if (acc.Ba)
@@ -518,8 +513,7 @@ void PairSSPH::compute(int eflag, int vflag)
     for (int i = 0; i < nclear; i++)
       for (int t = 0; t < nthreads - 1; t++) {
         const GradientSums &o = thread_sums[t];
-        for (int k = 0; k < 9; k++) G[i][k] += o.G[i][k];
-        for (int k = 0; k < 6; k++) B[i][k] += o.B[i][k];
+        for (int k = 0; k < 15; k++) GB[i][k] += o.GB[i][k];
         if (Bf)
           for (int k = 0; k < 6; k++) Bf[i][k] += o.Bf[i][k];
         if (Ba)
@@ -762,18 +756,16 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
       }
       nni++;
       if (NEWTON || j < nlocal) {
-        double *Gj = acc.G[j];
-        for (int k = 0; k < 9; k++) Gj[k] += mi * o[k];
-        if (CORR) {
-          double *Bj = acc.B[j];
-          for (int k = 0; k < 6; k++) Bj[k] += mi * b[k];
-        }
+        double *GBj = acc.GB[j];
+        for (int k = 0; k < 9; k++) GBj[k] += mi * o[k];
+        if (CORR)
+          for (int k = 0; k < 6; k++) GBj[9 + k] += mi * b[k];
         nn[j]++;
       }
     }
-    for (int k = 0; k < 9; k++) acc.G[i][k] += Gi[k];
+    for (int k = 0; k < 9; k++) acc.GB[i][k] += Gi[k];
     if (CORR)
-      for (int k = 0; k < 6; k++) acc.B[i][k] += Bi[k];
+      for (int k = 0; k < 6; k++) acc.GB[i][9 + k] += Bi[k];
     nn[i] += nni;
   }
 }
@@ -804,7 +796,7 @@ void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
     // G and B carry the weight 1/rho_i of the density the sums were taken with
     const double r_sum = fix->rho[i];
     const Eigen::Matrix3d Gm =
-        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(G[i]) / r_sum;
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(GB[i]) / r_sum;
     const double div = Gm.trace();
     double r = r_sum;
     if (dt > 0.0) {
@@ -847,7 +839,7 @@ void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
     if (mat->has_strength()) {
       Eigen::Matrix3d L = Gm;
       if (correction != Correction::OFF) {
-        const auto res = ssph::correction_tensor(ssph::sym_from6(B[i]) / r_sum, dim, correction_limit);
+        const auto res = ssph::correction_tensor(ssph::sym_from6(GB[i] + 9) / r_sum, dim, correction_limit);
         if (res.corrected) {
           L = Gm * res.C;
           if (correction == Correction::CONSISTENT) C = res.C;
@@ -1138,8 +1130,7 @@ int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int k = 0; k < 9; k++) buf[m++] = G[i][k];
-    for (int k = 0; k < 6; k++) buf[m++] = B[i][k];
+    for (int k = 0; k < 15; k++) buf[m++] = GB[i][k];
     buf[m++] = fix->nneigh[i];
     if (Bf)
       for (int k = 0; k < 6; k++) buf[m++] = Bf[i][k];
@@ -1154,8 +1145,7 @@ void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int j = list[ii];
-    for (int k = 0; k < 9; k++) G[j][k] += buf[m++];
-    for (int k = 0; k < 6; k++) B[j][k] += buf[m++];
+    for (int k = 0; k < 15; k++) GB[j][k] += buf[m++];
     fix->nneigh[j] += static_cast<int>(buf[m++]);
     if (Bf)
       for (int k = 0; k < 6; k++) Bf[j][k] += buf[m++];
@@ -1180,5 +1170,5 @@ void *PairSSPH::extract(const char *str, int &dim)
 
 double PairSSPH::memory_usage()
 {
-  return (double) nmax * (15 + (R ? 15 : 0) + (Bf ? 6 : 0) + (Ba ? 6 : 0)) * sizeof(double);
+  return (double) nmax * (NGB + GREC + force_stride(9) + (R ? 15 : 0) + (Bf ? 6 : 0) + (Ba ? 6 : 0)) * sizeof(double);
 }

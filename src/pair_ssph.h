@@ -76,8 +76,10 @@ class PairSSPH : public Pair {
 
   // per-atom work arrays (owned + ghost)
   int nmax;
-  double **G;    // sum_j V_j (w_j - w_i) (x) grad_i W_ij   (row-major 3x3)
-  double **B;    // sum_j V_j (x_j - x_i) (x) grad_i W_ij   (symmetric: xx yy zz xy xz yz)
+  // sum_j V_j (w_j - w_i) (x) grad_i W_ij (row-major 3x3, G) and sum_j V_j (x_j - x_i) (x) grad_i W_ij
+  // (B, symmetric: xx yy zz xy xz yz) in one row per atom: G 0..8, B 9..14 (16 wide: two cache lines)
+  enum { NGB = 16 };
+  double **GB;
   double **Bf;   // the same at the force configuration x(n+1), only with correction angular
   double **Ba;   // Bf with the artificial stress's weights f^n, only with angular and as_eps > 0
   double **R;    // artificial stress R_i (symmetric, as B), only with as_eps > 0
@@ -102,7 +104,7 @@ class PairSSPH : public Pair {
 
   // the sums of the gradient pass: the members, or a thread's own
   struct GradientSums {
-    double **G, **B, **Bf, **Ba;
+    double **GB, **Bf, **Ba;
     int *nn;
   };
   std::vector<GradientSums> thread_sums;    // threads 1..n-1 (thread 0 sums into the members)
