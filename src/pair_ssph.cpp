@@ -61,14 +61,14 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     inv_wdp_ij(nullptr), nmax(0), GB(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
     warned_rebuild(false), warned_courant(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
-    thread_nmax(0), thread_fmax(0), uniform_kernel(false), grec(nullptr), frec(nullptr), force_components(9)
+    thread_nmax(0), thread_fmax(0), uniform_kernel(false), grec(nullptr), frec(nullptr), force_components(9), gradient_mode(SUM_GB)
 {
   single_enable = 0;
   restartinfo = 0;
   one_coeff = 1;
   manybody_flag = 1;
   comm_forward = 0;          // set by init_style from fix ssph's table
-  comm_reverse = 9 + 6 + 1;  // G, B, neighbour count (init_style adds Bf)
+  comm_reverse = 9 + 6 + 1;  // set by init_style from what the gradient pass sums
 }
 
 PairSSPH::~PairSSPH()
@@ -272,8 +272,12 @@ void PairSSPH::init_style()
   }
   comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
                           fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 9 : 0));
-  // G, B, neighbours, Bf, Ba
-  comm_reverse = 9 + 6 + 1 + (correction == Correction::ANGULAR ? (as_eps > 0.0 ? 12 : 6) : 0);
+  if (!any_strength) gradient_mode = SUM_DIV;
+  else if (correction == Correction::OFF) gradient_mode = SUM_G;
+  else if (correction == Correction::ANGULAR) gradient_mode = SUM_GBF;
+  else gradient_mode = SUM_GB;
+  // what the gradient pass sums: tr G, G, G and B (and Bf, Ba with angular); the neighbours
+  comm_reverse = grad_values() + 1 + (gradient_mode == SUM_GBF ? (as_eps > 0.0 ? 12 : 6) : 0);
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
   plastic = nullptr;
@@ -419,6 +423,13 @@ void PairSSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
+  // the optional sums follow the gradient mode of init_style
+  const bool need_bf = gradient_mode == SUM_GBF, need_ba = need_bf && as_eps > 0.0;
+  if (need_bf != (Bf != nullptr) || need_ba != (Ba != nullptr)) {
+    memory->destroy(Bf);
+    memory->destroy(Ba);
+    nmax = 0;
+  }
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(grec);
@@ -426,8 +437,8 @@ void PairSSPH::compute(int eflag, int vflag)
     memory->create(grec, (bigint) nmax * GREC, "pair:grec");
     memory->create(frec, (bigint) nmax * force_stride(9), "pair:frec");
     memory->grow(GB, nmax, NGB, "pair:GB");
-    if (correction == Correction::ANGULAR) memory->grow(Bf, nmax, 6, "pair:Bf");
-    if (correction == Correction::ANGULAR && as_eps > 0.0) memory->grow(Ba, nmax, 6, "pair:Ba");
+    if (need_bf) memory->grow(Bf, nmax, 6, "pair:Bf");
+    if (need_ba) memory->grow(Ba, nmax, 6, "pair:Ba");
     if (as_eps > 0.0) {
       memory->grow(R, nmax, 6, "pair:R");
       memory->grow(Rf, nmax, 9, "pair:Rf");
@@ -477,6 +488,7 @@ void PairSSPH::compute(int eflag, int vflag)
   }
   const int nclear = force->newton_pair ? nall : nlocal;
   const GradientSums own{GB, Bf, Ba, fix->nneigh};
+  const int nsum = grad_values();
   if (nthreads > 1) grow_thread_sums(nthreads, nall);
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthreads)
@@ -494,17 +506,23 @@ void PairSSPH::compute(int eflag, int vflag)
     }
     int from, to;
     share(inum, nthreads, tid, from, to);
-    // only the materials with strength use the correction (a fluid scene sums no B)
-    const bool ang = correction == Correction::ANGULAR;
-    const bool corr = correction != Correction::OFF && any_strength;
+    // what the scene's materials need: a fluid scene only the divergence (the
+    // continuity equation), strength the gradient, its correction B, and with
+    // correction angular the moment matrix of the force configuration
     if (force->newton_pair) {
-      if (ang) gradient_pass<1, 1, 1>(from, to, acc);
-      else if (corr) gradient_pass<1, 1, 0>(from, to, acc);
-      else gradient_pass<1, 0, 0>(from, to, acc);
+      switch (gradient_mode) {
+        case SUM_DIV: gradient_pass<1, SUM_DIV>(from, to, acc); break;
+        case SUM_G: gradient_pass<1, SUM_G>(from, to, acc); break;
+        case SUM_GB: gradient_pass<1, SUM_GB>(from, to, acc); break;
+        default: gradient_pass<1, SUM_GBF>(from, to, acc);
+      }
     } else {
-      if (ang) gradient_pass<0, 1, 1>(from, to, acc);
-      else if (corr) gradient_pass<0, 1, 0>(from, to, acc);
-      else gradient_pass<0, 0, 0>(from, to, acc);
+      switch (gradient_mode) {
+        case SUM_DIV: gradient_pass<0, SUM_DIV>(from, to, acc); break;
+        case SUM_G: gradient_pass<0, SUM_G>(from, to, acc); break;
+        case SUM_GB: gradient_pass<0, SUM_GB>(from, to, acc); break;
+        default: gradient_pass<0, SUM_GBF>(from, to, acc);
+      }
     }
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -513,7 +531,7 @@ void PairSSPH::compute(int eflag, int vflag)
     for (int i = 0; i < nclear; i++)
       for (int t = 0; t < nthreads - 1; t++) {
         const GradientSums &o = thread_sums[t];
-        for (int k = 0; k < 15; k++) GB[i][k] += o.GB[i][k];
+        for (int k = 0; k < nsum; k++) GB[i][k] += o.GB[i][k];
         if (Bf)
           for (int k = 0; k < 6; k++) Bf[i][k] += o.Bf[i][k];
         if (Ba)
@@ -680,7 +698,7 @@ void PairSSPH::kernel_gradients(int itype, int n, Pairs &p) const
   }
 }
 
-template <int NEWTON, int CORR, int ANG>
+template <int NEWTON, int MODE>
 void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
 {
   double **x = atom->x;
@@ -698,7 +716,7 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
     if (type2mat[itype] < 0) continue;
     const double *reci = rec + GREC * i;
     const double mi = reci[GM];
-    if (ANG) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
+    if (MODE == SUM_GBF) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
       const int n = gather_pairs<3>(i, itype, x[i], x[0], p);
       kernel_gradients(itype, n, p);
       double Bfi[6] = {0, 0, 0, 0, 0, 0};
@@ -743,28 +761,37 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
       const double dvx = recj[GW] - wxi, dvy = recj[GW + 1] - wyi, dvz = recj[GW + 2] - wzi;
       const double mj = recj[GM];
 
+      nni++;
+      if (MODE == SUM_DIV) {    // only the trace of G: dv . g, kept in G_xx
+        const double d = dvx * gx + dvy * gy + dvz * gz;
+        Gi[0] += mj * d;
+        if (NEWTON || j < nlocal) {
+          acc.GB[j][0] += mi * d;
+          nn[j]++;
+        }
+        continue;
+      }
       // i and j share the outer products: (w_i - w_j) (x) grad_j W_ji = dv (x) g
       const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
                            dvy * gz, dvz * gx, dvz * gy, dvz * gz};
       for (int k = 0; k < 9; k++) Gi[k] += mj * o[k];
       double b[6];
-      if (CORR) {
+      if (MODE >= SUM_GB) {
         const double c = -dwr;    // (x_j - x_i) (x) grad_i W_ij = -dwr del (x) del
         b[0] = c * delx * delx; b[1] = c * dely * dely; b[2] = c * delz * delz;
         b[3] = c * delx * dely; b[4] = c * delx * delz; b[5] = c * dely * delz;
         for (int k = 0; k < 6; k++) Bi[k] += mj * b[k];
       }
-      nni++;
       if (NEWTON || j < nlocal) {
         double *GBj = acc.GB[j];
         for (int k = 0; k < 9; k++) GBj[k] += mi * o[k];
-        if (CORR)
+        if (MODE >= SUM_GB)
           for (int k = 0; k < 6; k++) GBj[9 + k] += mi * b[k];
         nn[j]++;
       }
     }
     for (int k = 0; k < 9; k++) acc.GB[i][k] += Gi[k];
-    if (CORR)
+    if (MODE >= SUM_GB)
       for (int k = 0; k < 6; k++) acc.GB[i][9 + k] += Bi[k];
     nn[i] += nni;
   }
@@ -902,7 +929,7 @@ void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
       const Eigen::Matrix3d Ri = ssph::artificial_stress(Snew - p * Eigen::Matrix3d::Identity(), r, as_eps, dim);
       ssph::sym_to6(Ri, R[i]);
       Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Rfi(Rf[i]);
-      if (correction == Correction::ANGULAR) {
+      if (Ba) {
         // the artificial forces have their own weights f^n: P R P K of their moment
         // matrix, scaled to a mean eigenvalue of one, makes them torque-free as well
         const Eigen::Matrix3d Ma = ssph::sym_from6(Ba[i]);
@@ -913,7 +940,7 @@ void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
         } else {
           Rfi.setZero();    // no neighbour within reach of the artificial forces
         }
-      } else {
+      } else {    // (in a fluid scene R is isotropic: central forces, no torque)
         Rfi = Ri;
       }
     }
@@ -1128,9 +1155,10 @@ void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
 
 int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
 {
+  const int nsum = grad_values();
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int k = 0; k < 15; k++) buf[m++] = GB[i][k];
+    for (int k = 0; k < nsum; k++) buf[m++] = GB[i][k];
     buf[m++] = fix->nneigh[i];
     if (Bf)
       for (int k = 0; k < 6; k++) buf[m++] = Bf[i][k];
@@ -1142,10 +1170,11 @@ int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
 
 void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
+  const int nsum = grad_values();
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int j = list[ii];
-    for (int k = 0; k < 15; k++) GB[j][k] += buf[m++];
+    for (int k = 0; k < nsum; k++) GB[j][k] += buf[m++];
     fix->nneigh[j] += static_cast<int>(buf[m++]);
     if (Bf)
       for (int k = 0; k < 6; k++) Bf[j][k] += buf[m++];

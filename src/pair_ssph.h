@@ -167,13 +167,17 @@ class PairSSPH : public Pair {
   static constexpr int force_stride(int nf) { return nf == 1 ? 12 : (nf == 6 ? 16 : 20); }
   double *grec, *frec;
   int force_components;    // 1 (F = f I: no strength), 6 (symmetric: correction off or rates), 9
+  // what the gradient pass sums (init_style, from the materials and the correction):
+  // tr G only (no strength: continuity), G (correction off), G and B, G B and Bf (angular)
+  enum { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } gradient_mode;
+  int grad_values() const { return gradient_mode == SUM_DIV ? 1 : (gradient_mode == SUM_G ? 9 : 15); }
   void pack_gradient_records(int from, int to);
   void pack_force_records(int from, int to);
 
   void allocate();
   void warn_scene();
   void check_courant();
-  template <int NEWTON, int CORR, int ANG> void gradient_pass(int iifrom, int iito, const GradientSums &);
+  template <int NEWTON, int MODE> void gradient_pass(int iifrom, int iito, const GradientSums &);
   void update_state(int ifrom, int ito, double dt, StepTally &);
   template <int NEWTON, int ART, int NF> void force_pass(int iifrom, int iito, double **f, StepTally &);
 };

@@ -1,0 +1,305 @@
+#!/usr/bin/python3
+"""Speed of pair ssph: writes doc/performance.md and doc/performance.png.
+
+One run, variants alternating (ABAB...) over --repeats rounds, medians:
+  - the paper's full model against smd/ulsph (corrected, linear EOS, linear
+    plastic strength) on the same particles, support, step and steps, and the
+    elastic-only pair of the two;
+  - each physics option of the full model switched alone;
+  - 1 rank, 2 ranks, 1 rank x 2 OpenMP threads;
+  - quick, paper and fine particle counts;
+  - LAMMPS's lj/cut over the same neighbour lists: the cost of a bare pair
+    loop on this core, the reference for how far each loop is from it.
+
+    bench/performance/run.py [--repeats 3] [--steps 200] [--only NAME,...] [--no-doc]
+
+Costs are measured on this machine at the time of the run; the machine must
+be otherwise idle (the command says how loaded it was).
+"""
+import argparse
+import os
+import re
+import statistics
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.dirname(os.path.dirname(here))
+sys.path.insert(0, os.path.join(top, "scripts"))
+import lmp_runner  # noqa: E402
+
+LATTICE = {"quick": 0.2235, "paper": 0.1134, "fine": 0.0571}
+FULL = dict(mat="ice", corr="rates", av="switched", yield_="benz", art=0)
+
+
+def ssph(name, group, res="paper", np_=1, threads=1, steps=None, **change):
+    v = dict(FULL)
+    v.update(change)
+    return dict(name=name, group=group, script="in.ssph", res=res, np=np_, threads=threads, steps=steps,
+                vars={("yield" if k == "yield_" else k): x for k, x in v.items()}, passes=2)
+
+
+def smd(name, group, strength="LINEAR_PLASTIC", res="paper", np_=1, steps=None):
+    return dict(name=name, group=group, script="in.smd", res=res, np=np_, threads=1, steps=steps,
+                vars=dict(strength=strength, corr="GRADIENT_CORRECTION"), passes=2)
+
+
+VARIANTS = [
+    ssph("full model", "smd"),
+    smd("smd/ulsph, linear plastic", "smd"),
+    ssph("elastic (ice_linear, no yield)", "smd", mat="ice_linear", yield_="off"),
+    smd("smd/ulsph, linear elastic", "smd", strength="LINEAR"),
+    ssph("correction off", "option", corr="off"),
+    ssph("correction consistent", "option", corr="consistent"),
+    ssph("correction angular", "option", corr="angular"),
+    ssph("viscosity standard", "option", av="standard"),
+    ssph("viscosity off", "option", av="off"),
+    ssph("artificial stress 0.3", "option", art=0.3),
+    ssph("no von Mises (fix ssph/vonmises off)", "option", yield_="off"),
+    ssph("linear EOS (ice_linear, constant Y)", "option", mat="ice_linear"),
+    ssph("strengthless (ice_fluid)", "option", mat="ice_fluid", yield_="off"),
+    ssph("2 MPI ranks", "parallel", np_=2),
+    ssph("1 rank x 2 threads", "parallel", threads=2),
+    smd("smd/ulsph, 2 MPI ranks", "parallel", np_=2),
+    ssph("quick", "size", res="quick"),
+    ssph("fine", "size", res="fine", steps=50),
+    dict(name="lj/cut (bare pair loop)", group="floor", script="in.lj", res="paper", np=1, threads=1, steps=None,
+         vars={}, passes=1),
+]
+BASE = "full model"
+
+
+def parse(text):
+    lt = lmp_runner.loop_time(text)
+    if not lt:
+        return None
+    seconds, procs, steps, atoms = lt
+    out = dict(loop=seconds, procs=procs, steps=steps, atoms=atoms)
+    for key in ("Pair", "Neigh", "Comm", "Modify"):
+        m = None
+        for m in re.finditer(rf"^{key}\s*\|\s*([0-9.eE+-]+)", text, re.M):
+            pass
+        out[key.lower()] = float(m.group(1)) if m else None
+    m = re.findall(r"Total # of neighbors = (\d+)", text)
+    out["neighbors"] = int(m[-1]) if m else None
+    m = re.findall(r"Neighbor list builds = (\d+)", text)
+    out["builds"] = int(m[-1]) if m else None
+    return out
+
+
+def run_variant(v, lmp, steps):
+    variables = dict(v["vars"], a=LATTICE[v["res"]], nsteps=v["steps"] or steps)
+    out = lmp_runner.run(v["script"], variables, cwd=here, np_=v["np"], threads=v["threads"], lmp=lmp, log="none",
+                         screen=None, capture=True)
+    r = parse(out.stdout) if out.returncode == 0 else None
+    if not r:
+        sys.exit(f"{v['name']} failed:\n{out.stdout[-3000:]}\n{out.stderr[-2000:]}")
+    return r
+
+
+def loadavg():
+    with open("/proc/loadavg") as f:
+        return float(f.read().split()[0])
+
+
+def measure(variants, repeats, lmp, steps):
+    results = {v["name"]: [] for v in variants}
+    for r in range(repeats):
+        for v in variants:
+            t0 = time.time()
+            res = run_variant(v, lmp, steps)
+            results[v["name"]].append(res)
+            ps = res["atoms"] * res["steps"] / res["loop"]
+            print(f"  round {r + 1}/{repeats}  {v['name']:40s} {ps:10.4g} particle-steps/s  "
+                  f"({time.time() - t0:.0f} s)", flush=True)
+    return results
+
+
+def medians(runs):
+    m = {}
+    for k in runs[0]:
+        vals = [r[k] for r in runs if r[k] is not None]
+        m[k] = statistics.median(vals) if vals else None
+    m["ps"] = statistics.median(r["atoms"] * r["steps"] / r["loop"] for r in runs)
+    m["spread"] = (max(r["loop"] for r in runs) - min(r["loop"] for r in runs)) / m["loop"]
+    m["entries_per_s"] = (m["neighbors"] * m["steps"] / m["pair"]) if m["pair"] and m["neighbors"] else None
+    return m
+
+
+def stream_bandwidth():
+    """bytes/s of one core on a triad a = b + s c over arrays far larger than the caches"""
+    import numpy as np
+    n = 20_000_000
+    b, c, a = np.random.rand(n), np.random.rand(n), np.empty(n)
+    best = None
+    for _ in range(5):
+        t0 = time.perf_counter()
+        np.multiply(c, 3.0, out=a)
+        np.add(a, b, out=a)
+        t = time.perf_counter() - t0
+        best = t if best is None else min(best, t)
+    return 5 * 8 * n / best    # multiply: read c, write a; add: read a, b, write a
+
+
+# bytes one particle-step moves if every record is read (and the sums written)
+# once per pass, from the layouts in src/pair_ssph.h and the fix's arrays
+BYTES_PER_PARTICLE_STEP = (
+    8 * 8              # gradient record: x(n+1/2) 3, m, w 3, pad
+    + 2 * 16 * 8       # G and B: one 16-wide row, read and written
+    + 16 * 8           # force record: x 3, m, w 3, rho, cs, cl, F 6
+    + 2 * 3 * 8        # forces, read and written
+    + 2 * 40 * 8)      # state update and integration: ~40 per-atom values of the fix, read and written
+
+
+def plot(path, res, variants):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw=dict(width_ratios=[1.6, 1]))
+    names = [v["name"] for v in variants if v["group"] in ("smd", "option", "parallel") and v["name"] in res]
+    vals = [res[n]["ps"] for n in names]
+    colors = ["tab:red" if n.startswith("smd") else ("tab:green" if n == BASE else "tab:blue") for n in names]
+    a1.barh(range(len(names)), vals, color=colors)
+    a1.set_yticks(range(len(names)), names, fontsize=8)
+    a1.invert_yaxis()
+    a1.set_xlabel("particle-steps per second (paper resolution, 22 978 particles)")
+    a1.set_title("pair ssph variants (green: the paper's full model) and smd/ulsph (red)", fontsize=9)
+    sizes = [("quick", "quick"), ("paper", BASE), ("fine", "fine")]
+    pts = [(res[n]["atoms"], 1e6 / res[n]["ps"]) for _, n in sizes if n in res]
+    if pts:
+        a2.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color="tab:green")
+        for (label, n), p in zip(sizes, pts):
+            a2.annotate(label, p, textcoords="offset points", xytext=(5, 5))
+        a2.set_xscale("log")
+        a2.set_ylim(0, 1.3 * max(p[1] for p in pts))
+    a2.set_xlabel("particles")
+    a2.set_ylabel("microseconds per particle-step (1 rank)")
+    a2.set_title("cost per particle-step against N (full model)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def write_doc(path, res, variants, info):
+    base = res[BASE]
+    smd_base = res.get("smd/ulsph, linear plastic")
+    floor = res.get("lj/cut (bare pair loop)")
+    L = []
+    L.append("# Performance of pair ssph\n")
+    L.append("<!-- generated by bench/performance/run.py; edit the script, not this file -->\n")
+    L.append(f"Measured {info['date']} on this machine ({info['cpu']}, {info['cores']} cores), "
+             f"{info['repeats']} alternating rounds, medians; load average before the run "
+             f"{info['load_before']:.2f}, after {info['load_after']:.2f}. The scene (bench/performance/in.scene): "
+             "two spheres of radius 1 m on an fcc lattice, head-on at 2 x 10 m/s, h = 1.3 x the neighbour "
+             "distance, skin 0.2 h, fixed step 0.25 h / (100 m/s); the paper's full model is the Sirono ice of "
+             "Schaefer, Speith & Kley (2007) with `fix ssph/vonmises form benz`, `viscosity switched` and "
+             f"`correction rates`; {info['steps']} steps (fine: 50). Regenerate with "
+             "`bench/performance/run.py` (about 15 minutes).\n")
+    L.append("## Against smd/ulsph, one rank\n")
+    L.append("Same particles, support 2h, skin, step and steps. smd/ulsph: `*DENSITY_CONTINUITY "
+             "*VELOCITY_GRADIENT *GRADIENT_CORRECTION`, linear EOS, `*STRENGTH_LINEAR_PLASTIC` "
+             "(mu = 3e5 Pa, Y = 1549 Pa) or `*STRENGTH_LINEAR`.\n")
+    L.append("| variant | particle-steps/s | vs smd/ulsph of its row | pair s | neighbour s | list builds |")
+    L.append("|---|---|---|---|---|---|")
+    pairs = [(BASE, "smd/ulsph, linear plastic"), ("elastic (ice_linear, no yield)", "smd/ulsph, linear elastic")]
+    for a, b in pairs:
+        for n in (a, b):
+            r = res[n]
+            L.append(f"| {n} | {r['ps']:.3g} | {r['ps'] / res[b]['ps']:.2f} | {r['pair']:.2f} | "
+                     f"{r['neigh']:.2f} | {r['builds']:.0f} |")
+    L.append("")
+    L.append("## What each option costs\n")
+    L.append("Each row changes one thing of the full model; the ratio is its speed over the full model's "
+             "(below 1: the option costs).\n")
+    L.append("| variant | particle-steps/s | vs full model | pair s | spread of the rounds |")
+    L.append("|---|---|---|---|---|")
+    for v in variants:
+        if v["group"] == "option" or v["name"] == BASE:
+            r = res[v["name"]]
+            L.append(f"| {v['name']} | {r['ps']:.3g} | {r['ps'] / base['ps']:.2f} | {r['pair']:.2f} | "
+                     f"{100 * r['spread']:.0f} % |")
+    L.append("")
+    L.append("## Ranks and threads\n")
+    L.append("| variant | particle-steps/s | vs 1 rank |")
+    L.append("|---|---|---|")
+    L.append(f"| {BASE}, 1 rank | {base['ps']:.3g} | 1.00 |")
+    for n in ("2 MPI ranks", "1 rank x 2 threads"):
+        if n in res:
+            L.append(f"| {BASE}, {n} | {res[n]['ps']:.3g} | {res[n]['ps'] / base['ps']:.2f} |")
+    if "smd/ulsph, 2 MPI ranks" in res and smd_base:
+        L.append(f"| smd/ulsph, 2 MPI ranks | {res['smd/ulsph, 2 MPI ranks']['ps']:.3g} | "
+                 f"{res['smd/ulsph, 2 MPI ranks']['ps'] / smd_base['ps']:.2f} (of smd/ulsph on 1) |")
+    L.append("")
+    L.append("## Cost against the number of particles\n")
+    L.append("| resolution | particles | steps | particle-steps/s | microseconds per particle-step | vs paper |")
+    L.append("|---|---|---|---|---|---|")
+    for label, n in (("quick", "quick"), ("paper", BASE), ("fine", "fine")):
+        if n in res:
+            r = res[n]
+            L.append(f"| {label} | {r['atoms']:.0f} | {r['steps']:.0f} | {r['ps']:.3g} | {1e6 / r['ps']:.2f} | "
+                     f"{base['ps'] / r['ps']:.2f} |")
+    L.append("")
+    L.append("## How far from the limit\n")
+    bw = info["bandwidth"]
+    L.append(f"Pair-list entries per second and pass (the half list with its skin, {base['neighbors']:.0f} "
+             f"entries, {base['neighbors'] / base['atoms']:.1f} per particle; each pass of pair ssph walks it "
+             "once, plus a gather of the pairs inside the support), against LAMMPS's `lj/cut` over the same list "
+             "(one pass: distance, cutoff test, a scalar force; the cheapest real pair loop on this core). "
+             f"Memory: a single-core triad moves {bw / 1e9:.1f} GB/s; if each per-atom record were read once per "
+             f"pass, a particle-step would move about {BYTES_PER_PARTICLE_STEP} bytes "
+             f"(src/pair_ssph.h's records and the fix's arrays), so memory alone would allow "
+             f"{bw / BYTES_PER_PARTICLE_STEP:.3g} particle-steps/s.\n")
+    L.append("| loop | list entries per second and pass | vs lj/cut | particle-steps/s | vs memory limit |")
+    L.append("|---|---|---|---|---|")
+    for n in (BASE, "strengthless (ice_fluid)", "smd/ulsph, linear plastic", "lj/cut (bare pair loop)"):
+        if n in res and res[n]["entries_per_s"]:
+            r = res[n]
+            v = next(x for x in variants if x["name"] == n)
+            eps = r["entries_per_s"] * v["passes"]
+            eps_pass = eps / v["passes"] if v["passes"] else eps
+            rel = eps_pass / floor["entries_per_s"] if floor else float("nan")
+            L.append(f"| {n} | {eps_pass:.3g} | {rel:.2f} | {r['ps']:.3g} | "
+                     f"{r['ps'] / (bw / BYTES_PER_PARTICLE_STEP):.3f} |")
+    L.append("")
+    L.append("![speed of the variants, cost against N](performance.png)\n")
+    extra = os.path.join(top, "doc", "templates", "performance.md")
+    if os.path.exists(extra):
+        import report_template
+        looks = {"ratio_smd": base["ps"] / smd_base["ps"] if smd_base else None}
+        for n, r in res.items():
+            looks["ps:" + n] = r["ps"]
+            looks["rel:" + n] = r["ps"] / base["ps"]
+        with open(extra) as f:
+            L += report_template.paragraphs(f.read(), looks.get)
+    with open(path, "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--steps", type=int, default=200)
+    p.add_argument("--only", default="", help="comma-separated variant names (default: all)")
+    p.add_argument("--no-doc", action="store_true", help="print only; do not write doc/performance.md")
+    p.add_argument("--lmp", default=lmp_runner.default_lmp())
+    a = p.parse_args()
+    variants = [v for v in VARIANTS if not a.only or v["name"] in a.only.split(",")]
+    info = dict(date=time.strftime("%Y-%m-%d"), repeats=a.repeats, steps=a.steps, load_before=loadavg(),
+                cores=os.cpu_count())
+    with open("/proc/cpuinfo") as f:
+        m = re.search(r"model name\s*:\s*(.*)", f.read())
+        info["cpu"] = m.group(1).strip() if m else "unknown CPU"
+    info["bandwidth"] = stream_bandwidth()
+    runs = measure(variants, a.repeats, a.lmp, a.steps)
+    info["load_after"] = loadavg()
+    res = {n: medians(r) for n, r in runs.items()}
+    for n, r in res.items():
+        print(f"{n:40s} {r['ps']:10.4g} particle-steps/s  pair {r['pair']:.2f} s  neigh {r['neigh']:.2f} s")
+    if a.no_doc or BASE not in res:
+        return
+    write_doc(os.path.join(top, "doc", "performance.md"), res, VARIANTS, info)
+    plot(os.path.join(top, "doc", "performance.png"), res, VARIANTS)
+    print("wrote doc/performance.md and doc/performance.png")
+
+
+if __name__ == "__main__":
+    main()
