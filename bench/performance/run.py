@@ -35,8 +35,10 @@ FULL = dict(mat="ice", corr="rates", av="switched", yield_="benz", art=0)
 def ssph(name, group, res="paper", np_=1, threads=1, steps=None, **change):
     v = dict(FULL)
     v.update(change)
+    # threads: "package omp N" (-pk omp N), which also threads LAMMPS's neighbour-list build
+    extra = ["-pk", "omp", str(threads)] if threads > 1 else []
     return dict(name=name, group=group, script="in.ssph", res=res, np=np_, threads=threads, steps=steps,
-                vars={("yield" if k == "yield_" else k): x for k, x in v.items()}, passes=2)
+                vars={("yield" if k == "yield_" else k): x for k, x in v.items()}, passes=2, extra=extra)
 
 
 def smd(name, group, strength="LINEAR_PLASTIC", res="paper", np_=1, steps=None):
@@ -90,7 +92,7 @@ def parse(text):
 def run_variant(v, lmp, steps):
     variables = dict(v["vars"], a=LATTICE[v["res"]], nsteps=v["steps"] or steps)
     out = lmp_runner.run(v["script"], variables, cwd=here, np_=v["np"], threads=v["threads"], lmp=lmp, log="none",
-                         screen=None, capture=True)
+                         screen=None, capture=True, extra=v.get("extra", []))
     r = parse(out.stdout) if out.returncode == 0 else None
     if not r:
         sys.exit(f"{v['name']} failed:\n{out.stdout[-3000:]}\n{out.stderr[-2000:]}")
@@ -254,9 +256,8 @@ def write_doc(path, res, variants, info):
         if n in res and res[n]["entries_per_s"]:
             r = res[n]
             v = next(x for x in variants if x["name"] == n)
-            eps = r["entries_per_s"] * v["passes"]
-            eps_pass = eps / v["passes"] if v["passes"] else eps
-            rel = eps_pass / floor["entries_per_s"] if floor else float("nan")
+            eps_pass = r["entries_per_s"] * v["passes"]
+            rel = eps_pass / floor["entries_per_s"] if floor and floor["entries_per_s"] else float("nan")
             L.append(f"| {n} | {eps_pass:.3g} | {rel:.2f} | {r['ps']:.3g} | "
                      f"{r['ps'] / (bw / BYTES_PER_PARTICLE_STEP):.3f} |")
     L.append("")
