@@ -188,7 +188,8 @@ plugin() {
   . "$cache/lammps-$lammps_version.env" || die "run '$0 --lammps $lammps_version lammps' first"
   say "building the plugin in $builddir"
   cmake -S "$here" -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-        -DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR" -DLAMMPS_BUILD_DIR="$LAMMPS_BUILD_DIR" >/dev/null
+        -DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR" -DLAMMPS_BUILD_DIR="$LAMMPS_BUILD_DIR" \
+        ${SSPH_ARCH+-DSSPH_ARCH="$SSPH_ARCH"} >/dev/null
   cmake --build "$builddir" -j "$jobs"
 }
 

@@ -472,7 +472,7 @@ void PairSSPH::compute(int eflag, int vflag)
   const int inum = list->inum;
   int maxneigh = 0;
   for (int ii = 0; ii < inum; ii++) maxneigh = std::max(maxneigh, list->numneigh[list->ilist[ii]]);
-  thread_pairs.resize(nthreads);
+  thread_pairs.resize(2 * nthreads);
   for (auto &p : thread_pairs) p.fit(maxneigh);
 
   // 1) gradient pass: velocity gradient of the step at the midpoint configuration
@@ -675,6 +675,46 @@ int PairSSPH::gather_pairs(int i, int itype, const double *xi, const double *pos
   return n;
 }
 
+// the same at two configurations in one walk of the list (correction angular:
+// the midpoint for the gradient and the end x(n+1) for the moment matrix)
+template <int S1, int S2>
+void PairSSPH::gather_pairs_twice(int i, int itype, const double *xi1, const double *pos1, Pairs &p1, int &n1,
+                                  const double *xi2, const double *pos2, Pairs &p2, int &n2) const
+{
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  const int *type = atom->type;
+  const double *cut = cutsq[itype];
+  const double cut0 = cut[itype];
+  const double x1 = xi1[0], y1 = xi1[1], z1 = xi1[2], x2 = xi2[0], y2 = xi2[1], z2 = xi2[2];
+  int m1 = 0, m2 = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const int jtype = type[j];
+    const double c = uniform_kernel ? cut0 : cut[jtype];
+    const double *a = pos1 + S1 * j, *b = pos2 + S2 * j;
+    const double dx1 = x1 - a[0], dy1 = y1 - a[1], dz1 = z1 - a[2];
+    const double dx2 = x2 - b[0], dy2 = y2 - b[1], dz2 = z2 - b[2];
+    const double r1 = dx1 * dx1 + dy1 * dy1 + dz1 * dz1, r2 = dx2 * dx2 + dy2 * dy2 + dz2 * dz2;
+    p1.j[m1] = j;
+    p1.jtype[m1] = jtype;
+    p1.dx[m1] = dx1;
+    p1.dy[m1] = dy1;
+    p1.dz[m1] = dz1;
+    p1.rsq[m1] = r1;
+    m1 += r1 < c;
+    p2.j[m2] = j;
+    p2.jtype[m2] = jtype;
+    p2.dx[m2] = dx2;
+    p2.dy[m2] = dy2;
+    p2.dz[m2] = dz2;
+    p2.rsq[m2] = r2;
+    m2 += r2 < c;
+  }
+  n1 = m1;
+  n2 = m2;
+}
+
 // (dW/dr)/r and 1/r of the gathered pairs
 void PairSSPH::kernel_gradients(int itype, int n, Pairs &p) const
 {
@@ -707,7 +747,8 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
   const int ntp1 = atom->ntypes + 1;
   const double *rec = grec;
   int *nn = acc.nn;
-  Pairs &p = thread_pairs[thread_id()];
+  Pairs &p = thread_pairs[2 * thread_id()];
+  Pairs &pf = thread_pairs[2 * thread_id() + 1];
   const int *ilist = list->ilist;
 
   for (int ii = iifrom; ii < iito; ii++) {
@@ -716,16 +757,18 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
     if (type2mat[itype] < 0) continue;
     const double *reci = rec + GREC * i;
     const double mi = reci[GM];
+    int n, nf;
+    if (MODE == SUM_GBF) gather_pairs_twice<GREC, 3>(i, itype, reci + GX, rec + GX, p, n, x[i], x[0], pf, nf);
+    else n = gather_pairs<GREC>(i, itype, reci + GX, rec + GX, p);
     if (MODE == SUM_GBF) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
-      const int n = gather_pairs<3>(i, itype, x[i], x[0], p);
-      kernel_gradients(itype, n, p);
+      kernel_gradients(itype, nf, pf);
       double Bfi[6] = {0, 0, 0, 0, 0, 0};
       double Bai[6] = {0, 0, 0, 0, 0, 0};
-      for (int m = 0; m < n; m++) {
-        const int j = p.j[m];
-        const int jtype = p.jtype[m];
-        const double fdx = p.dx[m], fdy = p.dy[m], fdz = p.dz[m];
-        const double c = -p.dwr[m];
+      for (int m = 0; m < nf; m++) {
+        const int j = pf.j[m];
+        const int jtype = pf.jtype[m];
+        const double fdx = pf.dx[m], fdy = pf.dy[m], fdz = pf.dz[m];
+        const double c = -pf.dwr[m];
         const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
                               c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
         const double mj = rec[GREC * j + GM];
@@ -734,7 +777,7 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
           for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
         if (acc.Ba) {    // the same with the artificial stress's weights f^n
           const double fn = ssph::artificial_stress_factor(
-              kernel[itype * ntp1 + jtype].w(std::sqrt(p.rsq[m])), inv_wdp_ij[itype][jtype], as_n);
+              kernel[itype * ntp1 + jtype].w(pf.rsq[m] * pf.rinv[m]), inv_wdp_ij[itype][jtype], as_n);
           for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
           if (NEWTON || j < nlocal)
             for (int k = 0; k < 6; k++) acc.Ba[j][k] += fn * mi * bf[k];
@@ -746,7 +789,6 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
     }
 
     // midpoint configuration x(n+1/2) = x(n+1) - hd
-    const int n = gather_pairs<GREC>(i, itype, reci + GX, rec + GX, p);
     kernel_gradients(itype, n, p);
     const double wxi = reci[GW], wyi = reci[GW + 1], wzi = reci[GW + 2];
     double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
@@ -957,6 +999,7 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
   const int ntp1 = atom->ntypes + 1;
   constexpr int stride = force_stride(NF);
   const double *rec = frec;
+  double *f0 = f[0];    // f as 3 per atom (LAMMPS's arrays are contiguous)
   double dtmin = tally.dtmin;
   tagint limiting = tally.dttag;    // the atom of the smallest signal time
   // energy bookkeeping over the step (velocities w of the step): heat of the
@@ -965,7 +1008,7 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
   double heat = 0.0, wart = 0.0;
 
   const int *ilist = list->ilist;
-  Pairs &p = thread_pairs[thread_id()];
+  Pairs &p = thread_pairs[2 * thread_id()];
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -1049,9 +1092,10 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
       fyi += fy;
       fzi += fz;
       if (NEWTON || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
+        double *fj = f0 + 3 * j;
+        fj[0] -= fx;
+        fj[1] -= fy;
+        fj[2] -= fz;
       }
       // virial of the pair force (global with newton off, per atom): compute stress/atom
       if (vflag_either) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, delx, dely, delz);

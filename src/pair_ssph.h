@@ -153,9 +153,12 @@ class PairSSPH : public Pair {
     std::vector<double> dx, dy, dz, rsq, dwr, rinv;
     void fit(int n);
   };
-  std::vector<Pairs> thread_pairs;
+  std::vector<Pairs> thread_pairs;    // two per thread (the second: angular's force configuration)
   bool uniform_kernel;    // every type pair has the same h (init_one): one kernel for all pairs
   template <int STRIDE> int gather_pairs(int i, int itype, const double *xi, const double *pos, Pairs &p) const;
+  template <int S1, int S2>
+  void gather_pairs_twice(int i, int itype, const double *xi1, const double *pos1, Pairs &p1, int &n1,
+                          const double *xi2, const double *pos2, Pairs &p2, int &n2) const;
   void kernel_gradients(int itype, int n, Pairs &p) const;
 
   // per-atom records of the pair passes (owned + ghost), packed after each

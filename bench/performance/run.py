@@ -269,6 +269,14 @@ def write_doc(path, res, variants, info):
         for n, r in res.items():
             looks["ps:" + n] = r["ps"]
             looks["rel:" + n] = r["ps"] / base["ps"]
+            looks["pair:" + n] = r["pair"]
+            looks["neigh:" + n] = r["neigh"]
+            looks["neighshare:" + n] = r["neigh"] / r["loop"] if r["neigh"] else None
+        sizes = [res[n]["ps"] for n in ("quick", BASE, "fine") if n in res]
+        looks["flat"] = max(sizes) / min(sizes) - 1.0 if len(sizes) > 1 else None
+        fluid = res.get("strengthless (ice_fluid)")
+        if fluid:
+            looks["fluid_pair"] = base["pair"] / fluid["pair"]
         with open(extra) as f:
             L += report_template.paragraphs(f.read(), looks.get)
     with open(path, "w") as f:

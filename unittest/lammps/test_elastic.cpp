@@ -670,6 +670,51 @@ TEST(Elastic, AdjustDtGrowthAndFloor)
 // A strengthless (fluid) scene has no deviatoric stress for a correction to
 // act on: every correction mode gives the same motion, to the bit (the pair
 // then sums no correction matrix at all: a scene pays only for what it uses).
+// A fluid scene sums only tr G and carries F = f I (one value); beside a
+// body with strength (far out of reach) the same fluid atoms go through the
+// full gradient sums and a 6- or 9-component force stress.  Both must give
+// the same motion: they differ only in the order of the additions, so by
+// round-off grown over the steps (measured in the output; a missing or wrong
+// term of the divergence moves the particles by far more than the bounds).
+TEST(Elastic, FluidPathsAgreeWithTheFullSums)
+{
+  const double a = 0.15, h = 1.3 * a / std::sqrt(2.0);
+  auto run = [&](bool with_solid, const char *mode) {
+    Lmp l;
+    std::string scene = ssph_test::two_spheres(a, 0.4, 5, 0);
+    scene.replace(scene.find("create_box 2 box"), 16, "create_box 3 box");
+    scene += "region far block 2.2 2.8 -0.3 0.3 -0.3 0.3 units box\n";
+    if (with_solid) scene += "create_atoms 3 region far\n";
+    scene += "mass 3 " + std::to_string(100.0 * a * a * a / 4.0) + "\n";
+    l.cmd(scene);
+    l.cmd(std::string("pair_style ssph correction ") + mode + "\npair_coeff * * " + MAT +
+          " ice_fluid ice_fluid " + (with_solid ? "ice_elastic" : "ice_fluid") + " h " + std::to_string(h) + "\nneighbor " + std::to_string(0.2 * a) +
+          " bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\ntimestep 2e-4\nrun 100 post no\n"
+          "variable nfluid equal count(left)+count(right)");
+    const auto nfluid = 3 * static_cast<std::size_t>(l.variable("nfluid"));
+    auto x = l.gather("x", 3);
+    auto v = l.gather("v", 3);
+    x.resize(nfluid);
+    v.resize(nfluid);
+    x.insert(x.end(), v.begin(), v.end());
+    return x;
+  };
+  const auto ref = run(false, "rates");
+  for (const char *mode : {"rates", "angular"}) {
+    const auto x = run(true, mode);
+    ASSERT_EQ(x.size(), ref.size());
+    double dx = 0.0, dv = 0.0;
+    for (std::size_t k = 0; k < x.size(); k++) {
+      double &d = k < x.size() / 2 ? dx : dv;
+      d = std::max(d, std::fabs(x[k] - ref[k]));
+    }
+    std::printf("fluid beside a solid, correction %-8s: largest difference x %.3g m, v %.3g m/s\n", mode, dx, dv);
+    // measured 1.2e-16 m and 3.2e-14 m/s; a divergence 0.1 % off gives 7.9e-6 m and 1.3e-3 m/s
+    EXPECT_LT(dx, 1e-13) << mode;
+    EXPECT_LT(dv, 1e-11) << mode;
+  }
+}
+
 TEST(Elastic, FluidIsTheSameInEveryCorrectionMode)
 {
   const char *modes[4] = {"off", "rates", "consistent", "angular"};
