@@ -18,6 +18,22 @@
 
 namespace ssph {
 
+// Whether every eigenvalue of the symmetric B (its upper-left dim x dim block)
+// exceeds a: B - a I positive definite, by its leading principal minors
+// (Sylvester's criterion).  No eigen-decomposition: the common case of the
+// interior, all eigenvalues near 1, costs a few products.
+inline bool eigenvalues_above(const Eigen::Matrix3d &B, double a, int dim)
+{
+  const Eigen::Matrix3d M = B - a * Eigen::Matrix3d::Identity();
+  if (!(M(0, 0) > 0.0) || !(M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0) > 0.0)) return false;
+  return dim == 2 || M.determinant() > 0.0;
+}
+// ... and every one is below b: b I - B positive definite
+inline bool eigenvalues_below(const Eigen::Matrix3d &B, double b, int dim)
+{
+  return eigenvalues_above(-B, -b, dim);
+}
+
 struct CorrectionResult {
   Eigen::Matrix3d C;
   bool corrected;    // false: fallback to the identity
@@ -28,20 +44,9 @@ inline CorrectionResult correction_tensor(const Eigen::Matrix3d &B, int dim, dou
 {
   CorrectionResult res{Eigen::Matrix3d::Identity(), false};
   if (!(limit > 1.0)) return res;
-  if (dim == 2) {
-    Eigen::Matrix2d b = B.topLeftCorner<2, 2>();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
-    es.computeDirect(b, Eigen::EigenvaluesOnly);
-    const Eigen::Vector2d lam = es.eigenvalues();    // ascending
-    if (!(lam(0) >= 1.0 / limit && lam(1) <= limit)) return res;
-    res.C.topLeftCorner<2, 2>() = b.inverse();
-  } else {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(B, Eigen::EigenvaluesOnly);
-    const Eigen::Vector3d lam = es.eigenvalues();
-    if (!(lam(0) >= 1.0 / limit && lam(2) <= limit)) return res;
-    res.C = B.inverse();    // cofactor inverse: accurate also for degenerate eigenvalues
-  }
+  if (!eigenvalues_above(B, 1.0 / limit, dim) || !eigenvalues_below(B, limit, dim)) return res;
+  if (dim == 2) res.C.topLeftCorner<2, 2>() = B.topLeftCorner<2, 2>().inverse();
+  else res.C = B.inverse();    // cofactor inverse: accurate also for degenerate eigenvalues
   res.corrected = true;
   return res;
 }
@@ -70,16 +75,21 @@ inline TorqueFreeCorrection torque_free_correction(const Eigen::Matrix3d &B, int
 {
   TorqueFreeCorrection r;
   const double floor = 1.0 / limit;
+  if (eigenvalues_above(B, floor, dim)) {    // the interior: the full inverse, no eigenvectors needed
+    if (dim == 2) {
+      r.K.topLeftCorner<2, 2>() = B.topLeftCorner<2, 2>().inverse();
+      r.P.topLeftCorner<2, 2>().setIdentity();
+    } else {
+      r.K = B.inverse();    // cofactor inverse: exact to round-off, also for degenerate eigenvalues
+      r.P.setIdentity();
+    }
+    r.rank = dim;
+    return r;
+  }
   if (dim == 2) {
     const Eigen::Matrix2d b = B.topLeftCorner<2, 2>();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(b);
     const Eigen::Vector2d lam = es.eigenvalues();
-    if (lam(0) >= floor) {
-      r.K.topLeftCorner<2, 2>() = b.inverse();
-      r.P.topLeftCorner<2, 2>().setIdentity();
-      r.rank = 2;
-      return r;
-    }
     for (int k = 0; k < 2; k++)
       if (lam(k) >= floor) {
         const Eigen::Vector2d q = es.eigenvectors().col(k);
@@ -91,12 +101,6 @@ inline TorqueFreeCorrection torque_free_correction(const Eigen::Matrix3d &B, int
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(B);
   const Eigen::Vector3d lam = es.eigenvalues();    // ascending
-  if (lam(0) >= floor) {
-    r.K = B.inverse();    // cofactor inverse: exact to round-off, also for degenerate eigenvalues
-    r.P.setIdentity();
-    r.rank = 3;
-    return r;
-  }
   for (int k = 0; k < 3; k++)
     if (lam(k) >= floor) {
       const Eigen::Vector3d q = es.eigenvectors().col(k);

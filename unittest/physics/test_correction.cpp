@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+
+#include <Eigen/Geometry>
 
 using ssph_test::gradient_sums;
 using ssph_test::lattice_ball;
@@ -134,4 +137,39 @@ TEST(Correction, Thresholds)
   const auto c = ssph::correction_tensor(Eigen::Matrix3d::Identity() * 2.0, 3, 5.0);
   EXPECT_TRUE(c.corrected);
   EXPECT_NEAR((c.C - 0.5 * Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);
+}
+
+// The bounds test without eigenvalues (Sylvester's criterion) decides as the
+// eigenvalues do, for random symmetric matrices with eigenvalues spread over
+// and beyond [1/5, 5] (rotated diagonals), in 3D and in the 2x2 block of 2D;
+// only matrices with an eigenvalue within 1e-9 of a bound are left out (there
+// round-off may decide either way).
+TEST(Correction, BoundsByMinorsAgreeWithTheEigenvalues)
+{
+  std::srand(7);
+  auto uniform = [] { return std::rand() / (double) RAND_MAX; };
+  int tested = 0, inside = 0;
+  for (int n = 0; n < 20000; n++) {
+    const int dim = n % 2 ? 3 : 2;
+    Eigen::Vector3d lam(std::exp(uniform() * 4.0 - 2.5), std::exp(uniform() * 4.0 - 2.0), std::exp(uniform() * 4.0 - 1.5));
+    if (dim == 2) lam(2) = 0.0;
+    Eigen::Matrix3d Q = Eigen::Quaterniond(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5, uniform() - 0.5)
+                            .normalized()
+                            .toRotationMatrix();
+    if (dim == 2) {
+      const double t = uniform() * 6.283185307179586;
+      Q << std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t), 0, 0, 0, 1;
+    }
+    const Eigen::Matrix3d B = Q * lam.asDiagonal() * Q.transpose();
+    const double lo = 0.2, hi = 5.0;
+    double lmin = lam.head(dim).minCoeff(), lmax = lam.head(dim).maxCoeff();
+    if (std::fabs(lmin - lo) < 1e-9 || std::fabs(lmax - hi) < 1e-9) continue;
+    tested++;
+    EXPECT_EQ(ssph::eigenvalues_above(B, lo, dim), lmin > lo) << B;
+    EXPECT_EQ(ssph::eigenvalues_below(B, hi, dim), lmax < hi) << B;
+    if (lmin > lo && lmax < hi) inside++;
+  }
+  EXPECT_GT(tested, 19000);
+  EXPECT_GT(inside, 2000);    // both outcomes occur often
+  EXPECT_LT(inside, 18000);
 }
