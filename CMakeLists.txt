@@ -57,7 +57,7 @@ target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
 # the pair loops' roots, divisions and kernel branches vectorise
 target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math)
 # the instruction set of the machine that builds (wider vectors); empty for a
-# portable build.  No fused multiply-adds: the results stay those of any build.
+# portable build.  No fused multiply-adds: the results agree with any build's to round-off.
 set(SSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, ...; empty: the compiler's default)")
 if(SSPH_ARCH)
   # (GCC 12 reports Eigen 3.4's AVX-512 self-adjoint product as maybe uninitialised: a false positive)

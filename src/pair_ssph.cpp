@@ -640,7 +640,7 @@ void PairSSPH::Pairs::fit(int n)
 {
   if ((int) j.size() >= n) return;
   for (auto *v : {&j, &jtype}) v->resize(n);
-  for (auto *v : {&dx, &dy, &dz, &rsq, &dwr, &rinv}) v->resize(n);
+  for (auto *v : {&dx, &dy, &dz, &rsq, &r, &dwr, &rinv}) v->resize(n);
 }
 
 // the neighbours of i within the support, their positions at pos + STRIDE j;
@@ -720,11 +720,12 @@ void PairSSPH::kernel_gradients(int itype, int n, Pairs &p) const
 {
   const int ntp1 = atom->ntypes + 1;
   const double *rsq = p.rsq.data();
-  double *dwr = p.dwr.data(), *rinv = p.rinv.data();
+  double *dwr = p.dwr.data(), *rinv = p.rinv.data(), *rr = p.r.data();
   if (uniform_kernel) {
     const ssph::CubicSpline k = kernel[itype * ntp1 + itype];
     for (int m = 0; m < n; m++) {
       const double r = std::sqrt(rsq[m]);
+      rr[m] = r;
       rinv[m] = 1.0 / r;
       dwr[m] = k.dw_over_r(r, rinv[m]);
     }
@@ -732,6 +733,7 @@ void PairSSPH::kernel_gradients(int itype, int n, Pairs &p) const
     const ssph::CubicSpline *k = &kernel[itype * ntp1];
     for (int m = 0; m < n; m++) {
       const double r = std::sqrt(rsq[m]);
+      rr[m] = r;
       rinv[m] = 1.0 / r;
       dwr[m] = k[p.jtype[m]].dw_over_r(r, rinv[m]);
     }
@@ -777,7 +779,7 @@ void PairSSPH::gradient_pass(int iifrom, int iito, const GradientSums &acc)
           for (int k = 0; k < 6; k++) acc.Bf[j][k] += mi * bf[k];
         if (acc.Ba) {    // the same with the artificial stress's weights f^n
           const double fn = ssph::artificial_stress_factor(
-              kernel[itype * ntp1 + jtype].w(pf.rsq[m] * pf.rinv[m]), inv_wdp_ij[itype][jtype], as_n);
+              kernel[itype * ntp1 + jtype].w(pf.r[m]), inv_wdp_ij[itype][jtype], as_n);
           for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
           if (NEWTON || j < nlocal)
             for (int k = 0; k < 6; k++) acc.Ba[j][k] += fn * mi * bf[k];
@@ -1074,7 +1076,7 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
         t[4] -= pi_ij;
         t[8] -= pi_ij;
         if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
-          const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(rsq * p.rinv[m]),
+          const double fn = ssph::artificial_stress_factor(kernel[itype * ntp1 + jtype].w(p.r[m]),
                                                            inv_wdp_ij[itype][jtype], as_n);
           const double *Ri = Rf[i], *Rj = Rf[j];
           double a[9];

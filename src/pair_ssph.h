@@ -147,10 +147,11 @@ class PairSSPH : public Pair {
   // the pairs of one atom i within the kernel support, gathered before the
   // work on them so that the roots, divisions and kernel branches of all pairs
   // overlap instead of standing on the critical path of each: neighbour j,
-  // x_i - x_j, r^2, (dW/dr)/r, 1/r (force pass only); one set per thread
+  // x_i - x_j, r^2, r, (dW/dr)/r, 1/r (infinite for coincident particles, whose
+  // kernel branch and approach speed do not use it); one set per thread
   struct Pairs {
     std::vector<int> j, jtype;
-    std::vector<double> dx, dy, dz, rsq, dwr, rinv;
+    std::vector<double> dx, dy, dz, rsq, r, dwr, rinv;
     void fit(int n);
   };
   std::vector<Pairs> thread_pairs;    // two per thread (the second: angular's force configuration)

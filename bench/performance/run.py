@@ -212,13 +212,18 @@ def write_doc(path, res, variants, info):
     L.append("## What each option costs\n")
     L.append("Each row changes one thing of the full model; the ratio is its speed over the full model's "
              "(below 1: the option costs).\n")
-    L.append("| variant | particle-steps/s | vs full model | pair s | spread of the rounds |")
-    L.append("|---|---|---|---|---|")
+    L.append("The scenes' physics differ (a fluid splashes, an elastic body rebounds): the neighbour lists are "
+             "rebuilt more or less often and hold more or fewer pairs. The last columns take that out: the pair "
+             "time per pair-list entry (of the last list) and pass, and its ratio to the full model's.\n")
+    L.append("| variant | particle-steps/s | vs full model | pair s | neighbour s | ns per list entry and pass "
+             "| vs full model | spread of the rounds |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    ns = lambda r: 1e9 / (r["entries_per_s"] * 2) if r["entries_per_s"] else float("nan")
     for v in variants:
         if v["group"] == "option" or v["name"] == BASE:
             r = res[v["name"]]
             L.append(f"| {v['name']} | {r['ps']:.3g} | {r['ps'] / base['ps']:.2f} | {r['pair']:.2f} | "
-                     f"{100 * r['spread']:.0f} % |")
+                     f"{r['neigh']:.2f} | {ns(r):.1f} | {ns(base) / ns(r):.2f} | {100 * r['spread']:.0f} % |")
     L.append("")
     L.append("## Ranks and threads\n")
     L.append("| variant | particle-steps/s | vs 1 rank |")
