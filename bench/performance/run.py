@@ -63,7 +63,9 @@ VARIANTS = [
     ssph("2 MPI ranks", "parallel", np_=2),
     ssph("1 rank x 2 threads", "parallel", threads=2),
     smd("smd/ulsph, 2 MPI ranks", "parallel", np_=2),
-    ssph("quick", "size", res="quick"),
+    # the sizes at the same 50 steps from the same start (the first contact): equal phases
+    ssph("quick", "size", res="quick", steps=50),
+    ssph("paper, 50 steps", "size", steps=50),
     ssph("fine", "size", res="fine", steps=50),
     dict(name="lj/cut (bare pair loop)", group="floor", script="in.lj", res="paper", np=1, threads=1, steps=None,
          vars={}, passes=1),
@@ -97,6 +99,11 @@ def run_variant(v, lmp, steps):
     if not r:
         sys.exit(f"{v['name']} failed:\n{out.stdout[-3000:]}\n{out.stderr[-2000:]}")
     return r
+
+
+def slug(name):
+    """a variant's name as a template key: "strengthless (ice_fluid)" -> strengthless_ice_fluid"""
+    return re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_")
 
 
 def loadavg():
@@ -166,7 +173,7 @@ def plot(path, res, variants):
     a1.invert_yaxis()
     a1.set_xlabel("particle-steps per second (paper resolution, 22 978 particles)")
     a1.set_title("pair ssph variants (green: the paper's full model) and smd/ulsph (red)", fontsize=9)
-    sizes = [("quick", "quick"), ("paper", BASE), ("fine", "fine")]
+    sizes = [("quick", "quick"), ("paper", "paper, 50 steps"), ("fine", "fine")]
     pts = [(res[n]["atoms"], 1e6 / res[n]["ps"]) for _, n in sizes if n in res]
     if pts:
         a2.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color="tab:green")
@@ -237,13 +244,16 @@ def write_doc(path, res, variants, info):
                  f"{res['smd/ulsph, 2 MPI ranks']['ps'] / smd_base['ps']:.2f} (of smd/ulsph on 1) |")
     L.append("")
     L.append("## Cost against the number of particles\n")
+    L.append("The same first 50 steps from the same start at each resolution (the first contact; the time step "
+             "scales with h, so the three cover the same part of the approach in lattice spacings).\n")
     L.append("| resolution | particles | steps | particle-steps/s | microseconds per particle-step | vs paper |")
     L.append("|---|---|---|---|---|---|")
-    for label, n in (("quick", "quick"), ("paper", BASE), ("fine", "fine")):
+    ref = res.get("paper, 50 steps", base)
+    for label, n in (("quick", "quick"), ("paper", "paper, 50 steps"), ("fine", "fine")):
         if n in res:
             r = res[n]
             L.append(f"| {label} | {r['atoms']:.0f} | {r['steps']:.0f} | {r['ps']:.3g} | {1e6 / r['ps']:.2f} | "
-                     f"{base['ps'] / r['ps']:.2f} |")
+                     f"{ref['ps'] / r['ps']:.2f} |")
     L.append("")
     L.append("## How far from the limit\n")
     bw = info["bandwidth"]
@@ -271,19 +281,21 @@ def write_doc(path, res, variants, info):
     if os.path.exists(extra):
         import report_template
         looks = {"ratio_smd": base["ps"] / smd_base["ps"] if smd_base else None}
-        for n, r in res.items():
+        for name, r in res.items():
+            n = slug(name)
             looks["ps:" + n] = r["ps"]
             looks["rel:" + n] = r["ps"] / base["ps"]
             looks["pair:" + n] = r["pair"]
             looks["neigh:" + n] = r["neigh"]
             looks["neighshare:" + n] = r["neigh"] / r["loop"] if r["neigh"] else None
-        sizes = [res[n]["ps"] for n in ("quick", BASE, "fine") if n in res]
+        sizes = [res[n]["ps"] for n in ("quick", "paper, 50 steps", "fine") if n in res]
         looks["flat"] = max(sizes) / min(sizes) - 1.0 if len(sizes) > 1 else None
+        looks["ns:full_model"] = 1e9 / (2 * base["entries_per_s"]) if base["entries_per_s"] else None
         fluid = res.get("strengthless (ice_fluid)")
         if fluid:
             looks["fluid_pair"] = base["pair"] / fluid["pair"]
         with open(extra) as f:
-            L += report_template.paragraphs(f.read(), looks.get)
+            L += [para + "\n" for para in report_template.paragraphs(f.read(), looks.get)]
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
 
