@@ -183,7 +183,7 @@ def plot(path, res, variants):
         a2.set_ylim(0, 1.3 * max(p[1] for p in pts))
     a2.set_xlabel("particles")
     a2.set_ylabel("microseconds per particle-step (1 rank)")
-    a2.set_title("cost per particle-step against N (full model)", fontsize=9)
+    a2.set_title("cost per particle-step against N (full model, the first 50 steps)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
