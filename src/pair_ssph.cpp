@@ -509,21 +509,8 @@ void PairSSPH::compute(int eflag, int vflag)
     // what the scene's materials need: a fluid scene only the divergence (the
     // continuity equation), strength the gradient, its correction B, and with
     // correction angular the moment matrix of the force configuration
-    if (force->newton_pair) {
-      switch (gradient_mode) {
-        case SUM_DIV: gradient_pass<1, SUM_DIV>(from, to, acc); break;
-        case SUM_G: gradient_pass<1, SUM_G>(from, to, acc); break;
-        case SUM_GB: gradient_pass<1, SUM_GB>(from, to, acc); break;
-        default: gradient_pass<1, SUM_GBF>(from, to, acc);
-      }
-    } else {
-      switch (gradient_mode) {
-        case SUM_DIV: gradient_pass<0, SUM_DIV>(from, to, acc); break;
-        case SUM_G: gradient_pass<0, SUM_G>(from, to, acc); break;
-        case SUM_GB: gradient_pass<0, SUM_GB>(from, to, acc); break;
-        default: gradient_pass<0, SUM_GBF>(from, to, acc);
-      }
-    }
+    if (force->newton_pair) gradient_pass_of_mode<1>(from, to, acc);
+    else gradient_pass_of_mode<0>(from, to, acc);
 #if defined(_OPENMP)
 #pragma omp barrier
 #pragma omp for
@@ -586,20 +573,8 @@ void PairSSPH::compute(int eflag, int vflag)
       for (int i = 0; i < nclear; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
     int from, to;
     share(inum, nforce, tid, from, to);
-    const bool newton = force->newton_pair;
-    if (as_eps > 0.0) {
-      if (newton) force_pass<1, 1, 9>(from, to, f, tally[tid]);
-      else force_pass<0, 1, 9>(from, to, f, tally[tid]);
-    } else if (force_components == 1) {
-      if (newton) force_pass<1, 0, 1>(from, to, f, tally[tid]);
-      else force_pass<0, 0, 1>(from, to, f, tally[tid]);
-    } else if (force_components == 6) {
-      if (newton) force_pass<1, 0, 6>(from, to, f, tally[tid]);
-      else force_pass<0, 0, 6>(from, to, f, tally[tid]);
-    } else {
-      if (newton) force_pass<1, 0, 9>(from, to, f, tally[tid]);
-      else force_pass<0, 0, 9>(from, to, f, tally[tid]);
-    }
+    if (force->newton_pair) force_pass_of_stress<1>(from, to, f, tally[tid]);
+    else force_pass_of_stress<0>(from, to, f, tally[tid]);
 #if defined(_OPENMP)
 #pragma omp barrier
 #pragma omp for
@@ -654,8 +629,6 @@ int PairSSPH::gather_pairs(int i, int itype, const double *xi, const double *pos
   const int *type = atom->type;
   const double *cut = cutsq[itype];
   const double cut0 = cut[itype];
-  int *pj = p.j.data(), *pt = p.jtype.data();
-  double *pdx = p.dx.data(), *pdy = p.dy.data(), *pdz = p.dz.data(), *prsq = p.rsq.data();
   const double x0 = xi[0], y0 = xi[1], z0 = xi[2];
   int n = 0;
   for (int jj = 0; jj < jnum; jj++) {
@@ -664,12 +637,7 @@ int PairSSPH::gather_pairs(int i, int itype, const double *xi, const double *pos
     const double dx = x0 - xj[0], dy = y0 - xj[1], dz = z0 - xj[2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     const int jtype = type[j];
-    pj[n] = j;
-    pt[n] = jtype;
-    pdx[n] = dx;
-    pdy[n] = dy;
-    pdz[n] = dz;
-    prsq[n] = rsq;
+    p.put(n, j, jtype, dx, dy, dz, rsq);
     n += rsq < (uniform_kernel ? cut0 : cut[jtype]);
   }
   return n;
@@ -696,19 +664,9 @@ void PairSSPH::gather_pairs_twice(int i, int itype, const double *xi1, const dou
     const double dx1 = x1 - a[0], dy1 = y1 - a[1], dz1 = z1 - a[2];
     const double dx2 = x2 - b[0], dy2 = y2 - b[1], dz2 = z2 - b[2];
     const double r1 = dx1 * dx1 + dy1 * dy1 + dz1 * dz1, r2 = dx2 * dx2 + dy2 * dy2 + dz2 * dz2;
-    p1.j[m1] = j;
-    p1.jtype[m1] = jtype;
-    p1.dx[m1] = dx1;
-    p1.dy[m1] = dy1;
-    p1.dz[m1] = dz1;
-    p1.rsq[m1] = r1;
+    p1.put(m1, j, jtype, dx1, dy1, dz1, r1);
     m1 += r1 < c;
-    p2.j[m2] = j;
-    p2.jtype[m2] = jtype;
-    p2.dx[m2] = dx2;
-    p2.dy[m2] = dy2;
-    p2.dz[m2] = dz2;
-    p2.rsq[m2] = r2;
+    p2.put(m2, j, jtype, dx2, dy2, dz2, r2);
     m2 += r2 < c;
   }
   n1 = m1;
@@ -737,6 +695,17 @@ void PairSSPH::kernel_gradients(int itype, int n, Pairs &p) const
       rinv[m] = 1.0 / r;
       dwr[m] = k[p.jtype[m]].dw_over_r(r, rinv[m]);
     }
+  }
+}
+
+// the gradient pass compiled for what the scene sums (gradient_mode)
+template <int NEWTON> void PairSSPH::gradient_pass_of_mode(int iifrom, int iito, const GradientSums &acc)
+{
+  switch (gradient_mode) {
+    case SUM_DIV: gradient_pass<NEWTON, SUM_DIV>(iifrom, iito, acc); break;
+    case SUM_G: gradient_pass<NEWTON, SUM_G>(iifrom, iito, acc); break;
+    case SUM_GB: gradient_pass<NEWTON, SUM_GB>(iifrom, iito, acc); break;
+    default: gradient_pass<NEWTON, SUM_GBF>(iifrom, iito, acc);
   }
 }
 
@@ -991,6 +960,15 @@ void PairSSPH::update_state(int ifrom, int ito, double dt, StepTally &tally)
   }
 }
 
+// the force pass compiled for the force stress's components and the artificial stress
+template <int NEWTON> void PairSSPH::force_pass_of_stress(int iifrom, int iito, double **f, StepTally &tally)
+{
+  if (as_eps > 0.0) force_pass<NEWTON, 1, 9>(iifrom, iito, f, tally);
+  else if (force_components == 1) force_pass<NEWTON, 0, 1>(iifrom, iito, f, tally);
+  else if (force_components == 6) force_pass<NEWTON, 0, 6>(iifrom, iito, f, tally);
+  else force_pass<NEWTON, 0, 9>(iifrom, iito, f, tally);
+}
+
 // NF components of the force stress F per atom in the records: 1 (F = f I,
 // no strength), 6 (symmetric: correction off or rates), 9 (row-major)
 template <int NEWTON, int ART, int NF>
@@ -1052,8 +1030,8 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
       const double *Fj = recj + FF;
       const double mm = mi * recj[FM];
       // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
-      const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
-      heat += share * mm * pi_ij * dwr * vdotx;
+      const double weight = (NEWTON || j < nlocal) ? 1.0 : 0.5;
+      heat += weight * mm * pi_ij * dwr * vdotx;
       double fx, fy, fz;
       if (NF == 1) {
         const double t = Fi[0] + Fj[0] - pi_ij;
@@ -1082,7 +1060,7 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, StepTally &tally)
           double a[9];
           for (int k = 0; k < 9; k++) a[k] = fn * (Ri[k] + Rj[k]);
           for (int k = 0; k < 9; k++) t[k] += a[k];
-          wart += share * mm *
+          wart += weight * mm *
               (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) + dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
                dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
         }

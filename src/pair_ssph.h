@@ -153,6 +153,16 @@ class PairSSPH : public Pair {
     std::vector<int> j, jtype;
     std::vector<double> dx, dy, dz, rsq, r, dwr, rinv;
     void fit(int n);
+    // entry m: neighbour j of type jtype at x_i - x_j = (dx, dy, dz), |x_i - x_j|^2 = rsq
+    void put(int m, int jn, int jt, double ddx, double ddy, double ddz, double rr)
+    {
+      j[m] = jn;
+      jtype[m] = jt;
+      dx[m] = ddx;
+      dy[m] = ddy;
+      dz[m] = ddz;
+      rsq[m] = rr;
+    }
   };
   std::vector<Pairs> thread_pairs;    // two per thread (the second: angular's force configuration)
   bool uniform_kernel;    // every type pair has the same h (init_one): one kernel for all pairs
@@ -181,8 +191,10 @@ class PairSSPH : public Pair {
   void allocate();
   void warn_scene();
   void check_courant();
+  template <int NEWTON> void gradient_pass_of_mode(int iifrom, int iito, const GradientSums &);
   template <int NEWTON, int MODE> void gradient_pass(int iifrom, int iito, const GradientSums &);
   void update_state(int ifrom, int ito, double dt, StepTally &);
+  template <int NEWTON> void force_pass_of_stress(int iifrom, int iito, double **f, StepTally &);
   template <int NEWTON, int ART, int NF> void force_pass(int iifrom, int iito, double **f, StepTally &);
 };
 

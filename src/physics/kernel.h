@@ -37,18 +37,11 @@ class CubicSpline {
 
   // (dW/dr)/r at distance r: the gradient is grad_i W_ij = dw_over_r(r) * (x_i - x_j).
   // Finite as r -> 0 (the first branch is -3 + 9/4 q times norm/h^2).
-  double dw_over_r(double r) const
-  {
-    const double q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
-    const double s = norm_ * inv_h_ * inv_h_;
-    if (q < 1.0) return s * (-3.0 + 2.25 * q);
-    const double t = 2.0 - q;
-    return -s * 0.75 * t * t / q;
-  }
+  double dw_over_r(double r) const { return dw_over_r(r, 1.0 / r); }
 
-  // The same for a given 1/r, without a branch or a division: for the pair
-  // loops, which see q < 1 and q >= 1 in no predictable order (0 at q >= 2).
+  // The same for a given 1/r (infinite at r = 0, where the first branch is
+  // taken), without a branch or a division: for the pair loops, which see
+  // q < 1 and q >= 1 in no predictable order (0 at q >= 2).
   double dw_over_r(double r, double inv_r) const
   {
     const double q = r * inv_h_;
