@@ -24,7 +24,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), history_carried(true)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -39,25 +39,27 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
 
   // persistent state: the restart record holds the RESTART arrays in this order
+  // (the porous EOS's history only while a material of the scene has one: HISTORY)
   using P = SSPHPerAtom;
-  const int grad = P::COMM_GRADIENT, force = P::COMM_FORCE;
-  peratom.add(rho, "ssph:rho", P::EXCHANGE | P::RESTART | grad | force);
+  const int grad = P::COMM_GRADIENT;
+  peratom.add(rho, "ssph:rho", P::EXCHANGE | P::RESTART | grad);
   peratom.add(S, 6, "ssph:S", P::EXCHANGE | P::RESTART);
-  peratom.add(eos, ssph::max_eos_state, "ssph:eos", P::EXCHANGE | P::RESTART);
+  peratom.add(eos, ssph::max_eos_state, "ssph:eos", P::EXCHANGE | P::RESTART | P::HISTORY);
   peratom.add(fsave, 3, "ssph:fsave", P::EXCHANGE | P::RESTART);
   peratom.add(vsave, 3, "ssph:vsave", P::EXCHANGE | P::RESTART);
   peratom.add(saved, "ssph:saved", P::EXCHANGE | P::RESTART);
-  peratom.add(wcompact, "ssph:wcompact", P::EXCHANGE | P::RESTART);
-  peratom.add(wtensile, "ssph:wtensile", P::EXCHANGE | P::RESTART);
+  peratom.add(wcompact, "ssph:wcompact", P::EXCHANGE | P::RESTART | P::HISTORY);
+  peratom.add(wtensile, "ssph:wtensile", P::EXCHANGE | P::RESTART | P::HISTORY);
   // per step: live from post_integrate (before the exchange) to the force evaluation
   peratom.add(w, 3, "ssph:w", P::EXCHANGE | grad);
   peratom.add(hd, 3, "ssph:hd", P::EXCHANGE | grad);
   peratom.add(xprev, 3, "ssph:xprev", P::KEEP);
-  // transient, filled by the pair style
-  peratom.add(fstress, 9, "ssph:fstress", force);
+  // transient, filled by the pair style for the owned atoms (the pair
+  // communicates what its force pass reads of them in its own record)
+  peratom.add(fstress, 9, "ssph:fstress", 0);
   peratom.add(pressure, "ssph:pressure", 0);
-  peratom.add(cs, "ssph:cs", force);
-  peratom.add(cl, "ssph:cl", force);
+  peratom.add(cs, "ssph:cs", 0);
+  peratom.add(cl, "ssph:cl", 0);
   peratom.add(drho, "ssph:drho", 0);
   peratom.add(dS, 6, "ssph:dS", 0);
   peratom.add(nneigh, "ssph:nneigh", 0);
@@ -222,20 +224,37 @@ void FixSSPH::set_arrays(int i)
   for (int k = 0; k < 3; k++) xprev[i][k] = atom->x[i][k];
 }
 
+// Set by pair ssph at init, from its materials: whether an EOS of the scene
+// keeps history.  Without, the history leaves the exchange and restart
+// records; when it comes back, the owned atoms start at their material's
+// initial history (what they carried meanwhile is not kept).
+void FixSSPH::carry_history(bool on)
+{
+  if (on && !history_carried)
+    for (int i = 0; i < atom->nlocal; i++) {
+      const ssph::Material *mat = type_material[atom->type[i]];
+      if (mat) mat->eos->init_state(eos[i]);
+      wcompact[i] = wtensile[i] = 0.0;
+    }
+  history_carried = on;
+}
+
 int FixSSPH::pack_exchange(int i, double *buf)
 {
-  return peratom.pack(SSPHPerAtom::EXCHANGE, i, buf);
+  return peratom.pack(SSPHPerAtom::EXCHANGE, i, buf, omit());
 }
 
 int FixSSPH::unpack_exchange(int i, double *buf)
 {
-  return peratom.unpack(SSPHPerAtom::EXCHANGE, i, buf);
+  peratom.set(i);    // what the record omits starts afresh, not as the slot's last atom
+  return peratom.unpack(SSPHPerAtom::EXCHANGE, i, buf, omit());
 }
 
-// restart record: count, then the persistent state
+// restart record: its count, whether it holds the EOS history, the persistent state
 int FixSSPH::pack_restart(int i, double *buf)
 {
-  buf[0] = 1 + peratom.pack(SSPHPerAtom::RESTART, i, buf + 1);
+  buf[1] = history_carried ? 1.0 : 0.0;
+  buf[0] = 2 + peratom.pack(SSPHPerAtom::RESTART, i, buf + 2, omit());
   return static_cast<int>(buf[0]);
 }
 
@@ -244,22 +263,26 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != maxsize_restart())
+  const double *rec = &extra[nlocal][m];
+  const int count = static_cast<int>(rec[0]);
+  const bool history = rec[1] == 1.0;
+  const int expect = 2 + peratom.size(SSPHPerAtom::RESTART, history ? 0 : SSPHPerAtom::HISTORY);
+  if (count != expect || !(rec[1] == 0.0 || rec[1] == 1.0))
     error->one(FLERR, "Fix ssph: the restart file holds {} values per atom, this version expects {} "
-               "(a restart file of another version of the plugin)", static_cast<int>(extra[nlocal][m]) - 1,
-               maxsize_restart() - 1);
+               "(a restart file of another version of the plugin)", count, expect);
   peratom.set(nlocal);
-  peratom.unpack(SSPHPerAtom::RESTART, nlocal, &extra[nlocal][m + 1]);
+  peratom.unpack(SSPHPerAtom::RESTART, nlocal, rec + 2, history ? 0 : SSPHPerAtom::HISTORY);
+  if (!history) history_carried = false;    // the next carry_history(true) starts it
 }
 
 int FixSSPH::maxsize_restart()
 {
-  return 1 + peratom.size(SSPHPerAtom::RESTART);
+  return 2 + peratom.size(SSPHPerAtom::RESTART);
 }
 
 int FixSSPH::size_restart(int)
 {
-  return maxsize_restart();
+  return 2 + peratom.size(SSPHPerAtom::RESTART, omit());
 }
 
 double FixSSPH::memory_usage()

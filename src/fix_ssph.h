@@ -95,6 +95,9 @@ class FixSSPH : public Fix {
 
   // the per-atom arrays below, declared once (what each is, where it travels)
   SSPHPerAtom peratom;
+  // the contract with pair ssph: at init it says whether an EOS of the scene
+  // keeps history (eos, wcompact, wtensile); only then do they travel
+  void carry_history(bool);
 
   // Per-atom arrays are public, as those of class Atom, for computes and tests.
   double dtv, dtf;
@@ -140,6 +143,10 @@ class FixSSPH : public Fix {
   double **dS;
   int *nneigh;       // neighbours within the kernel support
   int *corrected;    // 1 if the correction tensor was applied
+
+ private:
+  bool history_carried;    // the EOS history is exchanged and written to restarts
+  int omit() const { return history_carried ? 0 : SSPHPerAtom::HISTORY; }
 };
 
 }    // namespace LAMMPS_NS

@@ -266,12 +266,13 @@ void PairSSPH::init_style()
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
   fix->type_material.assign(atom->ntypes + 1, nullptr);
   any_strength = false;
+  bool history = false;
   for (int t = 1; t <= atom->ntypes; t++) {
     fix->type_material[t] = material(t);
     if (material(t) && material(t)->has_strength()) any_strength = true;
+    if (material(t) && material(t)->eos->has_history()) history = true;
   }
-  comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT),
-                          fix->peratom.size(SSPHPerAtom::COMM_FORCE) + (as_eps > 0.0 ? 9 : 0));
+  fix->carry_history(history);
   if (!any_strength) gradient_mode = SUM_DIV;
   else if (correction == Correction::OFF) gradient_mode = SUM_G;
   else if (correction == Correction::ANGULAR) gradient_mode = SUM_GBF;
@@ -301,6 +302,7 @@ void PairSSPH::init_style()
   else if (correction == Correction::OFF || correction == Correction::RATES) force_components = 6;
   else force_components = 9;
   if (as_eps > 0.0) force_components = 9;
+  comm_forward = std::max(fix->peratom.size(SSPHPerAtom::COMM_GRADIENT), force_comm_size() + (as_eps > 0.0 ? 9 : 0));
   uniform_kernel = true;
   for (int t = 1; t <= atom->ntypes; t++)
     for (int u = 1; u <= atom->ntypes; u++)
@@ -551,6 +553,15 @@ void PairSSPH::compute(int eflag, int vflag)
 
   // 3) force pass with the new stress (threads: their own forces, reduced;
   // the per-pair virial tally, global with newton off or per atom, runs on one)
+  // (the owned atoms' records first: the forward communication sends their columns)
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+#endif
+  {
+    int from, to;
+    share(nlocal, nthreads, thread_id(), from, to);
+    pack_force_records(from, to, true);
+  }
   comm_stage = 1;
   comm->forward_comm(this);
 #if defined(_OPENMP)
@@ -558,8 +569,8 @@ void PairSSPH::compute(int eflag, int vflag)
 #endif
   {
     int from, to;
-    share(nall, nthreads, thread_id(), from, to);
-    pack_force_records(from, to);
+    share(nall - nlocal, nthreads, thread_id(), from, to);
+    pack_force_records(nlocal + from, nlocal + to, false);
   }
   const int nforce = vflag_either ? 1 : nthreads;
   if (nforce > 1) grow_thread_forces(nforce, nall);
@@ -1115,7 +1126,9 @@ void PairSSPH::pack_gradient_records(int from, int to)
   }
 }
 
-void PairSSPH::pack_force_records(int from, int to)
+// owned atoms: the whole record; ghosts: x, m, w (forwarded before the
+// gradient pass), the rest came with the force stage's forward communication
+void PairSSPH::pack_force_records(int from, int to, bool owned)
 {
   double **x = atom->x, **w = fix->w, **fs = fix->fstress;
   const double *rmass = atom->rmass, *mass = atom->mass;
@@ -1127,6 +1140,12 @@ void PairSSPH::pack_force_records(int from, int to)
     for (int k = 0; k < 3; k++) r[FX + k] = x[i][k];
     r[FM] = rmass ? rmass[i] : mass[type[i]];
     for (int k = 0; k < 3; k++) r[FW + k] = w[i][k];
+    for (int k = FF + nf; k < stride; k++) r[k] = 0.0;
+    if (!owned) {
+      // without viscosity rho and cs are not sent; the pass does not read them
+      if (force_comm_first() != FRHO) r[FRHO] = r[FCS] = 0.0;
+      continue;
+    }
     r[FRHO] = fix->rho[i];
     r[FCS] = fix->cs[i];
     r[FCL] = fix->cl[i];
@@ -1143,22 +1162,28 @@ void PairSSPH::pack_force_records(int from, int to)
     } else {
       for (int k = 0; k < 9; k++) r[FF + k] = F[k];
     }
-    for (int k = FF + nf; k < stride; k++) r[k] = 0.0;
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-// forward communication: the fix's arrays of the stage (SSPHPerAtom::COMM_*),
-// and the artificial stress of the pair before the force pass
+// forward communication: before the gradient pass the fix's arrays of
+// SSPHPerAtom::COMM_GRADIENT; before the force pass the columns of the force
+// record from rho (cl without viscosity) to the end of F, and the artificial
+// stress
 int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
-  const int stage = comm_stage == 0 ? SSPHPerAtom::COMM_GRADIENT : SSPHPerAtom::COMM_FORCE;
-  const bool art = comm_stage == 1 && as_eps > 0.0;
   int m = 0;
+  if (comm_stage == 0) {
+    for (int ii = 0; ii < n; ii++) m += fix->peratom.pack(SSPHPerAtom::COMM_GRADIENT, list[ii], buf + m);
+    return m;
+  }
+  const int stride = force_stride(force_components), first = force_comm_first(), last = FF + force_components;
+  const bool art = as_eps > 0.0;
   for (int ii = 0; ii < n; ii++) {
     const int j = list[ii];
-    m += fix->peratom.pack(stage, j, buf + m);
+    const double *r = frec + stride * j;
+    for (int k = first; k < last; k++) buf[m++] = r[k];
     if (art)
       for (int k = 0; k < 9; k++) buf[m++] = Rf[j][k];
   }
@@ -1167,11 +1192,16 @@ int PairSSPH::pack_forward_comm(int n, int *list, double *buf, int, int *)
 
 void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
 {
-  const int stage = comm_stage == 0 ? SSPHPerAtom::COMM_GRADIENT : SSPHPerAtom::COMM_FORCE;
-  const bool art = comm_stage == 1 && as_eps > 0.0;
   int m = 0;
+  if (comm_stage == 0) {
+    for (int i = first; i < first + n; i++) m += fix->peratom.unpack(SSPHPerAtom::COMM_GRADIENT, i, buf + m);
+    return;
+  }
+  const int stride = force_stride(force_components), from = force_comm_first(), last = FF + force_components;
+  const bool art = as_eps > 0.0;
   for (int i = first; i < first + n; i++) {
-    m += fix->peratom.unpack(stage, i, buf + m);
+    double *r = frec + stride * i;
+    for (int k = from; k < last; k++) r[k] = buf[m++];
     if (art)
       for (int k = 0; k < 9; k++) Rf[i][k] = buf[m++];
   }

@@ -172,10 +172,11 @@ class PairSSPH : public Pair {
                           const double *xi2, const double *pos2, Pairs &p2, int &n2) const;
   void kernel_gradients(int itype, int n, Pairs &p) const;
 
-  // per-atom records of the pair passes (owned + ghost), packed after each
-  // forward communication so that what a pass reads of a neighbour lies
-  // together: gradient pass x(n+1/2), m, w (GREC values); force pass x, m, w,
-  // rho, cs, cl and the force stress F with force_components values
+  // per-atom records of the pair passes (owned + ghost), so that what a pass
+  // reads of a neighbour lies together: gradient pass x(n+1/2), m, w (GREC
+  // values, packed after its forward communication); force pass x, m, w,
+  // rho, cs, cl and the force stress F with force_components values (the
+  // owned atoms' packed first, then sent as they are to the ghosts)
   enum { GX = 0, GM = 3, GW = 4, GREC = 8 };
   enum { FX = 0, FM = 3, FW = 4, FRHO = 7, FCS = 8, FCL = 9, FF = 10 };
   static constexpr int force_stride(int nf) { return nf == 1 ? 12 : (nf == 6 ? 16 : 20); }
@@ -186,7 +187,10 @@ class PairSSPH : public Pair {
   enum { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } gradient_mode;
   int grad_values() const { return gradient_mode == SUM_DIV ? 1 : (gradient_mode == SUM_G ? 9 : 15); }
   void pack_gradient_records(int from, int to);
-  void pack_force_records(int from, int to);
+  void pack_force_records(int from, int to, bool owned);
+  // the force record's columns the force stage communicates: [first, FF + force_components)
+  int force_comm_first() const { return av_mode == ssph::ViscosityMode::OFF ? FCL : FRHO; }
+  int force_comm_size() const { return FF + force_components - force_comm_first(); }
 
   void allocate();
   void warn_scene();

@@ -23,7 +23,7 @@ class SSPHPerAtom {
     EXCHANGE = 2 | KEEP,       // migrates with the atom to another rank
     RESTART = 4,               // in the restart record (restart arrays must also be EXCHANGE)
     COMM_GRADIENT = 8,         // forward-communicated before the gradient pass of pair ssph
-    COMM_FORCE = 16            // forward-communicated before its force pass
+    HISTORY = 16               // history of a porous EOS: leaves the records that pass omit = HISTORY
   };
 
   void add(double *&v, const std::string &name, int flags, double init = 0.0) { push(&v, nullptr, nullptr, 1, name, flags, init); }
@@ -66,18 +66,19 @@ class SSPHPerAtom {
       if (f.flags & KEEP) reset(f, i);
   }
   // values per atom in the records of the arrays that have all bits of `flag`
-  int size(int flag) const
+  // and none of `omit`
+  int size(int flag, int omit = 0) const
   {
     int n = 0;
     for (const auto &f : fields)
-      if ((f.flags & flag) == flag) n += f.cols;
+      if (in(f, flag, omit)) n += f.cols;
     return n;
   }
-  int pack(int flag, int i, double *buf) const
+  int pack(int flag, int i, double *buf, int omit = 0) const
   {
     int m = 0;
     for (const auto &f : fields)
-      if ((f.flags & flag) == flag) {
+      if (in(f, flag, omit)) {
         if (f.dvec) buf[m++] = (*f.dvec)[i];
         else if (f.darr)
           for (int k = 0; k < f.cols; k++) buf[m++] = (*f.darr)[i][k];
@@ -85,11 +86,11 @@ class SSPHPerAtom {
       }
     return m;
   }
-  int unpack(int flag, int i, const double *buf) const
+  int unpack(int flag, int i, const double *buf, int omit = 0) const
   {
     int m = 0;
     for (const auto &f : fields)
-      if ((f.flags & flag) == flag) {
+      if (in(f, flag, omit)) {
         if (f.dvec) (*f.dvec)[i] = buf[m++];
         else if (f.darr)
           for (int k = 0; k < f.cols; k++) (*f.darr)[i][k] = buf[m++];
@@ -124,6 +125,7 @@ class SSPHPerAtom {
     if (iv) *iv = nullptr;
     fields.push_back({dv, da, iv, cols, name, flags, init});
   }
+  static bool in(const Field &f, int flag, int omit) { return (f.flags & flag) == flag && !(f.flags & omit); }
   static void reset(const Field &f, int i)
   {
     if (f.dvec) (*f.dvec)[i] = f.init;

@@ -45,6 +45,8 @@ class Eos {
   virtual Process process(const double * /*state*/) const { return NONE; }
   // whether the EOS has irreversible processes (the pair tallies their work)
   virtual bool dissipative() const { return false; }
+  // whether `state` holds history (fix ssph carries it only then)
+  virtual bool has_history() const { return false; }
   // Bulk sound speed for the time step, given the speed c of evaluate(): the
   // fastest waves the particle can carry from this state (a porous EOS on its
   // compaction branch carries unloading waves at the elastic speed).

@@ -99,6 +99,7 @@ class SironoEos final : public Eos {
   double rho0() const override { return q_.rho0; }
   Process process(const double *state) const override { return static_cast<Process>(static_cast<int>(state[1])); }
   bool dissipative() const override { return true; }
+  bool has_history() const override { return true; }
   // unloading runs along the elastic line of rho0': sqrt(K(rho0')/rho0')
   double signal_speed(double, const double *state, double c) const override
   {

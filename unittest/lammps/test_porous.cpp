@@ -1,6 +1,8 @@
 // In-process LAMMPS tests of the porous agglomerate: Sirono EOS, von Mises.
 #include "ssph_lammps.h"
 
+#include "fix_ssph.h"
+#include "modify.h"
 #include "update.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 using ssph_test::error_message;
 using ssph_test::Lmp;
@@ -374,4 +377,63 @@ TEST(Porous, EnergyBudgetCloses)
     if (std::string(mode) == "rates") EXPECT_GT(e1 / e0 - 1.0, 0.05);
     else EXPECT_LT(std::fabs(e1 / e0 - 1.0), 0.01);
   }
+}
+
+// The porous history (rho0', branch, compaction and tensile work: 4 values)
+// leaves the restart and exchange records of a scene without a porous EOS.
+// Such a restart read into a porous scene starts every atom at the material's
+// initial history rho0' = rho0 = 100: after the setup's evaluation the atoms
+// on the elastic branch keep exactly 100, those the elastic run compressed
+// beyond Sigma have compacted to 100 < rho0' < rho; the compression then runs
+// (without the start rho0' would be 0 and the setup non-finite: the guard
+// stops it).
+TEST(Porous, HistoryTravelsOnlyWithAPorousEos)
+{
+  const std::string file = "ssph_test_history.restart";
+  const std::string elastic = SSPH_POTENTIALS "/elastic.ssph";
+  auto record = [](Lmp &l) {
+    auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(l.lmp->modify->get_fix_by_id("state"));    // dlopen-ed: no type info here
+    return std::make_pair(fix->size_restart(0), fix->maxsize_restart());
+  };
+  {
+    Lmp l;
+    l.cmd(block(0.2) + "run 0 post no");
+    const auto [size, max] = record(l);
+    EXPECT_EQ(size, max);
+  }
+  {
+    Lmp l;
+    std::string scene = block(0.2);
+    scene.replace(scene.find(ICE + " ice ice_plastic"), ICE.size() + 16, elastic + " ice_elastic ice_elastic");
+    l.cmd(scene + "run 50 post no\nwrite_restart " + file);
+    const auto [size, max] = record(l);
+    EXPECT_EQ(size, max - 4);
+  }
+  Lmp l;
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "read_restart %s\npair_style ssph\npair_coeff * * %s ice ice_plastic h 0.065\n"
+                "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state block ssph\nfix yield block ssph/vonmises\n"
+                "compute h block ssph/atom rho0p branch rho\nrun 0 post no",
+                file.c_str(), ICE.c_str());
+  l.cmd(buf);
+  const auto h0 = l.gather("c_h", 3);
+  int elastic_at_rho0 = 0, compacted = 0, other = 0;
+  for (std::size_t i = 0; i < h0.size(); i += 3) {
+    if (h0[i + 2] == 0.0) continue;    // outside the group
+    if (h0[i + 1] == 0.0 && h0[i] == 100.0) elastic_at_rho0++;
+    else if (h0[i + 1] == 1.0 && h0[i] > 100.0 && h0[i] < h0[i + 2]) compacted++;
+    else other++;
+  }
+  std::printf("porous start from an elastic restart: %d atoms elastic at rho0' = 100, %d compacted, %d else\n",
+              elastic_at_rho0, compacted, other);
+  EXPECT_GT(elastic_at_rho0, 0);
+  EXPECT_EQ(other, 0);
+  l.cmd("fix push right move linear -0.2 0 0 units box\nrun 750 post no");
+  const auto h = l.gather("c_h", 3);
+  double r1 = 0.0;
+  for (std::size_t i = 0; i < h.size(); i += 3) r1 = std::max(r1, h[i]);
+  EXPECT_GT(r1, 101.0);    // compacted: the history is carried again
+  std::remove(file.c_str());
 }
