@@ -2,7 +2,7 @@
 """Run the paper's collision series and write doc/results.md.
 
     scripts/campaign.py [--series A,B,sirono,beyond,convergence,numerics|all] [--res quick|paper|fine]
-                        [--np 2] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
+                        [--np 2] [--jobs 1] [--out runs/<res>] [--report doc/results.md] [--tend-scale 1]
                         [--reanalyse] [--restart-every N] [--match REGEX]
 
 Each run is examples/collisions/in.collision with the series' parameters,
@@ -15,6 +15,7 @@ writes restart files; an interrupted run (restart files, no summary) is
 resumed from the newest one when the campaign is called again.
 """
 import argparse
+import concurrent.futures
 import glob
 import json
 import os
@@ -38,7 +39,8 @@ SERIES = {
     "sirono": [dict(name="sirono_3to10", vimp=10.0, b=0.0, mat="ice", tend=0.5, R1=1.0, R2=0.3)],
     "beyond": [dict(name="spin_b0.4", vimp=20.0, b=0.4, mat="ice", tend=0.662, spin1=5.0, spin2=5.0),
                dict(name="unequal_1to0.6", vimp=20.0, b=0.0, mat="ice", tend=0.662, R1=1.0, R2=0.6)],
-    "test": [dict(name="test_b0", vimp=20.0, b=0.0, mat="ice", tend=0.02)],
+    "test": [dict(name="test_b0", vimp=20.0, b=0.0, mat="ice", tend=0.02),
+             dict(name="test_b1.0", vimp=20.0, b=1.0, mat="ice", tend=0.005)],
 }
 SERIES["convergence"] = [SERIES["A"][0], SERIES["A"][3]]
 # The numerical choices behind the differing rows (head-on, b = 0.8 and 1.2 of
@@ -426,6 +428,7 @@ def main():
     ap.add_argument("--series", default="A,B,sirono")
     ap.add_argument("--res", default="quick")
     ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--jobs", type=int, default=1, help="runs at a time, each on --np ranks (e.g. --jobs 2 --np 1)")
     ap.add_argument("--out")
     ap.add_argument("--report")
     ap.add_argument("--tend-scale", type=float, default=1.0)
@@ -454,15 +457,25 @@ def main():
         report(results, a.res, rep, outdir)
         print("wrote", rep)
         return
-    for k, c in enumerate(cases):
-        if c["name"] in seen:
-            continue
-        seen.add(c["name"])
-        every = a.restart_every if a.restart_every is not None else (500 if a.res == "fine" else 0)
-        s, dt, cached = run(c, a.res, a.np, outdir, a.tend_scale, a.lmp, a.reanalyse, every)
-        results[c["name"]] = s
-        print(f"[{k + 1}/{len(cases)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
-              f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)
+    every = a.restart_every if a.restart_every is not None else (500 if a.res == "fine" else 0)
+    todo = []
+    for c in cases:
+        if c["name"] not in seen:
+            seen.add(c["name"])
+            todo.append(c)
+    t_start = time.time()
+    # --jobs N: N runs at a time (each on --np ranks), in the order of the series
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        futures = {pool.submit(run, c, a.res, a.np, outdir, a.tend_scale, a.lmp, a.reanalyse, every): c
+                   for c in todo}
+        for k, fut in enumerate(concurrent.futures.as_completed(futures)):
+            c = futures[fut]
+            s, dt, cached = fut.result()
+            results[c["name"]] = s
+            print(f"[{k + 1}/{len(todo)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
+                  f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)
+    print(f"runs done in {time.time() - t_start:.0f} s wall ({a.jobs} at a time on {a.np} rank(s) each)", flush=True)
+    results = {c["name"]: results[c["name"]] for c in todo}    # the series' order, not the finishing order
     report(results, a.res, rep, outdir)
     print("wrote", rep)
 

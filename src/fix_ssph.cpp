@@ -10,6 +10,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "update.h"
 
@@ -157,18 +158,30 @@ void FixSSPH::stop_invalid(int i, const char *quantity, double value)
              std::isfinite(value) ? "non-positive" : "non-finite", quantity, value, update->ntimestep);
 }
 
-// After every fix has moved its atoms: the displacement of the step.
+// After every fix has moved its atoms: the displacement of the step.  The
+// pair's gradient pass runs at the midpoint of the step on the list of its
+// end: a list built at this step holds the midpoint pairs only if no atom
+// moved more than the skin within the step.
 void FixSSPH::post_integrate()
 {
   double **x = atom->x;
   const double idt = 1.0 / dtv;
-  for (int i = 0; i < atom->nlocal; i++)
+  const double skin2 = neighbor->skin * neighbor->skin;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double d2 = 0.0;
     for (int k = 0; k < 3; k++) {
       if (!std::isfinite(x[i][k])) stop_invalid(i, "position", x[i][k]);
       const double d = x[i][k] - xprev[i][k];
       w[i][k] = d * idt;
       hd[i][k] = 0.5 * d;
+      d2 += d * d;
     }
+    if (d2 > skin2)
+      error->one(FLERR, Error::NOLASTLINE, "Fix ssph: atom {} moved {:.6g} in step {}, more than the neighbor "
+                 "skin {:.6g} (the pair's midpoint pass would miss pairs): reduce the time step "
+                 "(fix ssph/adjust_dt) or enlarge the skin", atom->tag[i], std::sqrt(d2), update->ntimestep,
+                 neighbor->skin);
+  }
   dt_step = dtv;
 }
 

@@ -3,6 +3,7 @@
      dt = min( cfl * min h/(c_L + approach speed),      (Courant, per pair)
                force * min sqrt(h m / |f|),             (acceleration)
                strain / max |eps_dot|,                  (strain increment)
+               skin * neighbor skin / max |v|,          (displacement)
                dtmax, growth * dt_previous )
      below dtmin: ERROR naming the step, the limit and the atom
 ------------------------------------------------------------------------- */
@@ -15,6 +16,7 @@
 #include "force.h"
 #include "integrate.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "output.h"
 #include "pair.h"
 #include "update.h"
@@ -28,7 +30,7 @@ using namespace FixConst;
 
 FixSSPHAdjustDt::FixSSPHAdjustDt(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), cfl(0.3), force_factor(0.25), strain_increment(0.0), dtmax(0.0), growth(1.1),
-    dtmin(0.0), limits{0, 0, 0, 0}, have_dt(false)
+    dtmin(0.0), skin_factor(0.5), limits{0, 0, 0, 0, 0}, have_dt(false)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix ssph/adjust_dt", error);
   cfl = utils::numeric(FLERR, arg[3], false, lmp);
@@ -43,14 +45,17 @@ FixSSPHAdjustDt::FixSSPHAdjustDt(LAMMPS *lmp, int narg, char **arg) :
     else if (key == "max") dtmax = v;
     else if (key == "growth") growth = v;
     else if (key == "min") dtmin = v;
+    else if (key == "skin") skin_factor = v;
     else error->all(FLERR, iarg, "Unknown fix ssph/adjust_dt keyword {}", key);
     if (!(v >= 0.0) || !std::isfinite(v)) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt {} must be >= 0", key);
     if (key == "growth" && !(v > 1.0)) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt growth must be > 1");
+    if (key == "skin" && v > 1.0)
+      error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt skin must be <= 1 (a step may move an atom by at most the skin)");
     iarg += 2;
   }
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   extscalar = 0;
   extvector = 0;
   global_freq = 1;
@@ -93,8 +98,8 @@ void FixSSPHAdjustDt::adjust()
   const double *htype = (double *) force->pair->extract("ssph/h", dim);
 
   // per limit: this rank's value and the atom that sets it
-  double local[3] = {*dtc, big, -*srmax};    // (the strain limit as -max, so that all three are minima)
-  tagint tag[3] = {*dtc_tag, 0, *srmax_tag};
+  double local[4] = {*dtc, big, -*srmax, big};    // (the strain limit as -max, so that all are minima)
+  tagint tag[4] = {*dtc_tag, 0, *srmax_tag, 0};
   double **f = atom->f;
   double *rmass = atom->rmass;
   double *mass = atom->mass;
@@ -111,26 +116,43 @@ void FixSSPHAdjustDt::adjust()
       }
     }
   }
+  // the displacement: pair ssph's midpoint pass needs no atom to move more
+  // than the neighbor skin in a step (fix ssph stops the run otherwise); the
+  // factor leaves room for the change of v within the step
+  if (skin_factor > 0.0) {
+    double **v = atom->v;
+    double vsq_max = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      if (vsq > vsq_max) {
+        vsq_max = vsq;
+        tag[3] = atom->tag[i];
+      }
+    }
+    if (vsq_max > 0.0) local[3] = neighbor->skin / std::sqrt(vsq_max);
+  }
   struct {
     double value;
     int rank;
-  } in[3], out[3];
-  for (int k = 0; k < 3; k++) in[k] = {local[k], comm->me};
-  MPI_Allreduce(in, out, 3, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  } in[4], out[4];
+  for (int k = 0; k < 4; k++) in[k] = {local[k], comm->me};
+  MPI_Allreduce(in, out, 4, MPI_DOUBLE_INT, MPI_MINLOC, world);
 
   limits[0] = cfl * out[0].value;
   limits[1] = force_factor > 0.0 ? force_factor * out[1].value : big;
   limits[2] = (strain_increment > 0.0 && out[2].value < 0.0) ? strain_increment / (-out[2].value) : big;
+  limits[4] = (skin_factor > 0.0 && out[3].value < big) ? skin_factor * out[3].value : big;
   int which = 0;
-  for (int k = 1; k < 3; k++)
+  for (int k : {1, 2, 4})
     if (limits[k] < limits[which]) which = k;
   double dt = limits[which];
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (have_dt) dt = std::min(dt, growth * update->dt);    // grow gradually after a drop
   if (!(dt > 0.0) || !std::isfinite(dt) || dt < dtmin) {
-    static const char *names[3] = {"Courant (signal speed)", "force", "strain"};
-    tagint who = tag[which];
-    MPI_Bcast(&who, 1, MPI_LMP_TAGINT, out[which].rank, world);
+    static const char *names[5] = {"Courant (signal speed)", "force", "strain", "", "displacement (skin)"};
+    const int src = which == 4 ? 3 : which;    // limits[4] comes from local[3]
+    tagint who = tag[src];
+    MPI_Bcast(&who, 1, MPI_LMP_TAGINT, out[src].rank, world);
     error->all(FLERR, Error::NOLASTLINE,
                "Fix ssph/adjust_dt: time step {} at step {} is below the floor {} or invalid; the {} limit "
                "of atom {} sets it", dt, update->ntimestep, dtmin, names[which], who);
@@ -152,7 +174,7 @@ double FixSSPHAdjustDt::compute_scalar()
   return update->dt;
 }
 
-// 1 = Courant limit, 2 = force limit, 3 = strain limit, 4 = chosen dt
+// 1 = Courant limit, 2 = force limit, 3 = strain limit, 4 = chosen dt, 5 = displacement limit
 double FixSSPHAdjustDt::compute_vector(int n)
 {
   return limits[n];

@@ -60,7 +60,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     as_eps(0.0), as_dp(0.0), as_n(4), hij(nullptr), inv_hij(nullptr), alpha_ij(nullptr), beta_ij(nullptr),
     inv_wdp_ij(nullptr), nmax(0), GB(nullptr), Bf(nullptr), Ba(nullptr), R(nullptr), Rf(nullptr),
     fix(nullptr), plastic(nullptr), plastic_fix(nullptr), plastic_groupbit(0), warned_skin(false), warned_plastic(false),
-    warned_rebuild(false), warned_courant(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
+    warned_rebuild(false), warned_courant(false), warned_neighbours(false), any_strength(true), rebuilds_in_row(0), dt_cfl(0.0), dt_cfl_tag(0), strain_rate_max(0.0), strain_rate_tag(0), dt_work(0.0), comm_stage(0),
     thread_nmax(0), thread_fmax(0), uniform_kernel(false), grec(nullptr), frec(nullptr), force_components(9), gradient_mode(SUM_GB)
 {
   single_enable = 0;
@@ -529,6 +529,7 @@ void PairSSPH::compute(int eflag, int vflag)
       }
   }
   if (force->newton_pair) comm->reverse_comm(this);
+  if (!warned_neighbours && fix->dt_step == 0.0) check_neighbours();
 
   // 2) advance rho and S of the owned atoms, equation of state, sigma/rho^2
   const double dt = fix->dt_step;
@@ -601,6 +602,28 @@ void PairSSPH::compute(int eflag, int vflag)
   if (!warned_courant && dt > 0.0) check_courant();
 
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+// At the set-up of a run: a smoothing length too small for the particle
+// spacing leaves too few neighbours in the support for the kernel sums
+// (fewer than 20 on average in 3d, 8 in 2d; h = 1.3 spacings gives about 60
+// and 20): WARNING once with the mean count.
+void PairSSPH::check_neighbours()
+{
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type2mat[atom->type[i]] >= 0) {
+      local[0] += fix->nneigh[i];
+      local[1] += 1.0;
+    }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double fewest = domain->dimension == 3 ? 20.0 : 8.0;
+  if (all[1] < 2.0 || all[0] / all[1] >= fewest) return;    // (one particle alone is no lattice)
+  warned_neighbours = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "Pair style ssph: the atoms have {:.1f} neighbours within the kernel support 2h on "
+                   "average (fewer than {:.0f}): the smoothing length is small for the particle spacing "
+                   "(h of 1.2-1.5 spacings is usual)", all[0] / all[1], fewest);
 }
 
 // A step above the signal-time limit h/(c_L + approach speed) of the pairs

@@ -89,7 +89,7 @@ class PairSSPH : public Pair {
   class SSPHPlasticity *plastic;    // plasticity fix (fix ssph/vonmises); nullptr: none
   class Fix *plastic_fix;           // the same, as a fix
   int plastic_groupbit;
-  bool warned_skin, warned_plastic, warned_rebuild, warned_courant;    // each WARNING once
+  bool warned_skin, warned_plastic, warned_rebuild, warned_courant, warned_neighbours;    // each WARNING once
   bool any_strength;    // a material of the scene has a shear modulus (init_style)
   int rebuilds_in_row;                                 // steps in a row with new neighbour lists
 
@@ -195,6 +195,7 @@ class PairSSPH : public Pair {
   void allocate();
   void warn_scene();
   void check_courant();
+  void check_neighbours();
   template <int NEWTON> void gradient_pass_of_mode(int iifrom, int iito, const GradientSums &);
   template <int NEWTON, int MODE> void gradient_pass(int iifrom, int iito, const GradientSums &);
   void update_state(int ifrom, int ito, double dt, StepTally &);

@@ -20,6 +20,7 @@ target_link_libraries(ssph_lammps_test_main PUBLIC lammps GTest::gtest)
 add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps/test_porous.cpp
   lammps/test_collision.cpp
   lammps/test_validation.cpp
+  lammps/test_extremes.cpp
   golden/test_golden.cpp)
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
@@ -45,6 +46,13 @@ add_test(NAME mpi.OneVsTwoRanks
           $<TARGET_FILE:test_mpi> --gtest_filter=MPI.*)
 # Open MPI refuses to run as root (CI runs as root) unless told it may.
 set_tests_properties(mpi.OneVsTwoRanks PROPERTIES LABELS mpi TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+# results independent of the rank count, restarts across rank counts: 4 ranks
+# (oversubscribed on a 2-core machine)
+add_test(NAME mpi.FourRanks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 --oversubscribe
+          $<TARGET_FILE:test_mpi> --gtest_filter=MPI4.*)
+set_tests_properties(mpi.FourRanks PROPERTIES LABELS mpi TIMEOUT 600
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 # the golden regression scenes on 2 ranks (golden/golden.h)
 add_test(NAME mpi.Golden

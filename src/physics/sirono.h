@@ -15,7 +15,13 @@
 //                line passes through (rho, -T(rho)):  K(x)(rho/x - 1) = -T(rho).
 // So unloading after compaction is elastic along the line of the new rho0'
 // with modulus K(rho0'), reloading stays elastic until it meets Sigma again,
-// and p >= -T(rho) always.  rho_c(rho0') is where p_el meets Sigma; it need not
+// and p >= -T(rho) always.
+// Solid: rho0' cannot pass the density rho_s of the solid matrix.  Where the
+// compaction root lies above it, rho0' = rho_s and p = p_el(rho, rho_s) >=
+// Sigma(rho): fully compacted matter follows the solid's elastic line (bulk
+// modulus K(rho_s)), continuous with Sigma where the root reaches rho_s, and
+// is not compressed further at the porous strength.  (The paper's ice never
+// gets there: Sigma(rho_s) = 6e8 Pa; a weak agglomerate, Sigma0 -> 0, does.)  rho_c(rho0') is where p_el meets Sigma; it need not
 // be computed: the branch test p_el > Sigma is the same condition.
 //
 // The roots: with c = K0/rho0^g, K(x)(rho/x - 1) = c x^(g-1) (rho - x).
@@ -77,7 +83,14 @@ class SironoEos final : public Eos {
     const double ten = T(rho);
     if (pel > sig) {
       x = root(rho, sig, std::max(x, (q_.g - 1.0) / q_.g * rho), rho);
-      if (x > q_.rho_s) x = q_.rho_s;
+      if (x > q_.rho_s) {    // fully compacted: the solid's elastic line
+        const bool compacts = state[0] < q_.rho_s;
+        state[0] = q_.rho_s;
+        state[1] = static_cast<double>(compacts ? SironoBranch::COMPACTING : SironoBranch::ELASTIC);
+        p = p_el(rho, q_.rho_s);
+        c = std::sqrt(K(q_.rho_s) / q_.rho_s);
+        return;
+      }
       state[0] = x;
       state[1] = static_cast<double>(SironoBranch::COMPACTING);
       p = sig;

@@ -624,12 +624,13 @@ TEST(Elastic, PerAtomMassAndNewtonOff)
 // separate; with the limit it climbs at 1.1 per step.
 TEST(Elastic, AdjustDtGrowthAndFloor)
 {
-  auto scene = [](const std::string &adjust) {
+  // (a skin of 2 h: the atoms' 300 m/s do not bind the displacement limit here)
+  auto scene = [](const std::string &adjust, const std::string &skin = "0.2") {
     return "units si\nboundary m m m\natom_style atomic\natom_modify map array\n"
            "region box block -2 2 -2 2 -2 2 units box\ncreate_box 1 box\n"
            "create_atoms 1 single -0.09 0 0 units box\ncreate_atoms 1 single 0.09 0 0 units box\n"
            "mass 1 0.036\npair_style ssph\npair_coeff * * " + MAT + " ice_elastic h 0.1\n"
-           "neighbor 0.05 nsq\nneigh_modify every 1 delay 0 check yes\n"
+           "neighbor " + skin + " nsq\nneigh_modify every 1 delay 0 check yes\n"
            "fix state all ssph\nfix dt all ssph/adjust_dt 0.3 " + adjust + "\n"
            "group a id 1\ngroup b id 2\nvelocity a set 300 0 0 units box\nvelocity b set -300 0 0 units box\n";
   };
@@ -664,6 +665,42 @@ TEST(Elastic, AdjustDtGrowthAndFloor)
   EXPECT_NE(msg.find("is below the floor 0.001"), std::string::npos) << msg;
   EXPECT_NE(msg.find("the Courant (signal speed) limit of atom"), std::string::npos) << msg;
   EXPECT_NE(ssph_test::error_message(f, "fix d2 all ssph/adjust_dt 0.3 growth 0.9").find("growth must be > 1"),
+            std::string::npos);
+}
+
+// With the usual skin (0.05 m = h/2) the same two atoms at 300 m/s would move
+// 0.09 m per step at the Courant step once they have parted: the displacement
+// limit keeps every step's move to half the skin (it sets the step at the end:
+// dt = 0.5 * 0.05 / max |v|, to round-off), and without it (skin 0) fix ssph
+// stops the run at the first step that moves an atom beyond the skin.
+TEST(Elastic, AdjustDtKeepsStepsWithinTheSkin)
+{
+  auto scene = [](const std::string &adjust) {
+    return "units si\nboundary m m m\natom_style atomic\natom_modify map array\n"
+           "region box block -2 2 -2 2 -2 2 units box\ncreate_box 1 box\n"
+           "create_atoms 1 single -0.09 0 0 units box\ncreate_atoms 1 single 0.09 0 0 units box\n"
+           "mass 1 0.036\npair_style ssph\npair_coeff * * " + MAT + " ice_elastic h 0.1\n"
+           "neighbor 0.05 nsq\nneigh_modify every 1 delay 0 check yes\n"
+           "fix state all ssph\nfix dt all ssph/adjust_dt 0.3 " + adjust + "\n"
+           "group a id 1\ngroup b id 2\nvelocity a set 300 0 0 units box\nvelocity b set -300 0 0 units box\n"
+           "variable v atom sqrt(vx^2+vy^2+vz^2)\ncompute vmax all reduce max v_v\n"
+           "thermo_style custom step dt c_vmax\n";
+  };
+  {
+    Lmp l;
+    l.cmd(scene("") + "run 300 post no");
+    l.cmd("variable dt equal dt\nvariable vmax equal c_vmax\nvariable chosen equal f_dt[4]\n"
+          "variable courant equal f_dt[1]\nvariable disp equal f_dt[5]");
+    std::printf("displacement limit: dt %.6g s (Courant %.6g s), max |v| %.6g m/s, move per step %.6g m\n",
+                l.variable("dt"), l.variable("courant"), l.variable("vmax"), l.variable("dt") * l.variable("vmax"));
+    EXPECT_EQ(l.variable("chosen"), l.variable("disp"));
+    EXPECT_LT(l.variable("disp"), l.variable("courant"));
+    EXPECT_NEAR(l.variable("dt") * l.variable("vmax"), 0.025, 1e-12);
+  }
+  Lmp l;
+  const std::string msg = ssph_test::error_message(l, scene("skin 0") + "run 300 post no");
+  EXPECT_NE(msg.find("more than the neighbor skin 0.05"), std::string::npos) << msg;
+  EXPECT_NE(ssph_test::error_message(l, "fix d2 all ssph/adjust_dt 0.3 skin 1.5").find("skin must be <= 1"),
             std::string::npos);
 }
 

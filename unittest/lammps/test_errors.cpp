@@ -186,3 +186,38 @@ TEST(Warnings, TimeStepAboveTheCourantLimit)
   w = warnings_of(scene + "timestep 0.0009\nrun 3 post no");
   EXPECT_EQ(w.find("exceeds the signal-time limit"), std::string::npos) << w;
 }
+
+// An atom that moves more than the neighbor skin in one step stops the run
+// (the midpoint gradient pass would miss pairs): 10 m/s x 0.003 s = 0.03 m
+// against a skin of 0.02 m; 0.001 s (0.01 m) runs.
+TEST(Errors, MoveBeyondTheSkinInOneStep)
+{
+  const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
+                            " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\nvelocity all set 10 0 0\n";
+  {
+    Lmp l;
+    const std::string msg = error_message(l, scene + "timestep 0.003\nrun 3 post no");
+    EXPECT_NE(msg.find("Fix ssph: atom 1 moved 0.03 in step 1, more than the neighbor skin 0.02"), std::string::npos)
+        << "message: " << msg;
+  }
+  Lmp l;
+  EXPECT_EQ(error_message(l, scene + "timestep 0.001\nrun 3 post no"), "");
+}
+
+// A smoothing length too small for the lattice: a WARNING with the mean
+// neighbour count.  A cube of 216 sites (spacing 0.1): h = 0.06 keeps the 6
+// nearest sites within 2h (mean 5.0 with the faces); h = 0.13 many more.
+TEST(Warnings, TooFewNeighbours)
+{
+  using ssph_test::warnings_of;
+  auto scene = [](const char *h) {
+    return "units si\nboundary s s s\natom_style atomic\nlattice sc 0.1\nregion box block 0 5 0 5 0 5\n"
+           "create_box 1 box\ncreate_atoms 1 box\nmass 1 0.1\npair_style ssph\npair_coeff * * " + MAT +
+           " ice_elastic h " + h + "\nneighbor 0.02 bin\nfix s all ssph\nrun 0 post no";
+  };
+  auto w = warnings_of(scene("0.06"));
+  EXPECT_NE(w.find("Pair style ssph: the atoms have 5.0 neighbours within the kernel support 2h on average "
+                   "(fewer than 20)"), std::string::npos) << w;
+  w = warnings_of(scene("0.13"));
+  EXPECT_EQ(w.find("neighbours within the kernel support"), std::string::npos) << w;
+}

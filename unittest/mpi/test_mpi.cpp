@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 using ssph_test::Lmp;
 using ssph_test::max_rel_diff;
@@ -121,4 +123,151 @@ TEST(MPI, ArtificialStressAndEnergyBookkeeping)
   EXPECT_LT(diff[0], 1e-9);
   EXPECT_LT(diff[1], 1e-9);
   EXPECT_LT(diff[2], 1e-9);
+}
+
+namespace {
+
+// A colliding, fragmenting porous pair (the paper's ice, 20 m/s, off-centre
+// b = 0.8 R, the bodies crossing the sub-domains along x) as a data file
+// written on one rank, so that every decomposition reads the same atom IDs.
+const std::string ICE = SSPH_POTENTIALS "/ice.ssph";
+const std::string PAIR_DATA = "ssph_test_mpi_pair.data";
+
+void write_pair_data()
+{
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(ssph_test::two_spheres(0.16, 0.4, 10.0, 0.0, 0.32, 0.0) + "write_data " + PAIR_DATA);
+}
+
+std::string porous_styles()
+{
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "pair_style ssph\npair_coeff * * %s ice ice h %.17g\n"
+                "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\nfix yield all ssph/vonmises\nfix dt all ssph/adjust_dt 0.3\n"
+                "compute s all ssph/atom rho rho0p sxx sxy\n",
+                ICE.c_str(), 1.3 * 0.16 / std::sqrt(2.0));
+  return buf;
+}
+
+std::string read_pair()
+{
+  return "processors * 1 1\nunits si\natom_style atomic\natom_modify map array\nboundary s s s\n"
+         "read_data " + PAIR_DATA + "\n";
+}
+
+struct State {
+  std::vector<double> x, v, s;
+  double t = 0.0;
+};
+
+State state_of(Lmp &l)
+{
+  return {l.gather("x", 3), l.gather("v", 3), l.gather("c_s", 4), l.time()};
+}
+
+double max_diff(const State &a, const State &b)
+{
+  return std::max({max_rel_diff(a.x, b.x), max_rel_diff(a.v, b.v), max_rel_diff(a.s, b.s),
+                   std::fabs(a.t - b.t) / a.t});
+}
+
+// the ranks of WORLD below n, as a communicator (MPI_COMM_NULL on the others)
+MPI_Comm first_ranks(int n)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm c;
+  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &c);
+  return c;
+}
+
+}    // namespace
+
+// Run under "mpirun -np 4".  The porous pair over 400 steps (contact from step
+// ~40: compaction, plastic flow, the bodies shear past each other) on 1, 2 and
+// 4 ranks: x, v, rho, rho0' and S agree to 1e-10 of their scales (round-off of
+// the neighbour sums' order, amplified by the dynamics; a lost ghost update is
+// 1e-3 and more).
+TEST(MPI4, ResultsDoNotDependOnTheRankCount)
+{
+  int me, nprocs;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ASSERT_EQ(nprocs, 4) << "run this test with mpirun -np 4";
+  if (me == 0) write_pair_data();
+  MPI_Barrier(MPI_COMM_WORLD);
+  State s[3];
+  const int ranks[3] = {1, 2, 4};
+  for (int k = 0; k < 3; k++) {
+    MPI_Comm c = first_ranks(ranks[k]);
+    if (c != MPI_COMM_NULL) {
+      Lmp l(c);
+      l.cmd(read_pair() + porous_styles() + "run 400 post no");
+      s[k] = state_of(l);
+      MPI_Comm_free(&c);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  double diff[2] = {0.0, 0.0};
+  if (me == 0) {
+    diff[0] = max_diff(s[0], s[1]);
+    diff[1] = max_diff(s[0], s[2]);
+    double r0 = 0.0;
+    for (std::size_t i = 1; i < s[0].s.size(); i += 4) r0 = std::max(r0, s[0].s[i]);
+    std::printf("porous pair, 400 steps: 1 vs 2 ranks %.3g, 1 vs 4 ranks %.3g (rho0' up to %.1f)\n", diff[0],
+                diff[1], r0);
+    EXPECT_GT(r0, 105.0);    // it did compact
+  }
+  MPI_Bcast(diff, 2, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_LT(diff[0], 1e-10);
+  EXPECT_LT(diff[1], 1e-10);
+}
+
+// A restart file written on 2 ranks after 200 steps continues on 1 and on 4
+// ranks to step 400 as the 2-rank run continued without a restart (to 1e-10:
+// the decompositions' round-off as above; the restart itself is exact).
+TEST(MPI4, RestartOnTwoRanksContinuesOnOneAndFour)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) write_pair_data();
+  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string file = "ssph_test_mpi4.restart";
+  State ref, s1, s4;
+  {
+    MPI_Comm c = first_ranks(2);
+    if (c != MPI_COMM_NULL) {
+      Lmp l(c);
+      l.cmd(read_pair() + porous_styles() + "run 200 post no\nwrite_restart " + file + "\nrun 200 post no");
+      ref = state_of(l);
+      MPI_Comm_free(&c);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  const std::string cont = "processors * 1 1\nread_restart " + file + "\n" + porous_styles() + "run 200 post no";
+  if (me == 0) {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(cont);
+    s1 = state_of(l);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  {
+    Lmp l(MPI_COMM_WORLD);
+    l.cmd(cont);
+    s4 = state_of(l);
+  }
+  double diff[2] = {0.0, 0.0};
+  if (me == 0) {
+    diff[0] = max_diff(ref, s1);
+    diff[1] = max_diff(ref, s4);
+    std::printf("restart written on 2 ranks, continued: on 1 rank %.3g, on 4 ranks %.3g from the 2-rank run\n",
+                diff[0], diff[1]);
+    std::remove(file.c_str());
+    std::remove(PAIR_DATA.c_str());
+  }
+  MPI_Bcast(diff, 2, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_LT(diff[0], 1e-10);
+  EXPECT_LT(diff[1], 1e-10);
 }

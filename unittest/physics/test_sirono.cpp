@@ -349,3 +349,47 @@ TEST(Sirono, SignalSpeedIsTheUnloadingSpeed)
   ASSERT_EQ(eos.process(st), ssph::Eos::NONE);
   EXPECT_EQ(eos.signal_speed(129.0, st, c), c);
 }
+
+// Compaction to the solid: an agglomerate of almost no compressive strength
+// (Sigma0 = 1e-3 Pa, so Sigma(rho_s) = 1e3 Pa) compacts along Sigma until rho0'
+// reaches rho_s = 1000; then it is the solid's elastic line p = K(rho_s)(rho/rho_s
+// - 1) with K(rho_s) = 6e5 * 10^4 = 6e9 Pa, without dissipation beyond the step
+// that completes the compaction, and unloading runs down the same line.  The
+// switch is continuous: where the root reaches rho_s, p_el(rho, rho_s) = Sigma.
+// (Without the solid line p stays at Sigma(rho), 6.6e3 Pa at 1.4 rho_s.)
+TEST(Sirono, FullyCompactedFollowsTheSolidLine)
+{
+  SironoParams q = paper_ice();
+  q.Sigma0 = 1e-3;
+  SironoEos eos(q);
+  double st[2];
+  eos.init_state(st);
+  const double Ks = 6.0e9;
+  double p_prev = 0.0, rho_switch = 0.0;
+  for (double rho = 100.0; rho <= 1400.0; rho += 0.5) {
+    const Point a = eval(eos, rho, st);
+    ASSERT_LE(a.rho0p, 1000.0);
+    if (a.rho0p < 1000.0) {    // porous: on Sigma while compacting, below it elastic
+      if (a.branch == 1.0) EXPECT_NEAR(a.p, eos.Sigma(rho), 1e-9 * eos.Sigma(rho));
+      else EXPECT_LE(a.p, eos.Sigma(rho));
+    } else {
+      if (rho_switch == 0.0) rho_switch = rho;
+      EXPECT_NEAR(a.p, Ks * (rho / 1000.0 - 1.0), 1e-9 * a.p);
+      EXPECT_NEAR(a.c, std::sqrt(Ks / 1000.0), 1e-9 * a.c);
+      if (rho > rho_switch) EXPECT_EQ(a.branch, 0.0);
+    }
+    // continuous: no step beyond what the slope gives over 0.5 kg/m^3 (sqrt(K/rho_s)^2 * 0.5 = 3e6 Pa)
+    EXPECT_LT(a.p - p_prev, 0.5 * Ks / 1000.0 * 1.01) << rho;
+    EXPECT_GE(a.p, p_prev) << rho;
+    p_prev = a.p;
+  }
+  std::printf("solid line from rho = %.1f kg/m^3 (p = %.4g Pa there)\n", rho_switch, Ks * (rho_switch / 1000.0 - 1.0));
+  // Sigma(rho) = 1e-3 (rho/100)^6 meets 6e9 (rho/1000 - 1) at rho = 1000.0002: the first point beyond
+  EXPECT_EQ(rho_switch, 1000.5);
+  for (double rho = 1400.0; rho >= 1000.0; rho -= 1.0) {    // unloading: the same line, elastic
+    const Point a = eval(eos, rho, st);
+    EXPECT_EQ(a.rho0p, 1000.0);
+    EXPECT_EQ(a.branch, 0.0);
+    EXPECT_NEAR(a.p, Ks * (rho / 1000.0 - 1.0), 1e-9 * Ks);
+  }
+}

@@ -17,11 +17,15 @@ COLLISION = os.path.join(top, "examples", "collisions", "in.collision")
 class Campaign(unittest.TestCase):
     def test_tiny_series(self):
         with tempfile.TemporaryDirectory() as d:
+            # the series' two runs at a time, one rank each
             r = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
-                                "--res", "quick", "--np", "1", "--out", d, "--report", os.path.join(d, "r.md"),
-                                "--lmp", os.environ["SSPH_LMP"]], capture_output=True, text=True)
+                                "--res", "quick", "--np", "1", "--jobs", "2", "--out", d,
+                                "--report", os.path.join(d, "r.md"), "--lmp", os.environ["SSPH_LMP"]],
+                               capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-            self.assertIn("[1/1] test_b0", r.stdout)
+            self.assertIn("/2] test_b0 ", r.stdout)
+            self.assertIn("/2] test_b1.0 ", r.stdout)
+            self.assertIn("(2 at a time on 1 rank(s) each)", r.stdout)
             with open(os.path.join(d, "test_b0", "test_b0.json")) as f:
                 s = json.load(f)
             # two 1 m spheres at quick resolution, 20 ms after contact: in contact,
@@ -45,12 +49,13 @@ class Campaign(unittest.TestCase):
                              ["rates", "switched", "benz", "1.3"])
             with open(os.path.join(d, "r.md")) as f:
                 rep = f.read()
-            self.assertIn("| test_b0 | ", rep)
+            # the report in the series' order, whichever run finished first
+            self.assertLess(rep.index("| test_b0 | "), rep.index("| test_b1.0 | "))
             self.assertIn("## Where the impact energy goes", rep)
             self.assertTrue(os.path.exists(os.path.join(d, "results_quick", "test_b0.png")))
             # a second call reuses the finished run
             r2 = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
-                                 "--res", "quick", "--np", "1", "--out", d, "--report", os.path.join(d, "r.md"),
+                                 "--match", "test_b0$", "--res", "quick", "--np", "1", "--out", d, "--report", os.path.join(d, "r.md"),
                                  "--lmp", os.environ["SSPH_LMP"]], capture_output=True, text=True)
             self.assertIn("(cached)", r2.stdout)
 
@@ -68,7 +73,7 @@ class Campaign(unittest.TestCase):
             with open(rs[-1], "r+b") as f:
                 f.truncate(1000)
             r4 = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
-                                 "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
+                                 "--match", "test_b0$", "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
                                  "--lmp", os.environ["SSPH_LMP"], "--restart-every", "20"],
                                 capture_output=True, text=True)
             self.assertEqual(r4.returncode, 0, r4.stdout + r4.stderr)
