@@ -38,6 +38,24 @@ include(LAMMPSInterfaceCXX)    # target 'lammps': headers, MPI, OpenMP, sizes
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# a checking build (e.g. -DSSPH_SANITIZE=address,undefined): the physics, the
+# plugin and the tests instrumented, every finding fatal; LAMMPS itself is not
+# (an uninstrumented lmp loads the plugin with the sanitizer runtimes
+# preloaded by build/lmp-ssph)
+set(SSPH_SANITIZE "" CACHE STRING "-fsanitize= list for a checking build (empty: none)")
+set(SSPH_PRELOAD "")
+if(SSPH_SANITIZE)
+  add_compile_options(-fsanitize=${SSPH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SSPH_SANITIZE})
+  foreach(rt asan ubsan)
+    if(SSPH_SANITIZE MATCHES "address" AND rt STREQUAL "asan" OR SSPH_SANITIZE MATCHES "undefined" AND rt STREQUAL "ubsan")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${rt}.so OUTPUT_VARIABLE lib
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(SSPH_PRELOAD "${SSPH_PRELOAD}${lib}:")
+    endif()
+  endforeach()
+endif()
+
 # pure physics, no LAMMPS
 add_library(ssph_physics STATIC src/physics/material.cpp)
 target_include_directories(ssph_physics PUBLIC "${CMAKE_SOURCE_DIR}/src")

@@ -189,7 +189,7 @@ plugin() {
   say "building the plugin in $builddir"
   cmake -S "$here" -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
         -DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR" -DLAMMPS_BUILD_DIR="$LAMMPS_BUILD_DIR" \
-        ${SSPH_ARCH+-DSSPH_ARCH="$SSPH_ARCH"} >/dev/null
+        ${SSPH_ARCH+-DSSPH_ARCH="$SSPH_ARCH"} ${SSPH_SANITIZE+-DSSPH_SANITIZE="$SSPH_SANITIZE"} >/dev/null
   cmake --build "$builddir" -j "$jobs"
 }
 

@@ -21,11 +21,13 @@ add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps
   lammps/test_collision.cpp
   lammps/test_validation.cpp
   lammps/test_extremes.cpp
+  lammps/test_bad_input.cpp
   golden/test_golden.cpp)
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
-  SSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples" SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  SSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples" SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SSPH_DOC_DIR="${CMAKE_SOURCE_DIR}/doc")
 target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so" Eigen3::Eigen)
 set_target_properties(test_lammps PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_lammps ssphplugin)
@@ -71,6 +73,11 @@ set_tests_properties(mpi.GoldenThreads PROPERTIES LABELS mpi TIMEOUT 300
 add_test(NAME scripts.Campaign COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_campaign.py)
 set_tests_properties(scripts.Campaign PROPERTIES LABELS scripts TIMEOUT 300
   ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
+
+# nothing lost: SIGKILL and resume, dumps and logs after an ERROR (2 ranks)
+add_test(NAME scripts.NothingLost COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_nothing_lost.py)
+set_tests_properties(scripts.NothingLost PROPERTIES LABELS scripts TIMEOUT 600
+  ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # the one LAMMPS runner of the scripts
 add_test(NAME scripts.Runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)

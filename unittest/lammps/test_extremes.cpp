@@ -22,13 +22,13 @@ const std::string ELASTIC = SSPH_POTENTIALS "/elastic.ssph";
 // The paper's ice (Schaefer et al. 2007: rho0 = 100 kg/m^3, K0 = 6e5 Pa, Sigma0 =
 // 600 Pa, T0 = 6000 Pa, exponents 4, 6, 5, solid density 1000 kg/m^3, mu = K/2)
 // with some of its parameters replaced, as a material file "extreme".
-std::string ice_file(const std::string &file, double K0, double Sigma0, double T0)
+std::string ice_file(const std::string &file, double K0, double Sigma0, double T0, double beta = 0.0)
 {
   std::ofstream(file) << "# UNITS: si\nmaterial extreme\n  density 100.0\n  eos sirono\n  bulk_modulus " << K0
                       << "\n  bulk_exponent 4.0\n  compressive_strength " << Sigma0
                       << "\n  compressive_exponent 6.0\n  tensile_strength " << T0
                       << "\n  tensile_exponent 5.0\n  solid_density 1000.0\n  shear_ratio 0.5\n"
-                         "  av_alpha 1.0\n  av_beta 0.0\nend\n";
+                         "  av_alpha 1.0\n  av_beta " << beta << "\nend\n";
   return file;
 }
 
@@ -97,6 +97,25 @@ double shock_density(double u, double Sigma0)
   return 0.5 * (lo + hi);
 }
 
+// One sphere R = 0.5 m of the reduced lattice (type 1, rho0 = 100 per site)
+// in a box [-w, w]^3 with the given boundary, then its velocity lines.
+std::string sphere(const std::string &velocity, const char *boundary = "s s s", double w = 1.0)
+{
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "units si\nboundary %s\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
+                "region box block %g %g %g %g %g %g units box\ncreate_box 1 box\n"
+                "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\nmass 1 %.17g\n",
+                boundary, A, -w, w, -w, w, -w, w, 100.0 * A * A * A / 4.0);
+  return buf + velocity;
+}
+
+// a random velocity field of 1e-3 m/s per component; a homologous expansion at 20 r /s
+const std::string NOISE = "variable nx atom normal(0.0,1.0e-3,11)\nvariable ny atom normal(0.0,1.0e-3,12)\n"
+                          "variable nz atom normal(0.0,1.0e-3,13)\nvelocity all set v_nx v_ny v_nz\n";
+const std::string EXPAND = "variable vx atom 20*x\nvariable vy atom 20*y\nvariable vz atom 20*z\n"
+                           "velocity all set v_vx v_vy v_vz\n";
+
 }    // namespace
 
 // Impacts of the paper's ice at 100, 300 and 1000 m/s (Mach 1.3, 3.9 and 12.9
@@ -123,6 +142,31 @@ TEST(Extremes, HypervelocityImpacts)
     EXPECT_LT(e.rho_max, 1000.0);
     EXPECT_GT(e.rho0p_max, 150.0);
   }
+}
+
+// Above the sound speed the paper's viscosity (alpha = 1, beta = 0, switched)
+// does not stop two bodies: at 300 m/s they pass through each other (the
+// left body's centre of mass, from x = -0.62 m, ends more than R/2 beyond the
+// contact plane after 2.5 R of free travel; measured +0.41 m); Monaghan's
+// quadratic term (beta = 2) stops them: they merge, its centre of mass stays
+// within R/2 of the contact plane (measured -0.013 m; doc/robustness.md has
+// the resolved runs).
+TEST(Extremes, HypervelocityNeedsTheQuadraticViscosity)
+{
+  double x_end[2];
+  for (int k = 0; k < 2; k++) {
+    Lmp l;
+    l.cmd(ssph_test::two_spheres(A, 0.5, 150.0, 0.0) +
+          styles(ice_file("ssph_test_beta.ssph", 6e5, 600.0, 6000.0, 2.0 * k), "extreme") + probes +
+          "variable mleft equal mass(left)\nvariable xl equal xcm(left,x)");
+    run_until(l, 1.25 / 150.0, l.variable("mleft") * 150.0);
+    x_end[k] = l.variable("xl");
+  }
+  std::remove("ssph_test_beta.ssph");
+  std::printf("300 m/s: centre of mass of the left body at x = %.3f m with beta = 0, %.3f m with beta = 2\n",
+              x_end[0], x_end[1]);
+  EXPECT_GT(x_end[0], 0.25);
+  EXPECT_LT(std::fabs(x_end[1]), 0.25);
 }
 
 // Strength extremes, head-on at 20 m/s (10 m/s each):
@@ -178,14 +222,7 @@ TEST(Extremes, NoTensileStrengthFragmentsFreely)
 {
   auto expand = [](double T0) {
     Lmp l;
-    char buf[1024];
-    std::snprintf(buf, sizeof(buf),
-                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
-                  "region box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
-                  "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\nmass 1 %.17g\n"
-                  "variable vx atom 20*x\nvariable vy atom 20*y\nvariable vz atom 20*z\nvelocity all set v_vx v_vy v_vz\n",
-                  A, 100.0 * A * A * A / 4.0);
-    l.cmd(buf + styles(ice_file("ssph_test_t0.ssph", 6e5, 600.0, T0), "extreme", 1) +
+    l.cmd(sphere(EXPAND) + styles(ice_file("ssph_test_t0.ssph", 6e5, 600.0, T0), "extreme", 1) +
           "variable ke equal ke\nthermo_style custom step time ke\nrun 0 post no");
     const double ke0 = l.variable("ke");
     while (l.time() < 0.05) l.cmd("run 20 post no");
@@ -283,17 +320,9 @@ TEST(Extremes, CoincidentParticles)
 // their sum, fix ssph's total, within 1 % (measured 0.5 %).
 TEST(Extremes, StiffMaterialTakesItsStep)
 {
-  auto sphere = [](const std::string &file, const std::string &mat, int steps, double *ke_ratio) {
+  auto at_rest = [](const std::string &file, const std::string &mat, int steps, double *ke_ratio) {
     Lmp l;
-    char buf[1024];
-    std::snprintf(buf, sizeof(buf),
-                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
-                  "region box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
-                  "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\nmass 1 %.17g\n"
-                  "variable nx atom normal(0.0,1.0e-3,11)\nvariable ny atom normal(0.0,1.0e-3,12)\n"
-                  "variable nz atom normal(0.0,1.0e-3,13)\nvelocity all set v_nx v_ny v_nz\n",
-                  A, 100.0 * A * A * A / 4.0);
-    l.cmd(buf + styles(file, mat, 1) + "variable ke equal ke\nvariable dt equal dt\nvariable e equal f_state[10]\n"
+    l.cmd(sphere(NOISE) + styles(file, mat, 1) + "variable ke equal ke\nvariable dt equal dt\nvariable e equal f_state[10]\n"
           "thermo_style custom step dt ke f_state[10]\nrun 0 post no");
     const double dt0 = l.variable("dt"), ke0 = l.variable("ke"), e0 = l.variable("e");
     double kemax = 0.0, de = 0.0;
@@ -309,8 +338,8 @@ TEST(Extremes, StiffMaterialTakesItsStep)
     return dt0;
   };
   double ke_ratio[2] = {0.0, 0.0};
-  const double dt_stiff = sphere(ice_file("ssph_test_stiff.ssph", 6e8, 600.0, 6000.0), "extreme", 400, ke_ratio);
-  const double dt_ice = sphere(ICE, "ice", 0, nullptr);
+  const double dt_stiff = at_rest(ice_file("ssph_test_stiff.ssph", 6e8, 600.0, 6000.0), "extreme", 400, ke_ratio);
+  const double dt_ice = at_rest(ICE, "ice", 0, nullptr);
   std::remove("ssph_test_stiff.ssph");
   std::printf("stiff material: dt %.6g s against %.6g s (ratio %.12g, sqrt(1000) = %.12g); KE max/KE0 %.3f, "
               "total energy within %.3g\n", dt_stiff, dt_ice, dt_ice / dt_stiff, std::sqrt(1000.0), ke_ratio[0],
@@ -333,15 +362,7 @@ TEST(Extremes, LongRunsStayBounded)
 {
   {
     Lmp l;
-    char buf[1024];
-    std::snprintf(buf, sizeof(buf),
-                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
-                  "region box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
-                  "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\nmass 1 %.17g\n"
-                  "variable nx atom normal(0.0,1.0e-3,11)\nvariable ny atom normal(0.0,1.0e-3,12)\n"
-                  "variable nz atom normal(0.0,1.0e-3,13)\nvelocity all set v_nx v_ny v_nz\n",
-                  A, 100.0 * A * A * A / 4.0);
-    l.cmd(buf + styles(ICE, "ice", 1) + probes + "run 0 post no");
+    l.cmd(sphere(NOISE) + styles(ICE, "ice", 1) + probes + "run 0 post no");
     const double ke0 = l.variable("ke");
     double kemax = 0.0, r0 = 0.0;
     while (l.time() < 1.0) {
@@ -356,14 +377,7 @@ TEST(Extremes, LongRunsStayBounded)
   }
   {
     Lmp l;
-    char buf[1024];
-    std::snprintf(buf, sizeof(buf),
-                  "units si\nboundary s s s\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
-                  "region box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
-                  "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\nmass 1 %.17g\n"
-                  "variable vx atom -20*y\nvariable vy atom 20*x\nvelocity all set v_vx v_vy 0\n",
-                  A, 100.0 * A * A * A / 4.0);
-    l.cmd(buf + styles(ELASTIC, "ice_elastic", 1) + "variable e equal f_state[10]\nvariable lz equal angmom(all,z)\n"
+    l.cmd(sphere("variable vx atom -20*y\nvariable vy atom 20*x\nvelocity all set v_vx v_vy 0\n") + styles(ELASTIC, "ice_elastic", 1) + "variable e equal f_state[10]\nvariable lz equal angmom(all,z)\n"
           "thermo_style custom step f_state[10]\nrun 0 post no");
     const double e0 = l.variable("e"), lz0 = l.variable("lz");
     double de = 0.0;
@@ -382,14 +396,7 @@ TEST(Extremes, LongRunsStayBounded)
 // with thermo_modify lost ignore they are dropped and the rest runs on, finite.
 TEST(Extremes, ParticlesLeaveAFixedBox)
 {
-  char buf[1024];
-  std::snprintf(buf, sizeof(buf),
-                "units si\nboundary f f f\natom_style atomic\natom_modify map array\nlattice fcc %g\n"
-                "region box block -0.7 0.7 -0.7 0.7 -0.7 0.7 units box\ncreate_box 1 box\n"
-                "region ball sphere 0 0 0 0.5 units box\ncreate_atoms 1 region ball\nmass 1 %.17g\n"
-                "variable vx atom 20*x\nvariable vy atom 20*y\nvariable vz atom 20*z\nvelocity all set v_vx v_vy v_vz\n",
-                A, 100.0 * A * A * A / 4.0);
-  const std::string scene = buf + styles(ice_file("ssph_test_t0box.ssph", 6e5, 600.0, 1e-6), "extreme", 1);
+  const std::string scene = sphere(EXPAND, "f f f", 0.7) + styles(ice_file("ssph_test_t0box.ssph", 6e5, 600.0, 1e-6), "extreme", 1);
   {
     Lmp l;
     const std::string msg = error_message(l, scene + "run 400 post no");
