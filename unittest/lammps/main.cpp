@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+// In a checking build (SSPH_SANITIZE) AddressSanitizer reads its defaults here:
+// no leak report (Open MPI and LAMMPS keep allocations to the end of the process).
+extern "C" const char *__asan_default_options() { return "detect_leaks=0"; }
+
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
