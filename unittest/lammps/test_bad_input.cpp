@@ -37,12 +37,17 @@ std::string pair_lines(const std::string &pair) { return "pair_style ssph " + pa
 const std::string COEFF = "pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h ";
 const std::string FIXED = "pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\nfix s all ssph\n";
 
-// a material file with one value replaced
+// a material file with one value replaced: a Sirono material, or for the
+// keys of the non-porous ones a Murnaghan material with strength
 std::string material(const std::string &key, const std::string &value)
 {
-  std::string text = "# UNITS: si\nmaterial m\n density 100\n eos sirono\n bulk_modulus 6e5\n bulk_exponent 4\n"
-                     " compressive_strength 600\n compressive_exponent 6\n tensile_strength 6000\n tensile_exponent 5\n"
-                     " solid_density 1000\n shear_ratio 0.5\n av_alpha 1\n av_beta 0\nend\n";
+  const bool porous = key != "shear_modulus" && key != "yield_strength" && key != "murnaghan_n";
+  std::string text = porous ?
+      "# UNITS: si\nmaterial m\n density 100\n eos sirono\n bulk_modulus 6e5\n bulk_exponent 4\n"
+      " compressive_strength 600\n compressive_exponent 6\n tensile_strength 6000\n tensile_exponent 5\n"
+      " solid_density 1000\n shear_ratio 0.5\n av_alpha 1\n av_beta 0\nend\n" :
+      "# UNITS: si\nmaterial m\n density 100\n eos murnaghan\n bulk_modulus 6e5\n murnaghan_n 4\n"
+      " shear_modulus 3e5\n yield_strength 1e3\nend\n";
   const auto at = text.find(" " + key + " ");
   const auto eol = text.find('\n', at);
   text.replace(at, eol - at, " " + key + " " + value);
@@ -85,10 +90,13 @@ TEST(BadInput, EveryNumericKeyword)
       {"compressive_exponent", "must be > 0"}, {"tensile_strength", "must be > 0"},
       {"tensile_exponent", "must be > 0"},  {"solid_density", "must be > 0"},
       {"shear_ratio", "must be > 0"},       {"av_alpha", "must be >= 0"},
-      {"av_beta", "must be >= 0"}};
+      {"av_beta", "must be >= 0"},          {"murnaghan_n", "must be > 0"},
+      {"shear_modulus", "must be >= 0"},    {"yield_strength", "must be > 0"}};
   for (const auto &[key, bound] : keys) {
     Row r{"material " + key, "", "", {"is not a number", bound, bound, "is not a number", "is not a number"}};
     if (std::string(bound) == "must be >= 0") r.expect[1] = "";    // 0 is allowed
+    // shear_modulus 0: no strength, so the yield strength of the material has nothing to act on
+    if (key == "shear_modulus") r.expect[1] = "a yield strength needs shear_modulus or shear_ratio";
     rows.push_back(r);
   }
 

@@ -221,3 +221,21 @@ TEST(Warnings, TooFewNeighbours)
   w = warnings_of(scene("0.13"));
   EXPECT_EQ(w.find("neighbours within the kernel support"), std::string::npos) << w;
 }
+
+// Per-type masses not set: LAMMPS's own ERROR at the run (the pair reads
+// rmass or mass); murnaghan_n = 1 (its EOS divides by n - 1).
+TEST(Errors, MassesAndMurnaghanExponent)
+{
+  {
+    Lmp l;
+    const std::string msg = error_message(l, "units si\nboundary s s s\natom_style atomic\n"
+                                          "region box block 0 1 0 1 0 1 units box\ncreate_box 1 box\n"
+                                          "create_atoms 1 single 0.5 0.5 0.5 units box\npair_style ssph\n"
+                                          "pair_coeff * * " + MAT + " ice_elastic h 0.1\nfix s all ssph\nrun 0");
+    EXPECT_NE(msg.find("Not all per-type masses are set"), std::string::npos) << msg;
+  }
+  const std::string one = write_file("ssph_test_murnaghan.ssph",
+      "# UNITS: si\nmaterial bad\n density 100\n eos murnaghan\n bulk_modulus 6e5\n murnaghan_n 1\nend\n");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + one + " bad bad h 0.1", "murnaghan_n must differ from 1");
+  std::remove(one.c_str());
+}
