@@ -279,12 +279,13 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   const double *rec = &extra[nlocal][m];
   const int count = static_cast<int>(rec[0]);
   const bool history = rec[1] == 1.0;
-  const int expect = 2 + peratom.size(SSPHPerAtom::RESTART, history ? 0 : SSPHPerAtom::HISTORY);
+  const int omitted = history ? 0 : SSPHPerAtom::HISTORY;
+  const int expect = 2 + peratom.size(SSPHPerAtom::RESTART, omitted);
   if (count != expect || !(rec[1] == 0.0 || rec[1] == 1.0))
     error->one(FLERR, "Fix ssph: the restart file holds {} values per atom, this version expects {} "
                "(a restart file of another version of the plugin)", count, expect);
   peratom.set(nlocal);
-  peratom.unpack(SSPHPerAtom::RESTART, nlocal, rec + 2, history ? 0 : SSPHPerAtom::HISTORY);
+  peratom.unpack(SSPHPerAtom::RESTART, nlocal, rec + 2, omitted);
   if (!history) history_carried = false;    // the next carry_history(true) starts it
 }
 

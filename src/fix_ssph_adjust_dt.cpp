@@ -138,21 +138,22 @@ void FixSSPHAdjustDt::adjust()
   for (int k = 0; k < 4; k++) in[k] = {local[k], comm->me};
   MPI_Allreduce(in, out, 4, MPI_DOUBLE_INT, MPI_MINLOC, world);
 
+  // limits[] as the output vector orders them: element 4 is the chosen step, the displacement 5
+  const int slot[4] = {0, 1, 2, 4};
   limits[0] = cfl * out[0].value;
   limits[1] = force_factor > 0.0 ? force_factor * out[1].value : big;
   limits[2] = (strain_increment > 0.0 && out[2].value < 0.0) ? strain_increment / (-out[2].value) : big;
   limits[4] = (skin_factor > 0.0 && out[3].value < big) ? skin_factor * out[3].value : big;
   int which = 0;
-  for (int k : {1, 2, 4})
-    if (limits[k] < limits[which]) which = k;
-  double dt = limits[which];
+  for (int k = 1; k < 4; k++)
+    if (limits[slot[k]] < limits[slot[which]]) which = k;
+  double dt = limits[slot[which]];
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (have_dt) dt = std::min(dt, growth * update->dt);    // grow gradually after a drop
   if (!(dt > 0.0) || !std::isfinite(dt) || dt < dtmin) {
-    static const char *names[5] = {"Courant (signal speed)", "force", "strain", "", "displacement (skin)"};
-    const int src = which == 4 ? 3 : which;    // limits[4] comes from local[3]
-    tagint who = tag[src];
-    MPI_Bcast(&who, 1, MPI_LMP_TAGINT, out[src].rank, world);
+    static const char *names[4] = {"Courant (signal speed)", "force", "strain", "displacement (skin)"};
+    tagint who = tag[which];
+    MPI_Bcast(&who, 1, MPI_LMP_TAGINT, out[which].rank, world);
     error->all(FLERR, Error::NOLASTLINE,
                "Fix ssph/adjust_dt: time step {} at step {} is below the floor {} or invalid; the {} limit "
                "of atom {} sets it", dt, update->ntimestep, dtmin, names[which], who);

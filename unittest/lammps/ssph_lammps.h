@@ -82,6 +82,11 @@ class Lmp {
   LAMMPS_NS::LAMMPS *lmp;
 };
 
+// A box with one atom (type 1 of 2, mass 1): the scene of the error tests.
+inline const char *ONE_ATOM_BOX = "units si\nboundary s s s\natom_style atomic\n"
+                                  "region box block 0 1 0 1 0 1 units box\ncreate_box 2 box\n"
+                                  "create_atoms 1 single 0.5 0.5 0.5 units box\nmass * 1.0\n";
+
 // Two spheres of radius R on an fcc lattice of constant a (types 1 and 2,
 // groups left and right, mass of rho0 = 100 per site), the right one offset
 // by (dy, dz), moving at +-(vx, vy): the geometry of the collision tests.

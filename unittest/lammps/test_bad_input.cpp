@@ -20,9 +20,7 @@ using ssph_test::Lmp;
 namespace {
 
 const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
-const char *box = "units si\nboundary s s s\natom_style atomic\n"
-                  "region box block 0 1 0 1 0 1 units box\ncreate_box 2 box\n"
-                  "create_atoms 1 single 0.5 0.5 0.5 units box\nmass * 1.0\n";
+const char *box = ssph_test::ONE_ATOM_BOX;
 const char *VALUES[5] = {"abc", "0", "-1", "inf", "nan"};
 const char *PARSER = "Expected floating point parameter";    // LAMMPS's utils::numeric
 const char *PARSER_INT = "Expected integer parameter";

@@ -14,9 +14,7 @@ namespace {
 
 const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
 
-const char *box = "units si\nboundary s s s\natom_style atomic\n"
-                  "region box block 0 1 0 1 0 1 units box\ncreate_box 2 box\n"
-                  "create_atoms 1 single 0.5 0.5 0.5 units box\nmass * 1.0\n";
+const char *box = ssph_test::ONE_ATOM_BOX;
 
 std::string write_file(const std::string &name, const std::string &text)
 {

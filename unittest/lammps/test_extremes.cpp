@@ -55,7 +55,7 @@ std::string styles(const std::string &file, const std::string &mat, int ntypes =
 // the largest, over the run, of the largest density and of |total momentum|
 // (relative to one body's), and the last time step
 struct Extremes {
-  double rho_max = 0.0, p_drift = 0.0, rho0p_max = 0.0, dt = 0.0, ke = 0.0;
+  double rho_max = 0.0, p_drift = 0.0, rho0p_max = 0.0, dt = 0.0;
 };
 
 const char *probes = "compute s all ssph/atom rho rho0p\ncompute rmax all reduce max c_s[1]\n"
@@ -65,6 +65,13 @@ const char *probes = "compute s all ssph/atom rho rho0p\ncompute rmax all reduce
                      "variable rmax equal c_rmax\nvariable r0max equal c_r0max\n"
                      "variable pabs equal sqrt(c_p[1]^2+c_p[2]^2+c_p[3]^2)\nvariable dt equal dt\n"
                      "variable ke equal ke\nthermo_style custom step time dt ke c_rmax\n";
+
+// Two spheres R = 0.5 m of the reduced lattice head-on at +-u (groups left and
+// right), of material `mat` in `file`, with the probes and the left body's mass
+std::string collide(double u, const std::string &file, const std::string &mat)
+{
+  return ssph_test::two_spheres(A, 0.5, u, 0.0) + styles(file, mat) + probes + "variable mleft equal mass(left)\n";
+}
 
 // Runs `scene` (set up, with the probes) in chunks of 20 steps until time t_end.
 Extremes run_until(Lmp &l, double t_end, double p_ref)
@@ -78,7 +85,6 @@ Extremes run_until(Lmp &l, double t_end, double p_ref)
     e.p_drift = std::max(e.p_drift, l.variable("pabs") / p_ref);
   }
   e.dt = l.variable("dt");
-  e.ke = l.variable("ke");
   return e;
 }
 
@@ -131,8 +137,7 @@ TEST(Extremes, HypervelocityImpacts)
 {
   for (double v : {100.0, 300.0, 1000.0}) {
     Lmp l;
-    l.cmd(ssph_test::two_spheres(A, 0.5, 0.5 * v, 0.0) + styles(ICE, "ice") + probes +
-          "variable mleft equal mass(left)");
+    l.cmd(collide(0.5 * v, ICE, "ice"));
     const double m_body = l.variable("mleft");
     const Extremes e = run_until(l, 0.75 / v + 0.2 * A / v, m_body * 0.5 * v);
     const double rs = shock_density(0.5 * v, 600.0);
@@ -156,9 +161,8 @@ TEST(Extremes, HypervelocityNeedsTheQuadraticViscosity)
   double x_end[2];
   for (int k = 0; k < 2; k++) {
     Lmp l;
-    l.cmd(ssph_test::two_spheres(A, 0.5, 150.0, 0.0) +
-          styles(ice_file("ssph_test_beta.ssph", 6e5, 600.0, 6000.0, 2.0 * k), "extreme") + probes +
-          "variable mleft equal mass(left)\nvariable xl equal xcm(left,x)");
+    l.cmd(collide(150.0, ice_file("ssph_test_beta.ssph", 6e5, 600.0, 6000.0, 2.0 * k), "extreme") +
+          "variable xl equal xcm(left,x)");
     run_until(l, 1.25 / 150.0, l.variable("mleft") * 150.0);
     x_end[k] = l.variable("xl");
   }
@@ -184,8 +188,7 @@ TEST(Extremes, StrengthLimits)
 {
   {
     Lmp l;
-    l.cmd(ssph_test::two_spheres(A, 0.5, 10.0, 0.0) + styles(ice_file("ssph_test_weak.ssph", 6e5, 1e-3, 6000.0), "extreme") +
-          probes + "variable mleft equal mass(left)");
+    l.cmd(collide(10.0, ice_file("ssph_test_weak.ssph", 6e5, 1e-3, 6000.0), "extreme"));
     l.cmd("run 0 post no");
     // until the first particle is solid, then 200 steps more
     while (l.variable("r0max") < 1000.0 && l.time() < 0.5) l.cmd("run 20 post no");
@@ -198,8 +201,7 @@ TEST(Extremes, StrengthLimits)
   }
   {
     Lmp l;
-    l.cmd(ssph_test::two_spheres(A, 0.5, 10.0, 0.0) +
-          styles(ice_file("ssph_test_strong.ssph", 6e5, 6e4, 6e4), "extreme") + probes + "variable mleft equal mass(left)");
+    l.cmd(collide(10.0, ice_file("ssph_test_strong.ssph", 6e5, 6e4, 6e4), "extreme"));
     const Extremes e = run_until(l, 0.06, l.variable("mleft") * 10.0);
     std::printf("Sigma0 = T0 = 6e4 Pa: largest density %.4f, rho0' up to %.4f kg/m^3, momentum drift %.2g\n",
                 e.rho_max, e.rho0p_max, e.p_drift);

@@ -21,8 +21,9 @@ const std::string ICE = SSPH_POTENTIALS "/ice.ssph";
 
 
 // The block of examples/porous_compression, reduced: 11 layers of the paper's
-// ice between a fixed and a moving piston, periodic laterally.
-std::string block(double vp)
+// ice between a fixed and a moving piston, periodic laterally; `coeff` the
+// material file and the materials of block and pistons.
+std::string block(double vp, const std::string &coeff = ICE + " ice ice_plastic")
 {
   char buf[4096];
   std::snprintf(buf, sizeof(buf),
@@ -36,7 +37,7 @@ std::string block(double vp)
                 "region pr block $(10.9*v_dx) $(13.1*v_dx) INF INF INF INF units box\n"
                 "create_atoms 1 region blk\ncreate_atoms 2 region pl\ncreate_atoms 2 region pr\n"
                 "mass * $(100.0*v_dx^3)\ngroup block type 1\ngroup right region pr\n"
-                "pair_style ssph\npair_coeff * * %s ice ice_plastic h 0.065\n"
+                "pair_style ssph\npair_coeff * * %s h 0.065\n"
                 "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
                 "fix state block ssph\nfix yield block ssph/vonmises\ntimestep 1.0e-4\n"
                 "fix push right move linear -%g 0 0 units box\n"
@@ -49,8 +50,16 @@ std::string block(double vp)
                 "variable rho equal c_rho\nvariable p equal c_p\nvariable rho0p equal c_rho0p\n"
                 "variable bmax equal c_bmax\n"
                 "thermo_style custom step c_rho v_rhogeo c_p v_sig c_rho0p c_bmax\n",
-                ICE.c_str(), vp);
+                coeff.c_str(), vp);
   return buf;
+}
+
+// The block's styles again after read_restart of `file` (the porous materials)
+std::string block_after_restart(const std::string &file)
+{
+  return "read_restart " + file + "\npair_style ssph\npair_coeff * * " + ICE + " ice ice_plastic h 0.065\n"
+         "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
+         "fix state block ssph\nfix yield block ssph/vonmises\n";
 }
 
 }    // namespace
@@ -239,15 +248,8 @@ TEST(Porous, RestartKeepsHistory)
     l.cmd(block(0.2) + "run 750 post no\nwrite_restart " + file);
   }
   Lmp l;
-  char buf[1024];
-  std::snprintf(buf, sizeof(buf),
-                "read_restart %s\npair_style ssph\npair_coeff * * %s ice ice_plastic h 0.065\n"
-                "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
-                "fix state block ssph\nfix yield block ssph/vonmises\n"
-                "fix push right move linear -0.2 0 0 units box\n"
-                "compute h block ssph/atom rho0p wplastic rho\nrun 750 post no",
-                file.c_str(), ICE.c_str());
-  l.cmd(buf);
+  l.cmd(block_after_restart(file) + "fix push right move linear -0.2 0 0 units box\n"
+        "compute h block ssph/atom rho0p wplastic rho\nrun 750 post no");
   const auto h = l.gather("c_h", 3);
   double d = 0.0, wmax = 0.0, r0 = 0.0;
   for (std::size_t i = 0; i < h.size(); i++) {
@@ -403,21 +405,12 @@ TEST(Porous, HistoryTravelsOnlyWithAPorousEos)
   }
   {
     Lmp l;
-    std::string scene = block(0.2);
-    scene.replace(scene.find(ICE + " ice ice_plastic"), ICE.size() + 16, elastic + " ice_elastic ice_elastic");
-    l.cmd(scene + "run 50 post no\nwrite_restart " + file);
+    l.cmd(block(0.2, elastic + " ice_elastic ice_elastic") + "run 50 post no\nwrite_restart " + file);
     const auto [size, max] = record(l);
     EXPECT_EQ(size, max - 4);
   }
   Lmp l;
-  char buf[1024];
-  std::snprintf(buf, sizeof(buf),
-                "read_restart %s\npair_style ssph\npair_coeff * * %s ice ice_plastic h 0.065\n"
-                "neighbor 0.015 bin\nneigh_modify every 1 delay 0 check yes\n"
-                "fix state block ssph\nfix yield block ssph/vonmises\n"
-                "compute h block ssph/atom rho0p branch rho\nrun 0 post no",
-                file.c_str(), ICE.c_str());
-  l.cmd(buf);
+  l.cmd(block_after_restart(file) + "compute h block ssph/atom rho0p branch rho\nrun 0 post no");
   const auto h0 = l.gather("c_h", 3);
   int elastic_at_rho0 = 0, compacted = 0, other = 0;
   for (std::size_t i = 0; i < h0.size(); i += 3) {
