@@ -146,7 +146,7 @@ def reasons(docdir):
         return report_template.sections(f.read(), lookup)
 
 
-def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=0):
+def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=0, threads=1):
     name = case["name"]
     d = os.path.join(outdir, name)
     summary = os.path.join(d, name + ".json")
@@ -178,7 +178,9 @@ def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=
             extra["resume"] = os.path.basename(resume)
             print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
         t0 = time.time()
-        r = lmp_runner.run(script, dict(variables, **extra), cwd=d, np_=np_, lmp=lmp, log=log)
+        # threads: "package omp N" (-pk omp N), as in bench/performance
+        r = lmp_runner.run(script, dict(variables, **extra), cwd=d, np_=np_, lmp=lmp, log=log, threads=threads,
+                           extra=["-pk", "omp", str(threads)] if threads > 1 else [])
         if r.returncode == 0:
             break
         unreadable = False

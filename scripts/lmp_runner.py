@@ -55,15 +55,16 @@ def environment(threads=1):
 
 
 def run(script, variables=None, cwd=".", np_=1, lmp=None, log="log.lammps", screen="none", threads=1,
-        capture=False, stdout=None, extra=()):
-    """Runs LAMMPS; returns the CompletedProcess (stdout captured as text if capture)."""
+        capture=False, stdout=None, extra=(), timeout=None):
+    """Runs LAMMPS; returns the CompletedProcess (stdout captured as text if capture).
+    With timeout (seconds) a run still going then is killed: subprocess.TimeoutExpired."""
     args = command(script, variables, np_, lmp, log, screen, extra)
     kw = dict(cwd=cwd, env=environment(threads))
     if capture:
         kw.update(capture_output=True, text=True)
     elif stdout is not None:
         kw.update(stdout=stdout, stderr=subprocess.STDOUT)
-    return subprocess.run(args, **kw)
+    return subprocess.run(args, timeout=timeout, **kw)
 
 
 _LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -77,6 +78,14 @@ def loop_time(text):
     if not m:
         return None
     return float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))
+
+
+def loop_totals(text):
+    """(seconds, procs, steps, atoms) summed over every "Loop time of" line (atoms: the most), or None"""
+    rows = [(float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))) for m in _LOOP.finditer(text)]
+    if not rows:
+        return None
+    return sum(r[0] for r in rows), rows[-1][1], sum(r[2] for r in rows), max(r[3] for r in rows)
 
 
 def loop_time_of_log(path):

@@ -21,8 +21,8 @@ def _range(fmt):
     return f
 
 
-FORMATS = {"pct": lambda x: f"{100 * x:+.1f} %", "pct0": lambda x: f"{100 * x:.0f} %", "pct1": lambda x: f"{100 * x:.1f} %",
-           "f0": lambda x: f"{x:.0f}", "f2": lambda x: f"{x:.2f}", "f3": lambda x: f"{x:.3f}",
+FORMATS = {"pct": lambda x: f"{100 * x:+.1f} %", "pct0": lambda x: f"{100 * x:.0f} %", "pct1": lambda x: f"{100 * x:.1f} %", "pct2": lambda x: f"{100 * x:.2f} %",
+           "f0": lambda x: f"{x:.0f}", "f1": lambda x: f"{x:.1f}", "f2": lambda x: f"{x:.2f}", "f3": lambda x: f"{x:.3f}",
            "f4": lambda x: f"{x:.4f}", "g3": lambda x: f"{x:.3g}", "g4": lambda x: f"{x:.4g}",
            "e1": lambda x: f"{x:.1e}", "pieces": lambda c: f"{c[0]} + {c[1]}", "text": str,
            "range0": _range(".0f"), "range1": _range(".1f"), "range2": _range(".2f")}

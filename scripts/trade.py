@@ -1,0 +1,820 @@
+#!/usr/bin/python3
+"""The speed/accuracy trade: run every problem under every numerical choice and write doc/trade.md.
+
+    scripts/trade.py [--jobs 2] [--out runs/trade] [--report doc/trade.md] [--match REGEX]
+                     [--quick] [--report-only] [--lmp build/lmp-ssph]
+
+Each problem (a scene of examples/ with a known or converged answer) is run
+at its base setting and once per choice changed alone from it: resolution,
+correction, viscosity, von Mises form, artificial stress, h factor, Courant
+factor, ranks and threads; SMD's styles where the scene has an SMD version.
+A run is kept in <out>/<run>/ with its variables; it runs again only when
+its variables change (or its folder is deleted).  --jobs N runs N one-rank
+runs at a time (one per core); the runs on two cores (2 ranks, 2 threads)
+and one one-rank run for comparison run afterwards, alone.  Progress: one
+line per run.  Cost = CPU-seconds to the answer (the loop time of the run
+times ranks times threads) and particle-steps per second.  --quick runs a
+reduced grid (the test suite's) and writes its report beside the runs.
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.dirname(here)
+sys.path.insert(0, here)
+import campaign  # noqa: E402
+import lmp_runner  # noqa: E402
+import report_template  # noqa: E402
+import validation  # noqa: E402
+
+EX = os.path.join(top, "examples")
+DOC = os.path.join(top, "doc")
+_ICE_C0 = math.sqrt(6.0e5 / 100.0)    # potentials/ice.ssph: K0 = 6e5 Pa, rho0 = 100 kg/m^3
+# a scene that breaks may go on at a collapsing step: stopped after CAP seconds
+# (1.5 x the longest scene of the grid, the finest rings: 380 s)
+CAP = 600
+# the lattice constant of each collision resolution (examples/collisions/in.collision)
+COLLISION_A = {"quick": 0.2235, "paper": 0.1134, "fine": 0.0571}
+
+
+# ---------------------------------------------------------------- the runs
+
+def _run(name, family, script, var, axis, value, label, code="ssph", np_=1, threads=1, kind="lammps", **more):
+    return dict(dict(name=name, family=family, script=script, var=var, axis=axis, value=value, label=label,
+                     code=code, np=np_, threads=threads, kind=kind), **more)
+
+
+def family(fam, script, base, axes, spacing, smd=(), extra=()):
+    """the base run of a family and one run per (axis, value, variables changed, label) changed alone"""
+    runs = [_run(f"{fam}_base", fam, script, dict(base), "base", None, "base", spacing=spacing(base))]
+    for axis, value, change, label in list(axes) + list(extra):
+        var = dict(base, **change)
+        runs.append(_run(f"{fam}_{axis}_{value}", fam, script, var, axis, value, label, spacing=spacing(var)))
+    for name, sscript, var, label in smd:
+        runs.append(_run(f"{fam}_smd_{name}", fam, sscript, var, "smd", name, label, code="smd",
+                         spacing=spacing(dict(base, **var))))
+    return runs
+
+
+def common_axes(corr=("off", "rates", "consistent", "angular"), visc=("off", "standard", "switched"), base=None,
+                hkey="hfac", cflkey="cfl", cfl=True):
+    """correction, viscosity, h factor, Courant factor: every value but the base's"""
+    ax = [("corr", c, dict(corr=c), f"correction {c}") for c in corr if c != base["corr"]]
+    ax += [("visc", v, dict(av=v), f"viscosity {v}") for v in visc if v != base["av"]]
+    ax += [("hfac", f, {hkey: f}, f"h factor {f}") for f in (1.2, 1.6)]
+    if cfl:
+        ax += [("cfl", c, {cflkey: c}, f"Courant {c}") for c in (0.1, 0.5)]
+    return ax
+
+
+def res_axis(key, values, fmt):
+    return [("res", v, {key: v}, fmt(v)) for v in values]
+
+
+PAPER_RUN = ("paper", "choices", dict(corr="rates", av="switched", aseps=0), "the paper's choices")
+
+
+def runs_of(quick):
+    R = []
+    waves = os.path.join(EX, "elastic_waves", "in.elastic_waves")
+    for kind in ("p", "bar"):
+        if quick and kind == "p":
+            continue
+        # the bar's width (0.008 m, half the pulse's) stays at every spacing; the P wave's cross-section is periodic
+        across = (lambda dx: 4) if kind == "p" else (lambda dx: round(0.008 / dx))
+        dx0 = 0.004 if quick else 0.002
+        base = dict(kind=kind, n=across(dx0), corr="rates", av="switched", dx=dx0, hfac=1.3, cfl=0.3)
+        axes = [("res", dx, dict(dx=dx, n=across(dx)), f"pulse width / dx = {0.016 / dx:.0f}")
+                for dx in ((0.002,) if quick else (0.004, 0.001))]
+        axes += ([("corr", "off", dict(corr="off"), "correction off")] if quick else common_axes(base=base))
+        smd = [] if quick else [("tlsph", os.path.join(EX, "elastic_waves", "in.elastic_waves_smd"),
+                                 dict(kind=kind, n=4), "SMD smd/tlsph")]
+        R += family(f"wave_{kind}", waves, base, axes, lambda v: v["dx"], smd)
+    plate = os.path.join(EX, "oscillating_plate", "in.oscillating_plate")
+    if not quick:
+        base = dict(dx=0.002, vf=0.05, tend=0.6, corr="consistent", av="standard", aseps=0.3, hfac=1.3, cfl=0.3)
+        axes = res_axis("dx", (0.004,), lambda v: f"H/dx = {0.02 / v:.0f}")
+        axes += common_axes(visc=("standard", "switched"), base=base)
+        axes += [("stress", 0, dict(aseps=0), "artificial stress off"), PAPER_RUN]
+        smd = [(f"tlsph_dx{dx}", os.path.join(EX, "oscillating_plate", "in.oscillating_plate_smd"),
+                dict(dx=dx, vf=0.05, tend=0.6), f"SMD smd/tlsph, H/dx = {0.02 / dx:.0f}") for dx in (0.004, 0.002)]
+        R += family("plate", plate, base, axes, lambda v: v["dx"], smd)
+        # H/dx = 20 takes 17 minutes: its run of the validation campaign (doc/validation.md)
+        R.append(_run("plate_res_0.001", "plate", plate, dict(base, dx=0.001), "res", 0.001, "H/dx = 20",
+                      kind="reused", spacing=0.001, source=("validation", "plate_dx0.001_vf0.05")))
+    spin = os.path.join(EX, "rotating_body", "in.rotating_body")
+    base = dict(corr="rates", av="switched", a=0.2 if quick else 0.14, hfac=1.3, cfl=0.3)
+    axes = res_axis("a", (0.28,) if quick else (0.2, 0.1), lambda v: f"lattice {v} m")
+    axes += [("cfl", 0.5, dict(cfl=0.5), "Courant 0.5")] if quick else common_axes(base=base)
+    smd = [] if quick else [(m, os.path.join(EX, "rotating_body", "in.rotating_body_smd"), dict(model=m), lab)
+                            for m, lab in (("ulsph_corr", "SMD smd/ulsph *GRADIENT_CORRECTION"),
+                                           ("ulsph_nocorr", "SMD smd/ulsph *NO_GRADIENT_CORRECTION"),
+                                           ("tlsph", "SMD smd/tlsph"))]
+    R += family("spin", spin, base, axes, lambda v: v["a"], smd)
+    if not quick:
+        spheres = os.path.join(EX, "elastic_collision", "in.elastic_collision")
+        base = dict(a=0.15, R=0.5, v=5.0, corr="rates", av="switched", hfac=1.3, cfl=0.3, nsteps=10 ** 7, tend=0.77)
+        axes = res_axis("a", (0.2, 0.1), lambda v: f"lattice {v} m") + common_axes(base=base)
+        R += family("spheres", spheres, base, axes, lambda v: v["a"])
+        rings = os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d")
+        base = dict(dx=0.075, corr="off", av="standard", aseps=0.3, hfac=1.3, cfl=0.3, nsteps=10 ** 7, tend=200)
+        axes = res_axis("dx", (0.15, 0.0375), lambda v: f"dx = {v}")
+        axes += common_axes(visc=("standard", "switched"), base=base)
+        axes += [("stress", 0, dict(aseps=0), "artificial stress off"), PAPER_RUN]
+        smd = [(f"tlsph_dx{dx}", os.path.join(EX, "rubber_rings_2d", "in.rubber_rings_2d_smd"),
+                dict(dx=dx, nsteps=10 ** 7), f"SMD smd/tlsph + smd/hertz, dx = {dx}") for dx in (0.15, 0.075)]
+        R += family("rings", rings, base, axes, lambda v: v["dx"], smd)
+    porous = os.path.join(EX, "porous_compression", "in.porous_compression")
+
+    def porous_var(dx, cfl=0.3, hfac=1.3):
+        # block 0.6 m long at every spacing; the fixed step of the piston's fix move
+        # from the Courant factor and the sound speed at the initial density
+        return dict(dx=dx, layers=round(0.6 / dx), hfac=hfac, dt=cfl * hfac * dx / _ICE_C0, unload=0)
+    base = dict(porous_var(0.1 if quick else 0.05), corr="angular", av="switched", form="benz")
+    axes = [("res", dx, porous_var(dx), f"dx = {dx} m") for dx in ((0.2, 0.05) if quick else (0.1, 0.025))]
+    if quick:
+        axes.append(("form", "radial", dict(form="radial"), "von Mises radial"))
+    else:
+        axes += common_axes(base=base, cfl=False)[:-2]    # (h: below, with its step)
+        axes += [("hfac", f, porous_var(base["dx"], hfac=f), f"h factor {f}") for f in (1.2, 1.6)]
+        axes += [("cfl", c, porous_var(base["dx"], cfl=c), f"Courant {c}") for c in (0.1, 0.5)]
+        axes.append(("form", "radial", dict(form="radial"), "von Mises radial"))
+    R += family("porous", porous, base, axes, lambda v: v["dx"])
+    if not quick:
+        for coll in ("A_b0.0", "A_b0.8"):
+            R += collision_runs(coll)
+    return R
+
+
+def collision_runs(coll):
+    """the paper's head-on and b = 0.8 collisions (campaign series A): the paper's
+    choices at quick resolution, each choice changed alone, the paper's resolution,
+    the fine run of the resolution campaign, ranks and threads"""
+    case = [c for c in campaign.SERIES["A"] if c["name"] == coll][0]
+    fam = "coll_" + coll
+    base = dict(res="quick", correction="rates", viscosity="switched", form="benz", hfac=1.3, cfl=0.3)
+    axes = [("res", "paper", dict(res="paper"), "paper resolution")]
+    axes += [("corr", c, dict(correction=c), f"correction {c}") for c in ("off", "consistent", "angular")]
+    axes += [("visc", v, dict(viscosity=v), f"viscosity {v}") for v in ("off", "standard")]
+    axes += [("form", "radial", dict(form="radial"), "von Mises radial")]
+    axes += [("hfac", f, dict(hfac=f), f"h factor {f}") for f in (1.2, 1.6)]
+    axes += [("cfl", c, dict(cfl=c), f"Courant {c}") for c in (0.1, 0.5)]
+    runs = family(fam, None, base, axes, lambda v: COLLISION_A[v["res"]])
+    if coll == "A_b0.0":    # costs on two cores, and the base alone on one (the others ran beside a run)
+        runs += [_run(f"{fam}_par_{k}", fam, None, dict(base), "parallel", k, lab, np_=n, threads=t,
+                      spacing=COLLISION_A["quick"], solo=True)
+                 for k, lab, n, t in (("alone", "1 rank alone", 1, 1), ("ranks2", "2 MPI ranks", 2, 1),
+                                      ("threads2", "1 rank x 2 threads", 1, 2))]
+    runs.append(_run(f"{fam}_res_fine", fam, None, dict(base, res="fine"), "res", "fine", "fine resolution",
+                     kind="reused", spacing=COLLISION_A["fine"], source=("fine", coll)))
+    for r in runs:
+        if r["kind"] == "lammps":
+            r.update(kind="collision", case=dict(case, name=r["name"], **{k: v for k, v in r["var"].items()
+                                                                          if k != "res"}))
+    return runs
+
+
+# ---------------------------------------------------------------- running
+
+def _costs(rec, text):
+    lt = lmp_runner.loop_totals(text) if text else None
+    if lt:
+        secs, procs, steps, atoms = lt
+        # (LAMMPS counts ranks x threads as its "procs")
+        rec.update(loop_seconds=secs, steps=steps, atoms=atoms, cpu_seconds=secs * procs,
+                   pss=steps * atoms / secs if secs > 0 else float("nan"))
+    return rec
+
+
+def run_key(r):
+    """what a run's record must match to be reused"""
+    return dict(var=r["var"], np=r["np"], threads=r["threads"],
+                script=os.path.relpath(r["script"], top) if r["script"] else None)
+
+
+def cached_record(r, outdir):
+    f = os.path.join(outdir, r["name"], "trade.json")
+    if os.path.exists(f):
+        with open(f) as fh:
+            rec = json.load(fh)
+        if rec.get("key") == run_key(r):
+            return rec
+    return None
+
+
+def log_text(r, outdir):
+    d = os.path.join(outdir, r["name"])
+    log = os.path.join(d, r["name"] + ".log") if r["kind"] == "collision" else os.path.join(d, "log.lammps")
+    if not os.path.exists(log):
+        return ""
+    with open(log) as f:
+        return f.read()
+
+
+def execute(r, outdir, lmp):
+    """runs r unless its folder holds a record of the same variables; returns (record, cached)"""
+    rec = cached_record(r, outdir)
+    if rec:    # (the costs again from the log: how they are counted may have changed)
+        return _costs(rec, log_text(r, outdir)), True
+    d = os.path.join(outdir, r["name"])
+    f = os.path.join(d, "trade.json")
+    key = run_key(r)
+    if os.path.isdir(d):
+        shutil.rmtree(d)
+    os.makedirs(d)
+    rec = dict(key=key, name=r["name"], threads=r["threads"], status="ok")
+    t0 = time.time()
+    if r["kind"] == "collision":
+        try:
+            campaign.run(r["case"], r["var"]["res"], r["np"], outdir, 1.0, lmp, threads=r["threads"])
+        except SystemExit as e:    # (the campaign stops on a failed run; here it is a result)
+            rec.update(status="failed", message=str(e))
+    else:
+        with open(os.path.join(d, "screen.out"), "w") as out:
+            extra = ["-pk", "omp", str(r["threads"])] if r["threads"] > 1 else []
+            try:
+                p = lmp_runner.run(r["script"], dict({"name": r["name"]}, **r["var"]), cwd=d, np_=r["np"],
+                                   threads=r["threads"], lmp=lmp, stdout=out, extra=extra, timeout=CAP)
+                if p.returncode != 0:
+                    rec.update(status="failed", message=f"exit {p.returncode}")
+            except subprocess.TimeoutExpired:
+                rec.update(status="failed", message=f"no answer within {CAP} s (stopped)")
+    rec["wall"] = time.time() - t0
+    text = log_text(r, outdir)
+    error = re.search(r"^ERROR.*", text, re.M)    # (not the script's echo of an ERROR text)
+    if error:
+        rec.update(status="failed", message=error.group(0))
+    _costs(rec, text)
+    if "cpu_seconds" not in rec:    # (a run stopped by an error: its cost to the stop)
+        rec["cpu_seconds"] = rec["wall"] * r["np"] * r["threads"]
+    with open(f, "w") as fh:
+        json.dump(rec, fh, indent=1)
+    return rec, False
+
+
+def reused(r):
+    """a long run of another campaign: its result and cost as that campaign measured them"""
+    where, name = r["source"]
+    rec = dict(name=r["name"], threads=1, status="ok", reused=True)
+    if where == "validation":
+        with open(os.path.join(DOC, "validation", "summary.json")) as f:
+            s = json.load(f)[name]
+        rec.update(summary=s, loop_seconds=s["secs"], steps=s["steps"], cpu_seconds=s["secs"], pss=s["pss"],
+                   note="from the validation campaign (doc/validation.md), one rank beside other work")
+    else:
+        with open(os.path.join(DOC, "results_fine", name + ".json")) as f:
+            s = json.load(f)
+        with open(os.path.join(DOC, "results_fine", name + ".resume.log")) as f:
+            text = f.read()
+        secs, procs, steps, atoms = lmp_runner.loop_totals(text)
+        total = int(re.findall(r"met on step (\d+)", text)[-1])
+        # the run was resumed once: the first part's loop time is not in its log;
+        # its cost is the resumed part's rate over all the run's steps
+        rec.update(summary=s, loop_seconds=secs * total / steps, steps=total, atoms=atoms,
+                   cpu_seconds=procs * secs * total / steps, pss=steps * atoms / secs,
+                   note=f"from the resolution campaign (doc/results_fine.md; older code, {procs} ranks beside other "
+                        "work, the resumed part's rate over all steps; the current code ran the fine head-on in "
+                        "4602 s on 2 ranks, doc/performance.md)")
+    return rec
+
+
+# ---------------------------------------------------------------- the answers
+
+def _collision(d, name):
+    with open(os.path.join(d, name + ".json")) as f:
+        return json.load(f)
+
+
+def summary(r, rec, outdir):
+    """the scene's analysis of a finished run (None if it failed)"""
+    if rec["status"] != "ok":
+        return None
+    if r["kind"] == "reused":
+        return rec["summary"]
+    d, n, fam = os.path.join(outdir, r["name"]), r["name"], r["family"]
+    if fam.startswith("coll_"):
+        return _collision(d, n)
+    if fam.startswith("wave_"):
+        return validation.analyse_wave(d, n, r["var"]["kind"])
+    if fam == "plate":
+        return validation.analyse_plate(d, n)
+    if fam == "spin":
+        return validation.analyse_spin(d, n)
+    if fam == "spheres":
+        e = np.loadtxt(os.path.join(d, n + ".e.dat"))
+        drift = (e[:, 4] - e[0, 4]) / e[0, 4]
+        return dict(energy_drift_max=float(drift[np.argmax(np.abs(drift))]), vrel=float(e[-1, 5]))
+    if fam == "rings":    # (SMD's version writes the same columns)
+        return validation.analyse_rings(d, n)
+    if fam == "porous":
+        return analyse_porous(d)
+    raise ValueError(fam)
+
+
+def analyse_porous(d):
+    """the block's mean pressure against Sigma(mean density) while it is loaded,
+    once the compaction front has crossed it (mean density above 1.05 rho0)"""
+    a = np.loadtxt(os.path.join(d, "compression.dat"))
+    rho, p, sig = a[:, 1], a[:, 3], a[:, 4]
+    m = (a[:, 6] == 1) & (rho > 105.0)
+    dev = (p[m] - sig[m]) / sig[m]
+    return dict(rms_dev=float(np.sqrt(np.mean(dev ** 2))), rho_end=float(rho[m][-1]), points=int(m.sum()))
+
+
+def _rel(v, ref):
+    return abs(v / ref - 1.0)
+
+
+# problem -> (family, title, reference, [(metric, label, error(summary, reference summary), against the
+# reference run (else analytic))], reference run)
+PROBLEMS = [
+    ("wave_p", "wave_p", "P-wave speed", f"analytic c_L = {validation.C_P:.1f} m/s",
+     [("speed", "P-wave speed", lambda s, ref: abs(s["rel"]), False)], None),
+    ("wave_bar", "wave_bar", "bar-wave speed", f"analytic c_0 = {validation.C_BAR:.1f} m/s",
+     [("speed", "bar-wave speed", lambda s, ref: abs(s["rel"]), False)], None),
+    ("plate", "plate", "oscillating plate: period", f"thin-plate theory {validation.PLATE_PERIOD:.4f} s",
+     [("period", "period", lambda s, ref: abs(s["period_rel"]) if not s["broke"] else None, False)], None),
+    # (an elastic sphere's kinetic energy is not conserved: at fixed L it changes by
+    # -2 dR/R as the sphere breathes under its centrifugal load, rho w^2 R^2 / K ~ 4e-3)
+    ("spin", "spin", "spinning sphere: angular momentum and kinetic energy",
+     "exact conservation of L; the kinetic energy's change over a revolution of the finest run (lattice 0.1 m)",
+     [("L", "angular momentum abs(dL)/L", lambda s, ref: s["dL"], False),
+      ("KE", "KE change vs finest", lambda s, ref: _rel(s["KE_change"], ref["KE_change"]), True)], "spin_res_0.1"),
+    ("spheres", "spheres", "two elastic spheres ringing: total energy", "exact conservation",
+     [("energy", "total energy, max abs(dE)/E0", lambda s, ref: abs(s["energy_drift_max"]), False)], None),
+    # (our finest rings, dx = 0.0375, fracture: no converged restitution of ours; SMD's
+    # total-Lagrangian rings do not, and close their energy budget to 4e-4)
+    ("rings", "rings", "2D rubber rings: energy budget and restitution",
+     "exact conservation; restitution of SMD's smd/tlsph rings at dx = 0.075",
+     [("energy", "energy budget, max abs(dE)/E0", lambda s, ref: abs(s["energy_drift_max"]), False),
+      ("restitution", "restitution vs SMD's",
+       lambda s, ref: _rel(s["restitution"], ref["restitution"]) if s["restitution"] > 0 else 1.0, True)],
+     "rings_smd_tlsph_dx0.075"),
+    ("porous", "porous", "porous block: p(rho) against Sigma(rho)", "Sigma(rho) = Sigma0 (rho/rho0)^6 (analytic)",
+     [("p", "rms of (p - Sigma)/Sigma", lambda s, ref: s["rms_dev"], False)], None),
+]
+for _c, _t in (("A_b0.0", "head-on collision (A, b = 0)"), ("A_b0.8", "collision A, b = 0.8")):
+    PROBLEMS.append((f"coll_{_c}", f"coll_{_c}", _t, "the fine run (179 974 particles)",
+                     [("Q", "Q", lambda s, ref: _rel(s["Q_end"], ref["Q_end"]), True),
+                      ("rho", "remnant density", lambda s, ref: _rel(s["rho_mean_remnants"], ref["rho_mean_remnants"]),
+                       True),
+                      ("mass", "largest remnant's mass",
+                       lambda s, ref: _rel(s["remnants"][0]["mass_fraction"], ref["remnants"][0]["mass_fraction"]),
+                       True)],
+                     f"coll_{_c}_res_fine"))
+
+# the paper's choices (Schaefer et al. 2007): correction rates, switched
+# viscosity, von Mises after Benz (1995), h = 1.3 nn, no artificial stress;
+# with the campaign's step (Courant 0.3), at any resolution
+PAPER = dict(corr="rates", av="switched", form="benz", hfac=1.3, aseps=0, cfl=0.3)
+_COLLISION_KEYS = dict(corr="correction", av="viscosity")
+
+
+def is_paper(r):
+    if r["code"] != "ssph" or r["axis"] == "parallel":
+        return False
+    v = r["var"]
+    if "dt" in v:    # (the porous block's fixed step: Courant 0.3 at dx)
+        v = dict(v, cfl=round(v["dt"] * _ICE_C0 / (v["hfac"] * v["dx"]), 6))
+    return all(v.get(_COLLISION_KEYS.get(k, k) if r["family"].startswith("coll_") else k, want) == want
+               for k, want in PAPER.items())
+
+
+# ---------------------------------------------------------------- the trade
+
+def pareto(points):
+    """indices of the points (cost, error) no other point beats on both (<= on both, < on one)"""
+    front = []
+    for i, (c, e) in enumerate(points):
+        if not any((c2 <= c and e2 <= e) and (c2 < c or e2 < e) for j, (c2, e2) in enumerate(points) if j != i):
+            front.append(i)
+    return sorted(front, key=lambda i: points[i][0])
+
+
+def observed_order(h, values, exact=None):
+    """the order p of error ~ h^p: with an exact answer, the least-squares slope of
+    log |error| on log h; without one, from three resolutions (Richardson):
+    p = log(|f1 - f2| / |f2 - f3|) / log(h1 / h2), h1 > h2 > h3"""
+    h, values = np.asarray(h, float), np.asarray(values, float)
+    o = np.argsort(-h)
+    h, values = h[o], values[o]
+    if exact is not None:
+        err = np.abs(values - exact)
+        ok = err > 0
+        if ok.sum() < 2:
+            return None
+        return float(np.polyfit(np.log(h[ok]), np.log(err[ok]), 1)[0])
+    if len(h) < 3:
+        return None
+    d1, d2 = abs(values[0] - values[1]), abs(values[1] - values[2])
+    if d1 == 0 or d2 == 0:
+        return None
+    return float(math.log(d1 / d2) / math.log(h[0] / h[1]))
+
+
+def cheapest_within(points, bound):
+    """(index) of the cheapest point with error <= bound, or None"""
+    ok = [i for i, (c, e) in enumerate(points) if e <= bound]
+    return min(ok, key=lambda i: points[i][0]) if ok else None
+
+
+def evaluate(runs, records, outdir):
+    """per problem and metric: the points (run, cost, error), the front, the order"""
+    S = {r["name"]: summary(r, records[r["name"]], outdir) for r in runs}
+    byname = {r["name"]: r for r in runs}
+    out = {}
+    for key, fam, title, reference, metrics, refrun in PROBLEMS:
+        members = [r for r in runs if r["family"] == fam]
+        if not members:
+            continue
+        ref = S.get(refrun) if refrun else None
+        if ref is None:    # (no reference run: the analytic metrics only)
+            metrics = [m for m in metrics if not m[3]]
+            if not metrics:
+                continue
+        P = {}
+        for mkey, mlabel, err, converged in metrics:
+            pts = []
+            for r in members:
+                s, rec = S[r["name"]], records[r["name"]]
+                e = err(s, ref) if s is not None else None
+                if converged and r["name"] == refrun:
+                    e = None    # the reference itself
+                pts.append(dict(run=r["name"], label=r["label"], axis=r["axis"], code=r["code"], choice=choice(r, members),
+                                cost=rec.get("cpu_seconds"), pss=rec.get("pss"), error=e, status=rec["status"],
+                                value=metric_value(mkey, s) if converged and s is not None else None,
+                                paper=is_paper(r), reused=bool(rec.get("reused"))))
+            valid = [p for p in pts if p["error"] is not None and p["cost"]]
+            front = pareto([(p["cost"], max(p["error"], 1e-12)) for p in valid])
+            for i in front:
+                valid[i]["front"] = True
+            # the order in h of the base choices' resolution series
+            series = [r for r in members if r["axis"] in ("base", "res") and S[r["name"]] is not None]
+            h = [r["spacing"] for r in series]
+            if converged:
+                vals = [metric_value(mkey, S[r["name"]]) for r in series]
+                order = observed_order(h, vals) if None not in vals else None
+            else:
+                errs = [err(S[r["name"]], None) for r in series]
+                order = observed_order([x for x, e in zip(h, errs) if e is not None],
+                                       [e for e in errs if e is not None], exact=0.0)
+            P[mkey] = dict(label=mlabel, points=pts, order=order, converged=converged,
+                           series=[(r["spacing"], 0.0 if converged and r["name"] == refrun else err(S[r["name"]], ref))
+                                   for r in series])
+        out[key] = dict(title=title, reference=reference, metrics=P, refrun=refrun,
+                        refcost=records[refrun].get("cpu_seconds") if ref is not None else None)
+    return out, S, byname
+
+
+def choice(r, members):
+    """the choice a run makes, named alike in every problem (the tally of choices)"""
+    if r["axis"] == "smd":
+        return "SMD (any)"
+    if r["axis"] == "res":
+        base = [m for m in members if m["axis"] == "base"][0]["spacing"]
+        return "coarser resolution" if r["spacing"] > base else "finer resolution"
+    if r["axis"] == "hfac":
+        return f"h factor {r['value']}"
+    return r["label"]
+
+
+def metric_value(mkey, s):
+    """the raw answer of a metric with a converged (not analytic) reference"""
+    return {"restitution": lambda: s["restitution"], "Q": lambda: s["Q_end"], "KE": lambda: s["KE_change"],
+            "rho": lambda: s["rho_mean_remnants"], "mass": lambda: s["remnants"][0]["mass_fraction"]}[mkey]()
+
+
+# ---------------------------------------------------------------- report
+
+AXIS_STYLE = {"base": ("*", "k"), "res": ("o", "tab:blue"), "corr": ("s", "tab:orange"), "visc": ("^", "tab:green"),
+              "hfac": ("v", "tab:red"), "cfl": ("D", "tab:purple"), "form": ("P", "tab:brown"),
+              "stress": ("X", "tab:pink"), "paper": ("p", "gold"), "parallel": ("h", "tab:olive"), "smd": ("o", "0.5")}
+FLOOR = 1e-7    # errors below this (or exactly zero) are drawn at it
+
+
+def plots(E, picdir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    files = {}
+    for key, P in E.items():
+        ms = P["metrics"]
+        fig, axs = plt.subplots(1, len(ms), figsize=(5.2 * len(ms), 4.2), squeeze=False)
+        for ax, (mkey, M) in zip(axs[0], ms.items()):
+            seen = set()
+            for p in M["points"]:
+                if p["cost"] is None or p["run"] == P["refrun"]:
+                    continue
+                mk, col = AXIS_STYLE[p["axis"]]
+                failed = p["error"] is None
+                y = 1.0 if failed else max(p["error"], FLOOR)
+                lab = None if p["axis"] in seen else ("SMD" if p["axis"] == "smd" else p["axis"])
+                seen.add(p["axis"])
+                ax.scatter([p["cost"]], [y], marker="x" if failed else mk, color="r" if failed else col,
+                           s=60 if p.get("paper") else 30, label=lab, zorder=3,
+                           edgecolors="k" if p.get("paper") and not failed else None)
+                ax.annotate(p["label"] + (" (failed)" if failed else ""), (p["cost"], y), fontsize=5,
+                            xytext=(3, 2), textcoords="offset points")
+            fr = sorted([(p["cost"], max(p["error"], FLOOR)) for p in M["points"] if p.get("front")])
+            if fr:
+                xs, ys = [fr[0][0]], [fr[0][1]]
+                for c, e in fr[1:]:
+                    xs += [c, c]
+                    ys += [ys[-1], e]
+                ax.plot(xs, ys, "-", color="0.3", lw=0.8, label="Pareto front", zorder=2)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("CPU-seconds to the answer")
+            ax.set_ylabel(f"error: {M['label']}")
+            ax.set_title(f"{P['title'].split(':')[0]}: {M['label']}", fontsize=8)
+            ax.legend(fontsize=6)
+        fig.tight_layout()
+        name = f"{key}.png"
+        fig.savefig(os.path.join(picdir, name), dpi=110)
+        plt.close(fig)
+        files[key] = name
+    fig, ax = plt.subplots(figsize=(7, 5))
+    k = 0
+    for key, P in E.items():
+        for mkey, M in P["metrics"].items():
+            pts = sorted((h, e) for h, e in M["series"] if e and e > 0)
+            if len(pts) < 2 or M["order"] is None:
+                continue
+            h0 = max(h for h, _ in pts)
+            ax.plot([h / h0 for h, _ in pts], [e for _, e in pts], "o-" if k < 10 else "s--", ms=3,
+                    color=plt.cm.tab10(k % 10), label=f"{key} {M['label']}: order {M['order']:.2f}")
+            k += 1
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("spacing / coarsest spacing")
+    ax.set_ylabel("error (against the analytic or the finest answer)")
+    ax.set_title("Convergence in h, each problem at its base choices")
+    ax.legend(fontsize=5)
+    fig.tight_layout()
+    fig.savefig(os.path.join(picdir, "convergence.png"), dpi=110)
+    plt.close(fig)
+    files["convergence"] = "convergence.png"
+    return files
+
+
+def fmt_err(e):
+    return "failed" if e is None else ("0" if e == 0 else f"{e:.2g}")
+
+
+def fmt_cost(c):
+    return "-" if c is None else (f"{c:.3g}" if c < 1000 else f"{c:.0f}")
+
+
+def recommendations(E):
+    rows = []
+    for key, P in E.items():
+        for mkey, M in P["metrics"].items():
+            pts = [p for p in M["points"] if p["error"] is not None and p["cost"] and p["code"] == "ssph"]
+            xy = [(p["cost"], p["error"]) for p in pts]
+            c10, c1 = cheapest_within(xy, 0.10), cheapest_within(xy, 0.01)
+            # the paper's choices at the paper's resolution (collisions), else at the base's
+            paper = sorted((p for p in M["points"] if p["paper"] and p["error"] is not None),
+                           key=lambda p: (not p["run"].endswith("_res_paper"), p["axis"] != "base"))
+            smd = [p for p in M["points"] if p["code"] == "smd" and p["error"] is not None]
+            best_smd = min(smd, key=lambda p: p["error"]) if smd else None
+            pick = lambda i: (f"{pts[i]['label']} ({fmt_cost(pts[i]['cost'])} s, {fmt_err(pts[i]['error'])})"  # noqa
+                              if i is not None else "none of the runs")
+            pp = paper[0] if paper else None
+            rows.append(dict(problem=key, metric=M["label"], within10=pick(c10), within1=pick(c1),
+                             paper=(f"{fmt_err(pp['error'])} for {fmt_cost(pp['cost'])} s"
+                                    + (", on the front" if pp.get("front") else "") if pp else "not run"),
+                             smd=(f"{best_smd['label']}: {fmt_err(best_smd['error'])} for "
+                                  f"{fmt_cost(best_smd['cost'])} s" if best_smd else "-"),
+                             order=M["order"]))
+    return rows
+
+
+def choice_tally(E):
+    """per choice: [on the front, ran in, failed, cheaper and more accurate than the base,
+    dearer and less accurate than the base] over the problems' metrics"""
+    T = {}
+    for key, P in E.items():
+        for mkey, M in P["metrics"].items():
+            base = [p for p in M["points"] if p["axis"] == "base"][0]
+            for p in M["points"]:
+                if p["axis"] == "base" or (M["converged"] and p["run"] == P["refrun"]):
+                    continue
+                t = T.setdefault(p.get("choice") or p["label"], [0, 0, 0, 0, 0])
+                t[1] += 1
+                t[0] += bool(p.get("front"))
+                t[2] += p["error"] is None
+                if p["error"] is not None and base["error"] is not None:
+                    t[3] += p["cost"] < base["cost"] and p["error"] < base["error"]
+                    t[4] += p["cost"] > base["cost"] and p["error"] > base["error"]
+                elif p["error"] is None and base["error"] is not None:
+                    t[4] += 1
+    return T
+
+
+def findings(E):
+    """doc/templates/trade_findings.md filled from the points: {PROBLEM:METRIC:RUN:error|cost|pss},
+    {PROBLEM:METRIC:order}; a paragraph under <!-- if NAME ... --> only when every NAME is a problem
+    that ran or failed:RUN names a run that failed"""
+    with open(os.path.join(DOC, "templates", "trade_findings.md")) as f:
+        template = f.read()
+
+    def lookup(ref):
+        parts = ref.split(":")
+        M = E.get(parts[0], {}).get("metrics", {}).get(parts[1]) if len(parts) > 2 else None
+        if M is None:
+            return None
+        if parts[2] == "order":
+            return M["order"]
+        p = [p for p in M["points"] if p["run"] == parts[2]]
+        return p[0].get(parts[3]) if p and len(parts) == 4 else None
+    failed = {"failed:" + p["run"] for P in E.values() for M in P["metrics"].values() for p in M["points"]
+              if p["status"] != "ok"}
+    return report_template.paragraphs(template, lookup, have=lambda n: n in E or n in failed)
+
+
+def report(E, records, runs, path, files, rel, quick):
+    L = ["# The speed/accuracy trade, measured", "",
+         "Generated by `scripts/trade.py` from the runs in `runs/trade/` (a run is kept with its variables and "
+         "redone only when they change; `--report-only` rewrites this page from `trade/summary.json`). "
+         "Every problem has a known answer (analytic, exact conservation) or a converged one (its finest run); "
+         "each choice is changed alone from the problem's base setting. Cost: CPU-seconds to the answer "
+         "(the LAMMPS loop time, pictures included, times ranks times threads) on this machine (2 cores); "
+         "the one-rank runs ran two at a time, one per core, in an order that alternates problems and choices; "
+         "the two-core runs (2 ranks, 2 threads) and one one-rank run for comparison ran afterwards, alone. "
+         "Errors are relative (abs(value / reference - 1), or the relative change of a conserved quantity). "
+         "On the plots the Pareto front (the runs no other run beats on both cost and error) is the line; "
+         "a larger marker with a black edge is the paper's choices (Schaefer, Speith & Kley 2007: correction "
+         "rates, switched viscosity, von Mises after Benz 1995, h = 1.3 nn, no artificial stress); red crosses "
+         "are runs that failed (drawn at error 1). Errors below 1e-7 are drawn at 1e-7. The reduced version "
+         "runs in the test suite (`unittest/scripts/test_trade.py`).", ""]
+    if quick:
+        L += ["(Reduced grid of the test suite.)", ""]
+    if not quick:
+        L += ["## What the data say", ""]
+        for para in findings(E):
+            L += [para, ""]
+    L += ["## Recommendations", "",
+          "From the data: the cheapest run within 10 % and within 1 % of the answer (cost in CPU-s, error), "
+          "what the paper's choices cost and buy, SMD's best, and the observed order of convergence in h "
+          "(the slope of log error on log h with an analytic answer; from three resolutions, Richardson, "
+          "with a converged one).", "",
+          "| problem | quantity | cheapest within 10 % | cheapest within 1 % | paper's choices | SMD | order in h |",
+          "|---|---|---|---|---|---|---|"]
+    for row in recommendations(E):
+        o = "-" if row["order"] is None else (f"{row['order']:.2f}" if row["order"] > 0 else
+                                              f"none (p = {row['order']:.2f})")
+        L.append(f"| {E[row['problem']]['title'].split(':')[0]} | {row['metric']} | {row['within10']} | "
+                 f"{row['within1']} | {row['paper']} | {row['smd']} | {o} |")
+    L += ["", "## Which choices pay", "",
+          "Per choice (changed alone from the base), over the problem metrics it ran in: how often it lies on "
+          "the front (the cheapest run always does: a coarser resolution is on every front by construction), "
+          "how often it beats the base on both cost and error, how often the base beats it on both (a "
+          "failure counts as beaten), how often it failed.", "",
+          "| choice | ran in | on the front | beats the base | beaten by the base | failed |",
+          "|---|---|---|---|---|---|"]
+    for lab, (on, n, failed, better, worse) in sorted(choice_tally(E).items(),
+                                                      key=lambda kv: (-(kv[1][3] - kv[1][4]) / kv[1][1], kv[0])):
+        L.append(f"| {lab} | {n} | {on} | {better} | {worse} | {failed} |")
+    if "convergence" in files:
+        L += ["", "## Convergence in h", "", f"![convergence]({rel}/{files['convergence']})", ""]
+    for key, P in E.items():
+        L += [f"## {P['title']}", "", f"Reference: {P['reference']}."
+              + (f" The reference run cost {fmt_cost(P['refcost'])} CPU-s." if P["refcost"] else ""), ""]
+        if key in files:
+            L += [f"![{key}]({rel}/{files[key]})", ""]
+        ms = list(P["metrics"].values())
+        L += ["| run | " + " | ".join(M["label"] for M in ms) + " | CPU-s | particle-steps/s | front |",
+              "|---|" + "---|" * len(ms) + "---|---|---|"]
+        for i, p in enumerate(ms[0]["points"]):
+            errs = [M["points"][i]["error"] for M in ms]
+            if p["run"] == P["refrun"]:
+                errs = ["reference"] * len(ms)
+            on = ", ".join(M["label"] for M in ms if M["points"][i].get("front")) or "-"
+            lab = p["label"] + (" (paper)" if p["paper"] else "") + (" ¹" if p["reused"] else "")
+            L.append(f"| {lab} | " + " | ".join(e if isinstance(e, str) else fmt_err(e) for e in errs)
+                     + f" | {fmt_cost(p['cost'])} | {p['pss']:.3g} | {on} |" if p["pss"] else
+                     f"| {lab} | " + " | ".join(e if isinstance(e, str) else fmt_err(e) for e in errs)
+                     + f" | {fmt_cost(p['cost'])} | - | {on} |")
+        notes = [records[p["run"]]["note"] for p in ms[0]["points"] if p["reused"]]
+        fails = [f"{p['label']}: {records[p['run']].get('message', '')}" for p in ms[0]["points"]
+                 if p["status"] != "ok"]
+        if notes:
+            L += ["", "¹ " + "; ".join(sorted(set(notes))) + "."]
+        if fails:
+            L += ["", "Failed: " + "; ".join(fails) + "."]
+        L.append("")
+    par = [n for n in records if "_par_" in n and records[n].get("cpu_seconds")]
+    if par:
+        base = records.get("coll_A_b0.0_base", {}).get("cpu_seconds")
+        qs = [p["value"] for p in E["coll_A_b0.0"]["metrics"]["Q"]["points"]
+              if p["run"] in par + ["coll_A_b0.0_base"] and p["value"] is not None]
+        spread = (max(qs) - min(qs)) / min(qs) if qs else float("nan")
+        L += ["## Ranks and threads", "",
+              "The head-on collision at quick resolution (the paper's choices): the answer is the same to "
+              f"round-off (Q of the four runs within {spread:.1e} of each other: the order of the sums); what "
+              "changes is the cost.", "",
+              "| run | CPU-s | wall-s | CPU-s / one rank alone |", "|---|---|---|---|"]
+        alone = records.get("coll_A_b0.0_par_alone", {}).get("cpu_seconds")
+        if base:
+            L.append(f"| 1 rank beside another run (the grid's) | {fmt_cost(base)} | {fmt_cost(base)} | "
+                     f"{base / alone:.2f} |" if alone else "")
+        for n in par:
+            rec, r = records[n], [x for x in runs if x["name"] == n][0]
+            L.append(f"| {r['label']} | {fmt_cost(rec['cpu_seconds'])} | {fmt_cost(rec['loop_seconds'])} | "
+                     f"{rec['cpu_seconds'] / alone:.2f} |" if alone else "")
+        L.append("")
+    with open(path, "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+# ---------------------------------------------------------------- main
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out")
+    ap.add_argument("--report")
+    ap.add_argument("--match", help="run only the runs whose name matches (the report keeps the others' records)")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--lmp", default=lmp_runner.default_lmp())
+    a = ap.parse_args()
+    outdir = os.path.abspath(a.out or os.path.join(top, "runs", "trade" + ("_quick" if a.quick else "")))
+    rep = os.path.abspath(a.report or (os.path.join(outdir, "trade.md") if a.quick else os.path.join(DOC, "trade.md")))
+    picdir = os.path.splitext(rep)[0]
+    os.makedirs(picdir, exist_ok=True)
+    runs = runs_of(a.quick)
+    if a.report_only:
+        with open(os.path.join(picdir, "summary.json")) as f:
+            kept = json.load(f)
+        E, records = kept["problems"], kept["records"]
+        report(E, records, runs, rep, kept["files"], os.path.basename(picdir), a.quick)
+        print("wrote", rep)
+        return
+    os.makedirs(outdir, exist_ok=True)
+    records = {}
+    for r in runs:
+        if r["kind"] == "reused":
+            records[r["name"]] = reused(r)
+    todo = [r for r in runs if r["kind"] != "reused" and (not a.match or re.search(a.match, r["name"]))]
+    # the longest first (the paper-resolution collisions), then alternating
+    # between the problems: a drift of the machine's speed hits every choice
+    fams = {}
+    for r in todo:
+        fams.setdefault(r["family"], []).append(r)
+    heavy = [r for r in todo if r["var"].get("res") == "paper"]
+    order = list(heavy)
+    while any(fams.values()):
+        for f in list(fams):
+            while fams[f] and (fams[f][0] in heavy or fams[f][0].get("solo")):
+                fams[f].pop(0)
+            if fams[f]:
+                order.append(fams[f].pop(0))
+    solo = [r for r in todo if r.get("solo")]
+    total, done, t0, lock = len(order) + len(solo), [0], time.time(), threading.Lock()
+
+    def one(r):
+        if not cached_record(r, outdir):
+            with lock:
+                print(f"      running {r['name']} ({r['np']} rank(s) x {r['threads']} thread(s))", flush=True)
+        rec, cached = execute(r, outdir, a.lmp)
+        with lock:
+            done[0] += 1
+            print(f"[{done[0]}/{total}] {r['name']:34s} {'(cached) ' if cached else ''}{rec['status']:6s} "
+                  f"{fmt_cost(rec.get('cpu_seconds'))} CPU-s  ({time.time() - t0:.0f} s so far)", flush=True)
+        return r["name"], rec
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        for fut in concurrent.futures.as_completed([pool.submit(one, r) for r in order]):
+            name, rec = fut.result()
+            records[name] = rec
+    for r in solo:    # alone on the machine
+        name, rec = one(r)
+        records[name] = rec
+    missing = [r["name"] for r in runs if r["name"] not in records]
+    for n in missing:    # (--match: the others' records as they are)
+        f = os.path.join(outdir, n, "trade.json")
+        if os.path.exists(f):
+            with open(f) as fh:
+                records[n] = json.load(fh)
+    runs = [r for r in runs if r["name"] in records]
+    E, S, _ = evaluate(runs, records, outdir)
+    files = plots(E, picdir)
+    with open(os.path.join(picdir, "summary.json"), "w") as f:
+        json.dump(dict(problems=E, records=records, files=files), f, indent=1)
+    report(E, records, runs, rep, files, os.path.basename(picdir), a.quick)
+    print(f"wrote {rep} ({time.time() - t0:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""The trade (scripts/trade.py): its front, orders and picks; its reduced grid run, reported, reused."""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(top, "scripts"))
+import trade  # noqa: E402
+
+
+def run_quick(d):
+    return subprocess.run([sys.executable, os.path.join(top, "scripts", "trade.py"), "--quick", "--out", d,
+                           "--lmp", os.environ["SSPH_LMP"]], capture_output=True, text=True)
+
+
+class Functions(unittest.TestCase):
+    def test_pareto(self):
+        # (cost, error): 1 and 3 are beaten by 0 and 2; 4 ties 2's error at a higher cost;
+        # 5 equals 0 exactly (neither beats the other: both on the front)
+        pts = [(1.0, 0.5), (2.0, 0.6), (3.0, 0.1), (4.0, 0.2), (5.0, 0.1), (1.0, 0.5), (10.0, 0.01)]
+        self.assertEqual(trade.pareto(pts), [0, 5, 2, 6])
+
+    def test_order_with_an_exact_answer(self):
+        # error = 3 h^2 exactly: the slope is 2 to round-off
+        h = [0.4, 0.2, 0.1]
+        self.assertAlmostEqual(trade.observed_order(h, [1.0 + 3 * x * x for x in h], exact=1.0), 2.0, places=10)
+        # the order does not depend on the order of the runs
+        self.assertAlmostEqual(trade.observed_order(h[::-1], [-3 * x ** 1.5 for x in h[::-1]], exact=0.0), 1.5,
+                               places=10)
+
+    def test_order_from_three_resolutions(self):
+        # f = f* + C h^p with h halving: log(|f1 - f2| / |f2 - f3|) / log 2 = p, f* unknown
+        h = [0.2235, 0.11175, 0.055875]
+        f = [0.7 + 0.3 * x ** 1.3 for x in h]
+        self.assertAlmostEqual(trade.observed_order(h, f), 1.3, places=10)
+        self.assertIsNone(trade.observed_order(h[:2], f[:2]))
+
+    def test_cheapest_within(self):
+        pts = [(5.0, 0.2), (1.0, 0.3), (3.0, 0.05), (8.0, 0.005)]
+        self.assertEqual(trade.cheapest_within(pts, 0.1), 2)
+        self.assertEqual(trade.cheapest_within(pts, 0.01), 3)
+        self.assertIsNone(trade.cheapest_within(pts, 0.001))
+
+    def test_the_papers_choices(self):
+        runs = {r["name"]: r for r in trade.runs_of(False)}
+        # the paper's scheme: the waves' base, the collisions' base at every resolution, the
+        # plate's and rings' own run, the porous block's correction rates; not a changed choice
+        for n in ("wave_p_base", "wave_bar_res_0.001", "coll_A_b0.0_base", "coll_A_b0.8_res_paper", "plate_paper_choices",
+                  "rings_paper_choices", "porous_corr_rates", "spheres_base"):
+            self.assertTrue(trade.is_paper(runs[n]), n)
+        for n in ("plate_base", "rings_base", "porous_base", "coll_A_b0.0_hfac_1.6", "coll_A_b0.0_cfl_0.1",
+                  "coll_A_b0.0_par_ranks2", "spin_corr_angular", "spin_smd_tlsph", "porous_cfl_0.5"):
+            self.assertFalse(trade.is_paper(runs[n]), n)
+
+
+class ReducedGrid(unittest.TestCase):
+    def test_quick_grid(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run_quick(d)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            names = [x["name"] for x in trade.runs_of(True)]
+            for k, n in enumerate(names):    # progress: one line per run
+                self.assertIn(f"/{len(names)}] {n} ", r.stdout)
+            with open(os.path.join(d, "trade", "summary.json")) as f:
+                kept = json.load(f)
+            E, records = kept["problems"], kept["records"]
+            self.assertEqual(sorted(E), ["porous", "spin", "wave_bar"])
+            for key in E:
+                self.assertTrue(os.path.exists(os.path.join(d, "trade", key + ".png")))
+            with open(os.path.join(d, "trade.md")) as f:
+                rep = f.read()
+            # the picks, recomputed here from the runs' points: the cheapest within 10 %
+            # (our runs, not SMD's), and every front point not beaten by any other point
+            for key, P in E.items():
+                for M in P["metrics"].values():
+                    pts = [p for p in M["points"] if p["error"] is not None]
+                    for p in pts:
+                        beaten = any(q["cost"] <= p["cost"] and q["error"] <= p["error"] and
+                                     (q["cost"] < p["cost"] or q["error"] < p["error"]) for q in pts)
+                        self.assertEqual(bool(p.get("front")), not beaten, (key, p["label"]))
+                    ok = [p for p in pts if p["error"] <= 0.1]
+                    if ok:
+                        best = min(ok, key=lambda p: p["cost"])
+                        self.assertIn(f"| {M['label']} | {best['label']} ({trade.fmt_cost(best['cost'])} s", rep)
+            # the cost of a one-rank run is its loop time; particle-steps/s from the same log
+            for n, rec in records.items():
+                self.assertEqual(rec["status"], "ok", n)
+                self.assertAlmostEqual(rec["cpu_seconds"], rec["loop_seconds"], places=12)
+                self.assertAlmostEqual(rec["pss"], rec["steps"] * rec["atoms"] / rec["loop_seconds"], places=6)
+            # physics the trade reads: a spinning elastic sphere keeps its angular momentum
+            # to 1e-3 over a revolution at every setting (the validation's bound at a = 0.14:
+            # correction rates zeroes the rigid rotation's strain rate), and the porous block's
+            # mean pressure follows Sigma(rho) within 10 % at every spacing (the example's bound)
+            for p in E["spin"]["metrics"]["L"]["points"]:
+                self.assertLess(p["error"], 1e-3, p["label"])
+            for p in E["porous"]["metrics"]["p"]["points"]:
+                self.assertLess(p["error"], 0.1, p["label"])
+            # the bar wave converges: finer is more accurate
+            ser = dict((h, e) for h, e in E["wave_bar"]["metrics"]["speed"]["series"])
+            self.assertLess(ser[0.002], ser[0.004])
+            self.assertGreater(E["wave_bar"]["metrics"]["speed"]["order"], 0.0)
+
+            # a second call reruns nothing; a run whose variables changed runs again
+            f = os.path.join(d, "spin_cfl_0.5", "trade.json")
+            with open(f) as fh:
+                rec = json.load(fh)
+            rec["key"]["var"]["cfl"] = 0.45
+            with open(f, "w") as fh:
+                json.dump(rec, fh)
+            r2 = run_quick(d)
+            self.assertEqual(r2.returncode, 0, r2.stdout + r2.stderr)
+            with open(os.path.join(d, "trade.md")) as fh:
+                rep = fh.read()
+            lines = [x for x in r2.stdout.splitlines() if x.startswith("[")]
+            self.assertEqual(len(lines), len(names))
+            self.assertEqual([x.split()[1] for x in lines if "(cached)" not in x], ["spin_cfl_0.5"])
+            # --report-only writes the same page from the kept summary
+            r3 = subprocess.run([sys.executable, os.path.join(top, "scripts", "trade.py"), "--quick", "--out", d,
+                                 "--report-only"], capture_output=True, text=True)
+            self.assertEqual(r3.returncode, 0, r3.stdout + r3.stderr)
+            with open(os.path.join(d, "trade.md")) as fh:
+                self.assertEqual(fh.read().split("## Recommendations")[1].split("## Which")[0],
+                                 rep.split("## Recommendations")[1].split("## Which")[0])
+
+
+if __name__ == "__main__":
+    unittest.main()
