@@ -18,6 +18,7 @@ reduced grid (the test suite's) and writes its report beside the runs.
 """
 import argparse
 import concurrent.futures
+import hashlib
 import json
 import math
 import os
@@ -198,9 +199,12 @@ def _costs(rec, text):
 
 
 def run_key(r):
-    """what a run's record must match to be reused"""
-    return dict(var=r["var"], np=r["np"], threads=r["threads"],
-                script=os.path.relpath(r["script"], top) if r["script"] else None)
+    """what a run's record must match to be reused: its variables, ranks, threads and the
+    text of its scene (a change of the plugin itself is not seen: delete the run's folder)"""
+    script = r["script"] or os.path.join(EX, "collisions", "in.collision")
+    with open(script, "rb") as f:
+        digest = hashlib.sha1(f.read()).hexdigest()[:12]
+    return dict(var=r["var"], np=r["np"], threads=r["threads"], script=os.path.relpath(script, top), sha1=digest)
 
 
 def cached_record(r, outdir):
