@@ -595,9 +595,11 @@ def recommendations(E):
             pick = lambda i: (f"{pts[i]['label']} ({fmt_cost(pts[i]['cost'])} s, {fmt_err(pts[i]['error'])})"  # noqa
                               if i is not None else "none of the runs")
             pp = paper[0] if paper else None
+            failed = [p for p in M["points"] if p["paper"] and p["error"] is None and p["status"] != "ok"]
             rows.append(dict(problem=key, metric=M["label"], within10=pick(c10), within1=pick(c1),
                              paper=(f"{fmt_err(pp['error'])} for {fmt_cost(pp['cost'])} s"
-                                    + (", on the front" if pp.get("front") else "") if pp else "not run"),
+                                    + (", on the front" if pp.get("front") else "") if pp else
+                                    f"failed after {fmt_cost(failed[0]['cost'])} s" if failed else "not run"),
                              smd=(f"{best_smd['label']}: {fmt_err(best_smd['error'])} for "
                                   f"{fmt_cost(best_smd['cost'])} s" if best_smd else "-"),
                              order=M["order"]))
@@ -656,6 +658,7 @@ def report(E, records, runs, path, files, rel, quick):
          "(the LAMMPS loop time, pictures included, times ranks times threads) on this machine (2 cores); "
          "the one-rank runs ran two at a time, one per core, in an order that alternates problems and choices; "
          "the two-core runs (2 ranks, 2 threads) and one one-rank run for comparison ran afterwards, alone. "
+         f"A run still going after {CAP} s is stopped and counts as failed at that cost (a lower bound). "
          "Errors are relative (abs(value / reference - 1), or the relative change of a conserved quantity). "
          "On the plots the Pareto front (the runs no other run beats on both cost and error) is the line; "
          "a larger marker with a black edge is the paper's choices (Schaefer, Speith & Kley 2007: correction "
