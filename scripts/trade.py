@@ -56,10 +56,10 @@ def _run(name, family, script, var, axis, value, label, code="ssph", np_=1, thre
                      code=code, np=np_, threads=threads, kind=kind), **more)
 
 
-def family(fam, script, base, axes, spacing, smd=(), extra=()):
+def family(fam, script, base, axes, spacing, smd=()):
     """the base run of a family and one run per (axis, value, variables changed, label) changed alone"""
     runs = [_run(f"{fam}_base", fam, script, dict(base), "base", None, "base", spacing=spacing(base))]
-    for axis, value, change, label in list(axes) + list(extra):
+    for axis, value, change, label in axes:
         var = dict(base, **change)
         runs.append(_run(f"{fam}_{axis}_{value}", fam, script, var, axis, value, label, spacing=spacing(var)))
     for name, sscript, var, label in smd:
@@ -69,13 +69,13 @@ def family(fam, script, base, axes, spacing, smd=(), extra=()):
 
 
 def common_axes(corr=("off", "rates", "consistent", "angular"), visc=("off", "standard", "switched"), base=None,
-                hkey="hfac", cflkey="cfl", cfl=True):
-    """correction, viscosity, h factor, Courant factor: every value but the base's"""
+                steps=True):
+    """correction, viscosity and (steps) h factor, Courant factor: every value but the base's"""
     ax = [("corr", c, dict(corr=c), f"correction {c}") for c in corr if c != base["corr"]]
     ax += [("visc", v, dict(av=v), f"viscosity {v}") for v in visc if v != base["av"]]
-    ax += [("hfac", f, {hkey: f}, f"h factor {f}") for f in (1.2, 1.6)]
-    if cfl:
-        ax += [("cfl", c, {cflkey: c}, f"Courant {c}") for c in (0.1, 0.5)]
+    if steps:
+        ax += [("hfac", f, dict(hfac=f), f"h factor {f}") for f in (1.2, 1.6)]
+        ax += [("cfl", c, dict(cfl=c), f"Courant {c}") for c in (0.1, 0.5)]
     return ax
 
 
@@ -147,7 +147,7 @@ def runs_of(quick):
     if quick:
         axes.append(("form", "radial", dict(form="radial"), "von Mises radial"))
     else:
-        axes += common_axes(base=base, cfl=False)[:-2]    # (h: below, with its step)
+        axes += common_axes(base=base, steps=False)    # (h and Courant: below, with the fixed step)
         axes += [("hfac", f, porous_var(base["dx"], hfac=f), f"h factor {f}") for f in (1.2, 1.6)]
         axes += [("cfl", c, porous_var(base["dx"], cfl=c), f"Courant {c}") for c in (0.1, 0.5)]
         axes.append(("form", "radial", dict(form="radial"), "von Mises radial"))
@@ -207,12 +207,12 @@ def run_key(r):
     return dict(var=r["var"], np=r["np"], threads=r["threads"], script=os.path.relpath(script, top), sha1=digest)
 
 
-def cached_record(r, outdir):
+def cached_record(r, outdir, key=None):
     f = os.path.join(outdir, r["name"], "trade.json")
     if os.path.exists(f):
         with open(f) as fh:
             rec = json.load(fh)
-        if rec.get("key") == run_key(r):
+        if rec.get("key") == (key or run_key(r)):
             return rec
     return None
 
@@ -228,12 +228,12 @@ def log_text(r, outdir):
 
 def execute(r, outdir, lmp):
     """runs r unless its folder holds a record of the same variables; returns (record, cached)"""
-    rec = cached_record(r, outdir)
+    key = run_key(r)
+    rec = cached_record(r, outdir, key)
     if rec:    # (the costs again from the log: how they are counted may have changed)
         return _costs(rec, log_text(r, outdir)), True
     d = os.path.join(outdir, r["name"])
     f = os.path.join(d, "trade.json")
-    key = run_key(r)
     if os.path.isdir(d):
         shutil.rmtree(d)
     os.makedirs(d)
@@ -340,41 +340,42 @@ def _rel(v, ref):
     return abs(v / ref - 1.0)
 
 
-# problem -> (family, title, reference, [(metric, label, error(summary, reference summary), against the
-# reference run (else analytic))], reference run)
+# problem -> (family, title, reference, [(metric, label, f, against the reference run)], reference run):
+# f(summary) is the error of an analytic metric, the value of one against the reference run
+# (its error: abs(value / the reference's - 1))
 PROBLEMS = [
     ("wave_p", "wave_p", "P-wave speed", f"analytic c_L = {validation.C_P:.1f} m/s",
-     [("speed", "P-wave speed", lambda s, ref: abs(s["rel"]), False)], None),
+     [("speed", "P-wave speed", lambda s: abs(s["rel"]), False)], None),
     ("wave_bar", "wave_bar", "bar-wave speed", f"analytic c_0 = {validation.C_BAR:.1f} m/s",
-     [("speed", "bar-wave speed", lambda s, ref: abs(s["rel"]), False)], None),
+     [("speed", "bar-wave speed", lambda s: abs(s["rel"]), False)], None),
     ("plate", "plate", "oscillating plate: period", f"thin-plate theory {validation.PLATE_PERIOD:.4f} s",
-     [("period", "period", lambda s, ref: abs(s["period_rel"]) if not s["broke"] else None, False)], None),
+     [("period", "period", lambda s: abs(s["period_rel"]) if not s["broke"] else None, False)], None),
     # (an elastic sphere's kinetic energy is not conserved: at fixed L it changes by
     # -2 dR/R as the sphere breathes under its centrifugal load, rho w^2 R^2 / K ~ 4e-3)
     ("spin", "spin", "spinning sphere: angular momentum and kinetic energy",
      "exact conservation of L; the kinetic energy's change over a revolution of the finest run (lattice 0.1 m)",
-     [("L", "angular momentum abs(dL)/L", lambda s, ref: s["dL"], False),
-      ("KE", "KE change vs finest", lambda s, ref: _rel(s["KE_change"], ref["KE_change"]), True)], "spin_res_0.1"),
+     [("L", "angular momentum abs(dL)/L", lambda s: s["dL"], False),
+      ("KE", "KE change vs finest", lambda s: s["KE_change"], True)], "spin_res_0.1"),
     ("spheres", "spheres", "two elastic spheres ringing: total energy", "exact conservation",
-     [("energy", "total energy, max abs(dE)/E0", lambda s, ref: abs(s["energy_drift_max"]), False)], None),
+     [("energy", "total energy, max abs(dE)/E0", lambda s: abs(s["energy_drift_max"]), False)], None),
     # (our finest rings, dx = 0.0375, fracture: no converged restitution of ours; SMD's
     # total-Lagrangian rings do not, and close their energy budget to 4e-4)
     ("rings", "rings", "2D rubber rings: energy budget and restitution",
      "exact conservation; restitution of SMD's smd/tlsph rings at dx = 0.075",
-     [("energy", "energy budget, max abs(dE)/E0", lambda s, ref: abs(s["energy_drift_max"]), False),
+     [("energy", "energy budget, max abs(dE)/E0", lambda s: abs(s["energy_drift_max"]), False),
       ("restitution", "restitution vs SMD's",
-       lambda s, ref: _rel(s["restitution"], ref["restitution"]) if s["restitution"] > 0 else 1.0, True)],
+       lambda s: s["restitution"], True)],
      "rings_smd_tlsph_dx0.075"),
     ("porous", "porous", "porous block: p(rho) against Sigma(rho)", "Sigma(rho) = Sigma0 (rho/rho0)^6 (analytic)",
-     [("p", "rms of (p - Sigma)/Sigma", lambda s, ref: s["rms_dev"], False)], None),
+     [("p", "rms of (p - Sigma)/Sigma", lambda s: s["rms_dev"], False)], None),
 ]
 for _c, _t in (("A_b0.0", "head-on collision (A, b = 0)"), ("A_b0.8", "collision A, b = 0.8")):
     PROBLEMS.append((f"coll_{_c}", f"coll_{_c}", _t, "the fine run (179 974 particles)",
-                     [("Q", "Q", lambda s, ref: _rel(s["Q_end"], ref["Q_end"]), True),
-                      ("rho", "remnant density", lambda s, ref: _rel(s["rho_mean_remnants"], ref["rho_mean_remnants"]),
+                     [("Q", "Q", lambda s: s["Q_end"], True),
+                      ("rho", "remnant density", lambda s: s["rho_mean_remnants"],
                        True),
                       ("mass", "largest remnant's mass",
-                       lambda s, ref: _rel(s["remnants"][0]["mass_fraction"], ref["remnants"][0]["mass_fraction"]),
+                       lambda s: s["remnants"][0]["mass_fraction"],
                        True)],
                      f"coll_{_c}_res_fine"))
 
@@ -436,7 +437,6 @@ def cheapest_within(points, bound):
 def evaluate(runs, records, outdir):
     """per problem and metric: the points (run, cost, error), the front, the order"""
     S = {r["name"]: summary(r, records[r["name"]], outdir) for r in runs}
-    byname = {r["name"]: r for r in runs}
     out = {}
     for key, fam, title, reference, metrics, refrun in PROBLEMS:
         members = [r for r in runs if r["family"] == fam]
@@ -448,16 +448,17 @@ def evaluate(runs, records, outdir):
             if not metrics:
                 continue
         P = {}
-        for mkey, mlabel, err, converged in metrics:
+        for mkey, mlabel, f, converged in metrics:
+            err = (lambda s, f=f: _rel(f(s), f(ref))) if converged else f
             pts = []
             for r in members:
                 s, rec = S[r["name"]], records[r["name"]]
-                e = err(s, ref) if s is not None else None
+                e = err(s) if s is not None else None
                 if converged and r["name"] == refrun:
                     e = None    # the reference itself
                 pts.append(dict(run=r["name"], label=r["label"], axis=r["axis"], code=r["code"], choice=choice(r, members),
                                 cost=rec.get("cpu_seconds"), pss=rec.get("pss"), error=e, status=rec["status"],
-                                value=metric_value(mkey, s) if converged and s is not None else None,
+                                value=f(s) if converged and s is not None else None,
                                 paper=is_paper(r), reused=bool(rec.get("reused"))))
             valid = [p for p in pts if p["error"] is not None and p["cost"]]
             front = pareto([(p["cost"], max(p["error"], 1e-12)) for p in valid])
@@ -467,18 +468,18 @@ def evaluate(runs, records, outdir):
             series = [r for r in members if r["axis"] in ("base", "res") and S[r["name"]] is not None]
             h = [r["spacing"] for r in series]
             if converged:
-                vals = [metric_value(mkey, S[r["name"]]) for r in series]
+                vals = [f(S[r["name"]]) for r in series]
                 order = observed_order(h, vals) if None not in vals else None
             else:
-                errs = [err(S[r["name"]], None) for r in series]
+                errs = [err(S[r["name"]]) for r in series]
                 order = observed_order([x for x, e in zip(h, errs) if e is not None],
                                        [e for e in errs if e is not None], exact=0.0)
             P[mkey] = dict(label=mlabel, points=pts, order=order, converged=converged,
-                           series=[(r["spacing"], 0.0 if converged and r["name"] == refrun else err(S[r["name"]], ref))
+                           series=[(r["spacing"], 0.0 if converged and r["name"] == refrun else err(S[r["name"]]))
                                    for r in series])
         out[key] = dict(title=title, reference=reference, metrics=P, refrun=refrun,
                         refcost=records[refrun].get("cpu_seconds") if ref is not None else None)
-    return out, S, byname
+    return out
 
 
 def choice(r, members):
@@ -491,12 +492,6 @@ def choice(r, members):
     if r["axis"] == "hfac":
         return f"h factor {r['value']}"
     return r["label"]
-
-
-def metric_value(mkey, s):
-    """the raw answer of a metric with a converged (not analytic) reference"""
-    return {"restitution": lambda: s["restitution"], "Q": lambda: s["Q_end"], "KE": lambda: s["KE_change"],
-            "rho": lambda: s["rho_mean_remnants"], "mass": lambda: s["remnants"][0]["mass_fraction"]}[mkey]()
 
 
 # ---------------------------------------------------------------- report
@@ -720,10 +715,9 @@ def report(E, records, runs, path, files, rel, quick):
                 errs = ["reference"] * len(ms)
             on = ", ".join(M["label"] for M in ms if M["points"][i].get("front")) or "-"
             lab = p["label"] + (" (paper)" if p["paper"] else "") + (" ¹" if p["reused"] else "")
+            pss = f"{p['pss']:.3g}" if p["pss"] else "-"
             L.append(f"| {lab} | " + " | ".join(e if isinstance(e, str) else fmt_err(e) for e in errs)
-                     + f" | {fmt_cost(p['cost'])} | {p['pss']:.3g} | {on} |" if p["pss"] else
-                     f"| {lab} | " + " | ".join(e if isinstance(e, str) else fmt_err(e) for e in errs)
-                     + f" | {fmt_cost(p['cost'])} | - | {on} |")
+                     + f" | {fmt_cost(p['cost'])} | {pss} | {on} |")
         notes = [records[p["run"]]["note"] for p in ms[0]["points"] if p["reused"]]
         fails = [f"{p['label']}: {records[p['run']].get('message', '')}" for p in ms[0]["points"]
                  if p["status"] != "ok"]
@@ -744,13 +738,11 @@ def report(E, records, runs, path, files, rel, quick):
               "changes is the cost.", "",
               "| run | CPU-s | wall-s | CPU-s / one rank alone |", "|---|---|---|---|"]
         alone = records.get("coll_A_b0.0_par_alone", {}).get("cpu_seconds")
-        if base:
-            L.append(f"| 1 rank beside another run (the grid's) | {fmt_cost(base)} | {fmt_cost(base)} | "
-                     f"{base / alone:.2f} |" if alone else "")
-        for n in par:
-            rec, r = records[n], [x for x in runs if x["name"] == n][0]
-            L.append(f"| {r['label']} | {fmt_cost(rec['cpu_seconds'])} | {fmt_cost(rec['loop_seconds'])} | "
-                     f"{rec['cpu_seconds'] / alone:.2f} |" if alone else "")
+        labels = {x["name"]: x["label"] for x in runs}
+        rows = ([("1 rank beside another run (the grid's)", base, base)] if base else []) + \
+            [(labels[n], records[n]["cpu_seconds"], records[n]["loop_seconds"]) for n in par]
+        for lab, cpu, wall in rows:
+            L.append(f"| {lab} | {fmt_cost(cpu)} | {fmt_cost(wall)} | " + (f"{cpu / alone:.2f} |" if alone else "- |"))
         L.append("")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
@@ -819,14 +811,13 @@ def main():
     for r in solo:    # alone on the machine
         name, rec = one(r)
         records[name] = rec
-    missing = [r["name"] for r in runs if r["name"] not in records]
-    for n in missing:    # (--match: the others' records as they are)
-        f = os.path.join(outdir, n, "trade.json")
-        if os.path.exists(f):
-            with open(f) as fh:
-                records[n] = json.load(fh)
+    for r in runs:    # (--match: the others' records as they are)
+        rec = cached_record(r, outdir) if r["name"] not in records else None
+        if rec:
+            records[r["name"]] = _costs(rec, log_text(r, outdir))
     runs = [r for r in runs if r["name"] in records]
-    E, S, _ = evaluate(runs, records, outdir)
+    records = {r["name"]: records[r["name"]] for r in runs}    # (the grid's order, not the finishing order)
+    E = evaluate(runs, records, outdir)
     files = plots(E, picdir)
     with open(os.path.join(picdir, "summary.json"), "w") as f:
         json.dump(dict(problems=E, records=records, files=files), f, indent=1)
