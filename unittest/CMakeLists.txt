@@ -98,3 +98,8 @@ set_tests_properties(scripts.Trade PROPERTIES LABELS scripts TIMEOUT 300
 add_test(NAME scripts.Validation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation.py)
 set_tests_properties(scripts.Validation PROPERTIES LABELS scripts TIMEOUT 300
   ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
+
+# the jump conditions of a steady compaction front in every correction mode (examples/compaction_front)
+add_test(NAME scripts.CompactionFront COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compaction_front.py)
+set_tests_properties(scripts.CompactionFront PROPERTIES LABELS scripts TIMEOUT 600
+  ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
