@@ -818,6 +818,76 @@ TEST(Elastic, UniformStressAtFreeFaces)
                 ssph_test::slab_force(mode, "sc", 0, 0.1));
 }
 
+// The free faces of a block stretched from a velocity field: ice_solid (sc,
+// spacing 0.1, 8 layers a side, h = 1.3 dx, viscosity off) with
+// v = edot (x, -nu y, -nu z) about its centre, nu the material's Poisson
+// ratio, after one step of 1e-6 s.  The stress is then uniaxial (sigma_yy =
+// sigma_zz = 0), so the faces normal to y must feel no y-force.  The mean
+// outward a_y rho dx / s (s the interior's sigma_xx) of the outer three layers
+// of both y faces, their middle 4 x 4 columns (the edges meet the x faces,
+// which carry s), measured: off -0.077, 0.055, 0.023 (its rates are
+// uncorrected); rates -0.013, 0.007, 0.011; consistent and angular 0.166,
+// -0.126, -0.018 (the deviatoric force corrected, the pressure not: the face
+// error of Elastic.UniformStressAtFreeFaces; with the edges 0.248).  Bounds:
+// rates within 0.05 of zero, the issue's criterion (consistent, whose
+// force corrects S alone, fails it); off 0.1; consistent and angular record
+// the known defect under 0.2 (the line to tighten; doc/pair_ssph.rst, "Free
+// surfaces": the whole-stress form that meets 0.05 loses the energy of
+// separating contacts).
+TEST(Elastic, StretchedBlockFreeFaces)
+{
+  const double K = 9.47e9, mu = 3.5e9, nu = (3.0 * K - 2.0 * mu) / (2.0 * (3.0 * K + mu));
+  const double dx = 0.1, c = 3.5 * dx;
+  for (const char *mode : {"off", "rates", "consistent", "angular"}) {
+    Lmp l;
+    char buf[2048];
+    std::snprintf(buf, sizeof(buf),
+                  "units si\nboundary f f f\natom_style atomic\natom_modify map array\nlattice sc %g\n"
+                  "region box block -0.1 0.8 -0.1 0.8 -0.1 0.8 units box\ncreate_box 1 box\n"
+                  "region b block -0.01 0.71 -0.01 0.71 -0.01 0.71 units box\ncreate_atoms 1 region b\n"
+                  "mass 1 %.17g\npair_style ssph correction %s viscosity off\n"
+                  "pair_coeff * * %s ice_solid h %g\nneighbor 0.03 bin\nfix state all ssph\n"
+                  "variable vx atom x-%g\nvariable vy atom -%.17g*(y-%g)\nvariable vz atom -%.17g*(z-%g)\n"
+                  "velocity all set v_vx v_vy v_vz\ntimestep 1e-6\n"
+                  "compute s all ssph/atom rho pressure sxx\nrun 1 post no\n",
+                  dx, 917.0 * dx * dx * dx, mode, MAT.c_str(), 1.3 * dx, c, nu, c, nu, c);
+    l.cmd(buf);
+    const auto x = l.gather("x", 3), f = l.gather("f", 3), st = l.gather("c_s", 3);
+    const double m = 917.0 * dx * dx * dx;
+    const std::size_t n = x.size() / 3;
+    // s: sigma_xx = S_xx - p of the interior (two layers from every face)
+    double s = 0.0;
+    int ns = 0;
+    for (std::size_t i = 0; i < n; i++) {
+      bool inner = true;
+      for (int k = 0; k < 3; k++) inner = inner && std::fabs(x[3 * i + k] - c) < 1.6 * dx;
+      if (inner) {
+        s += st[3 * i + 2] - st[3 * i + 1];
+        ns++;
+      }
+    }
+    ASSERT_GT(ns, 0);
+    s /= ns;
+    ASSERT_GT(s, 1e3);    // E edot dt ~ 9.4e3 Pa
+    double layer[3] = {0, 0, 0};
+    int count[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; i++) {
+      const double y = x[3 * i + 1] - c;
+      const int k = static_cast<int>(std::lround(3.5 - std::fabs(y) / dx));    // 0: the face layer
+      // the face's middle 4 x 4 columns: two layers from the x faces (which carry s) and the z faces
+      if (k < 0 || k > 2 || std::fabs(x[3 * i] - c) > 2.0 * dx || std::fabs(x[3 * i + 2] - c) > 2.0 * dx) continue;
+      layer[k] += (y > 0 ? 1.0 : -1.0) * f[3 * i + 1] / m * st[3 * i] * dx / s;
+      count[k]++;
+    }
+    for (int k = 0; k < 3; k++) layer[k] /= count[k];
+    std::printf("stretched block, correction %-10s: outward a_y rho dx / s of the outer layers %+.3f %+.3f %+.3f\n",
+                mode, layer[0], layer[1], layer[2]);
+    const std::string md(mode);
+    const double bound = md == "rates" ? 0.05 : md == "off" ? 0.1 : 0.2;
+    for (int k = 0; k < 3; k++) EXPECT_LT(std::fabs(layer[k]), bound) << mode << " layer " << k;
+  }
+}
+
 // The same check in a shear oscillation: a transverse standing wave in a
 // periodic box (sc 16 x 4 x 4, spacing 0.1 m, v_y = 0.5 sin(2 pi x / 1.6) m/s,
 // 0.1 s, viscosity off), nearly isochoric (tr G is second order in the
