@@ -63,7 +63,7 @@ class CompactionFront(unittest.TestCase):
                 self.assertLess(abs(r["ratio"] - 1.0), 0.01)
                 self.assertLess(abs(r["rho_sph"] / r["rho_spacing"] - 1.0), 0.002)
                 self.assertLess(abs(r["ratio"] - out["off"]["ratio"]), 0.005)
-                # the viscous share is real and small: without it the 1 % fails
+                # the viscous share is real and small (measured 0.70 .. 0.78 % of the flux)
                 self.assertGreater(r["viscous"] / r["flux"], 0.003)
                 self.assertLess(r["viscous"] / r["flux"], 0.03)
 
