@@ -30,28 +30,28 @@ EXAMPLE = os.path.join(top, "examples", "compaction_front")
 MODES = ("off", "rates", "consistent", "angular")
 
 
-def front(mode, d):
+def front(mode, top_dir):
+    """(the analysis of the example run in correction mode, or None; what the run and front.py printed)"""
+    d = os.path.join(top_dir, mode)
+    os.mkdir(d)
     r = lmp_runner.run(os.path.join(EXAMPLE, "in.compaction_front"), {"corr": mode}, cwd=d, capture=True)
     if r.returncode != 0:
-        return mode, None, r.stdout + r.stderr
+        return None, r.stdout + r.stderr
     a = subprocess.run([sys.executable, os.path.join(EXAMPLE, "front.py"), "front.dump", "--json", "front.json"],
                        cwd=d, capture_output=True, text=True)
     if a.returncode != 0:
-        return mode, None, a.stdout + a.stderr
+        return None, a.stdout + a.stderr
     with open(os.path.join(d, "front.json")) as f:
-        return mode, json.load(f), a.stdout
+        return json.load(f), a.stdout
 
 
 class CompactionFront(unittest.TestCase):
     def test_jump_conditions_in_every_mode(self):
         with tempfile.TemporaryDirectory() as top_dir:
-            dirs = {m: os.path.join(top_dir, m) for m in MODES}
-            for d in dirs.values():
-                os.mkdir(d)
             with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-                res = list(pool.map(lambda m: front(m, dirs[m]), MODES))
+                res = list(pool.map(lambda m: front(m, top_dir), MODES))
         out = {}
-        for mode, r, text in res:
+        for mode, (r, text) in zip(MODES, res):
             print(f"correction {mode}:\n{text}")
             self.assertIsNotNone(r, f"correction {mode}: {text}")
             out[mode] = r
