@@ -61,7 +61,7 @@ if(SSPH_SANITIZE)
 endif()
 
 # pure physics, no LAMMPS
-add_library(ssph_physics STATIC src/physics/material.cpp)
+add_library(ssph_physics STATIC src/physics/material.cpp src/physics/state_update.cpp)
 target_include_directories(ssph_physics PUBLIC "${CMAKE_SOURCE_DIR}/src")
 target_link_libraries(ssph_physics PUBLIC Eigen3::Eigen)
 target_compile_options(ssph_physics PRIVATE -Wall -Wextra)
@@ -73,17 +73,21 @@ add_library(ssphplugin MODULE
   src/fix_ssph.cpp
   src/fix_ssph_adjust_dt.cpp
   src/fix_ssph_vonmises.cpp
-  src/compute_ssph_atom.cpp)
+  src/compute_ssph_atom.cpp
+  src/compute_ssph_gradient.cpp)
 target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
 # no errno from sqrt, exp or pow and no floating-point traps (nothing reads either): lets
 # the pair loops' roots, divisions and kernel branches vectorise
 target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math)
+# (the physics the plugin calls, e.g. the state update, is compiled as the plugin is: the same rounding)
+target_compile_options(ssph_physics PRIVATE -fno-math-errno -fno-trapping-math)
 # the instruction set of the machine that builds (wider vectors); empty for a
 # portable build.  No fused multiply-adds: the results agree with any build's to round-off.
 set(SSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, ...; empty: the compiler's default)")
 if(SSPH_ARCH)
   # (GCC 12 reports Eigen 3.4's AVX-512 self-adjoint product as maybe uninitialised: a false positive)
   target_compile_options(ssphplugin PRIVATE -march=${SSPH_ARCH} -ffp-contract=off -Wno-maybe-uninitialized)
+  target_compile_options(ssph_physics PRIVATE -march=${SSPH_ARCH} -ffp-contract=off -Wno-maybe-uninitialized)
 endif()
 set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")

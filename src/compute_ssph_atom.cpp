@@ -12,7 +12,7 @@
          branch (0 elastic 1 compacting 2 tensile yield), sigma, tensile
          (Sigma(rho), T(rho)); 0 for a material whose EOS has no such quantity
          vmfactor wplastic (fix ssph/vonmises: last factor f, plastic work)
-         rxx ryy rzz rxy rxz ryz (artificial stress R of pair ssph, 0 without it)
+         rxx ryy rzz rxy rxz ryz (artificial stress R of the state update, 0 without it)
 ------------------------------------------------------------------------- */
 
 #include "compute_ssph_atom.h"
@@ -23,7 +23,7 @@
 #include "fix_ssph.h"
 #include "force.h"
 #include "fix_ssph_vonmises.h"
-#include "pair_ssph.h"
+#include "compute_ssph_gradient.h"
 #include "physics/material.h"
 #include "physics/yield.h"
 #include "memory.h"
@@ -38,7 +38,7 @@
 using namespace LAMMPS_NS;
 
 ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr), pair(nullptr),
+    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr),
     plastic(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute ssph/atom", error);
@@ -83,17 +83,18 @@ void ComputeSSPHAtom::init()
   auto fixes = modify->get_fix_by_style("^ssph$");
   if (fixes.empty()) error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires fix ssph");
   fix = dynamic_cast<FixSSPH *>(fixes.front());
-  pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
-  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires pair style ssph");
+  if (!force->pair_match("^ssph", 0))
+    error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom requires pair style ssph");
   auto vm = modify->get_fix_by_style("^ssph/vonmises$");
   plastic = vm.empty() ? nullptr : dynamic_cast<FixSSPHVonMises *>(vm.front());
   for (int q : which)
     if ((q == VMFACTOR || q == WPLASTIC) && !plastic)
       error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom vmfactor and wplastic require fix ssph/vonmises");
   // where each EOS quantity sits among the outputs of each type's EOS
+  const SSPHModel &model = *fix->model();
   eos_index.assign(atom->ntypes + 1, std::vector<int>(eos_names.size(), -1));
   for (int t = 1; t <= atom->ntypes; t++) {
-    const auto *mat = pair->material(t);
+    const auto *mat = model.material(t);
     if (!mat) continue;
     const auto out = mat->eos->output_names();
     for (std::size_t n = 0; n < eos_names.size(); n++) {
@@ -101,67 +102,63 @@ void ComputeSSPHAtom::init()
       if (it != out.end()) eos_index[t][n] = static_cast<int>(it - out.begin());
     }
   }
+  column.clear();
+  for (int q : which) column.push_back(pack_of(q));
 }
 
-// Values are those of the last force evaluation (rho is the current state).
-double ComputeSSPHAtom::value(int q, int i) const
+// The column of quantity q.  Values are those of the last state update (rho
+// is the current state); 0 for an atom whose type has no material.
+std::function<double(int)> ComputeSSPHAtom::pack_of(int q)
 {
-  const double *s = fix->S[i];
-  switch (q) {
-    case RHO: return fix->rho[i];
-    case PRESSURE: return fix->pressure[i];
-    case CS: return fix->cs[i];
-    case CL: return fix->cl[i];
-    case SXX: return s[0];
-    case SYY: return s[1];
-    case SZZ: return s[2];
-    case SXY: return s[3];
-    case SXZ: return s[4];
-    case SYZ: return s[5];
-    case VONMISES: {
-      // sqrt(3 J2), J2 = 1/2 S:S
-      return std::sqrt(3.0 * ssph::second_invariant(s));
-    }
-    case NNEIGH: return fix->nneigh[i];
-    case CORRECTED: return fix->crank[i] == domain->dimension ? 1.0 : 0.0;
-    case CRANK: return fix->crank[i];
-    case POWER: return fix->power[i];
-    case DRHO: return fix->drho[i];
-    case DSXX: case DSYY: case DSZZ: case DSXY: case DSXZ: case DSYZ:
-      return fix->dS[i][q - DSXX];
-    case ENERGY: {
-      const auto *mat = pair->material(atom->type[i]);
-      if (!mat) return 0.0;
-      const double ss = 2.0 * ssph::second_invariant(s);    // S:S
-      const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-      return m * mat->specific_elastic_energy(fix->rho[i], fix->eos[i], ss);
-    }
-    case EBULK: case ESHEAR: {
-      const auto *mat = pair->material(atom->type[i]);
-      if (!mat) return 0.0;
-      const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-      if (q == EBULK) return m * mat->eos->specific_energy(fix->rho[i], fix->eos[i]);
-      return m * mat->specific_shear_energy(fix->rho[i], 2.0 * ssph::second_invariant(s));
-    }
-    case WCOMPACT: return fix->wcompact[i];
-    case WTENSILE: return fix->wtensile[i];
-    case PHI: {
-      const auto *mat = pair->material(atom->type[i]);
-      return mat ? fix->rho[i] / mat->rho0 : 0.0;
-    }
-    case YIELD: {
-      const auto *mat = pair->material(atom->type[i]);
-      return mat ? std::max(0.0, mat->yield_strength(fix->rho[i])) : 0.0;
-    }
-    case VMFACTOR: return plastic->factor[i];
-    case WPLASTIC: return plastic->wplastic[i];
-    case RXX: case RYY: case RZZ: case RXY: case RXZ: case RYZ: {
-      const double *r = pair->artificial_stress(i);
-      return r ? r[q - RXX] : 0.0;
-    }
+  FixSSPH *f = fix;
+  const SSPHModel *model = fix->model();
+  Atom *at = atom;    // (its arrays move as atoms are added: read them at the call)
+  auto mass = [at](int i) { return at->rmass ? at->rmass[i] : at->mass[at->type[i]]; };
+  auto energy = [=](int i) {
+    const auto *mat = model->material(at->type[i]);
+    return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos[i], f->S[i]) : ssph::ElasticEnergy{0.0, 0.0};
+  };
+  if (q >= SXX && q <= SYZ) return [=](int i) { return f->S[i][q - SXX]; };
+  if (q >= DSXX && q <= DSYZ) return [=](int i) { return f->dS[i][q - DSXX]; };
+  if (q >= RXX && q <= RYZ) return [=](int i) { return f->R ? f->R[i][q - RXX] : 0.0; };
+  if (q >= EOS_OUTPUT) {
+    const int n = q - EOS_OUTPUT;
+    const auto *index = &eos_index;
+    return [=](int i) {
+      const int k = (*index)[at->type[i]][n];
+      return k < 0 ? 0.0 : model->material(at->type[i])->eos->output(k, f->rho[i], f->eos[i]);
+    };
   }
-  const int k = eos_index[atom->type[i]][q - EOS_OUTPUT];
-  return k < 0 ? 0.0 : pair->material(atom->type[i])->eos->output(k, fix->rho[i], fix->eos[i]);
+  switch (q) {
+    case RHO: return [=](int i) { return f->rho[i]; };
+    case PRESSURE: return [=](int i) { return f->pressure[i]; };
+    case CS: return [=](int i) { return f->cs[i]; };
+    case CL: return [=](int i) { return f->cl[i]; };
+    case VONMISES: return [=](int i) { return std::sqrt(3.0 * ssph::second_invariant(f->S[i])); };
+    case NNEIGH: return [=](int i) { return f->gradient->sums[i][ssph::Plan::NN]; };
+    case CORRECTED: return [=](int i) { return f->crank[i] == model->dim ? 1.0 : 0.0; };
+    case CRANK: return [=](int i) { return f->crank[i]; };
+    case POWER: return [=](int i) { return f->power[i]; };
+    case DRHO: return [=](int i) { return f->drho[i]; };
+    case ENERGY: return [=](int i) {
+      const auto e = energy(i);
+      return e.bulk + e.shear;
+    };
+    case EBULK: return [=](int i) { return energy(i).bulk; };
+    case ESHEAR: return [=](int i) { return energy(i).shear; };
+    case WCOMPACT: return [=](int i) { return f->wcompact[i]; };
+    case WTENSILE: return [=](int i) { return f->wtensile[i]; };
+    case PHI: return [=](int i) {
+      const auto *mat = model->material(at->type[i]);
+      return mat ? f->rho[i] / mat->rho0 : 0.0;
+    };
+    case YIELD: return [=](int i) {
+      const auto *mat = model->material(at->type[i]);
+      return mat ? std::max(0.0, mat->yield_strength(f->rho[i])) : 0.0;
+    };
+    case VMFACTOR: return [this](int i) { return plastic->factor[i]; };
+    default: return [this](int i) { return plastic->wplastic[i]; };    // WPLASTIC
+  }
 }
 
 void ComputeSSPHAtom::compute_peratom()
@@ -184,9 +181,9 @@ void ComputeSSPHAtom::compute_peratom()
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     const bool in = mask[i] & groupbit;
-    if (which.size() == 1) vec[i] = in ? value(which[0], i) : 0.0;
+    if (which.size() == 1) vec[i] = in ? column[0](i) : 0.0;
     else
-      for (size_t k = 0; k < which.size(); k++) arr[i][k] = in ? value(which[k], i) : 0.0;
+      for (size_t k = 0; k < which.size(); k++) arr[i][k] = in ? column[k](i) : 0.0;
   }
 }
 

@@ -13,6 +13,7 @@ ComputeStyle(ssph/atom,ComputeSSPHAtom);
 
 #include "compute.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,10 @@ class ComputeSSPHAtom : public Compute {
   double *vec;
   double **arr;
   class FixSSPH *fix;
-  class PairSSPH *pair;
   class FixSSPHVonMises *plastic;
-  double value(int q, int i) const;
+  // one function per column, chosen at init: the value of local atom i
+  std::vector<std::function<double(int)>> column;
+  std::function<double(int)> pack_of(int q);
 };
 
 }    // namespace LAMMPS_NS

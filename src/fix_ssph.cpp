@@ -4,14 +4,18 @@
 
 #include "fix_ssph.h"
 
+#include "compute_ssph_gradient.h"
+#include "pair_ssph.h"
+#include "ssph_threads.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 #include "physics/eos.h"
@@ -25,7 +29,9 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dt_step(0.0), history_carried(true)
+    Fix(lmp, narg, arg), gradient(nullptr), dtv(0.0), dtf(0.0), strain_rate_max(0.0), strain_rate_tag(0),
+    pair(nullptr), plastic(nullptr), plastic_fix(nullptr), history_carried(true), warned_plastic(false),
+    warned_skin(false), warned_rebuild(false), rebuilds_in_row(0)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -42,8 +48,7 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   // persistent state: the restart record holds the RESTART arrays in this order
   // (the porous EOS's history only while a material of the scene has one: HISTORY)
   using P = SSPHPerAtom;
-  const int grad = P::COMM_GRADIENT;
-  peratom.add(rho, "ssph:rho", P::EXCHANGE | P::RESTART | grad);
+  peratom.add(rho, "ssph:rho", P::EXCHANGE | P::RESTART);
   peratom.add(S, 6, "ssph:S", P::EXCHANGE | P::RESTART);
   peratom.add(eos, ssph::max_eos_state, "ssph:eos", P::EXCHANGE | P::RESTART | P::HISTORY);
   peratom.add(fsave, 3, "ssph:fsave", P::EXCHANGE | P::RESTART);
@@ -52,11 +57,11 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   peratom.add(wcompact, "ssph:wcompact", P::EXCHANGE | P::RESTART | P::HISTORY);
   peratom.add(wtensile, "ssph:wtensile", P::EXCHANGE | P::RESTART | P::HISTORY);
   // per step: live from post_integrate (before the exchange) to the force evaluation
-  peratom.add(w, 3, "ssph:w", P::EXCHANGE | grad);
-  peratom.add(hd, 3, "ssph:hd", P::EXCHANGE | grad);
+  peratom.add(w, 3, "ssph:w", P::EXCHANGE);
+  peratom.add(hd, 3, "ssph:hd", P::EXCHANGE);
   peratom.add(xprev, 3, "ssph:xprev", P::KEEP);
-  // transient, filled by the pair style for the owned atoms (the pair
-  // communicates what its force pass reads of them in its own record)
+  // the state update's results for the owned atoms (pair ssph communicates
+  // what its force pass reads of them in its own record)
   peratom.add(fstress, 9, "ssph:fstress", 0);
   // (the pressure of the last step also starts the trapezoid of the next step's
   // compaction and tensile work: it stays with its atom on sort and exchange)
@@ -65,9 +70,10 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   peratom.add(cl, "ssph:cl", 0);
   peratom.add(drho, "ssph:drho", 0);
   peratom.add(dS, 6, "ssph:dS", 0);
-  peratom.add(nneigh, "ssph:nneigh", 0);
   peratom.add(crank, "ssph:crank", 0);
   peratom.add(power, "ssph:power", 0);
+  peratom.add(R, 6, "ssph:R", 0);
+  peratom.add(Rf, 9, "ssph:Rf", 0);
 
   FixSSPH::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -75,8 +81,17 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   for (int i = 0; i < atom->nlocal; i++) FixSSPH::set_arrays(i);
 }
 
+// the gradient pass is an internal compute of the fix (as fix rheo's)
+void FixSSPH::post_constructor()
+{
+  gradient_id = std::string(id) + "_gradient";
+  gradient = dynamic_cast<ComputeSSPHGradient *>(
+      modify->add_compute(gradient_id + " all ssph/gradient " + std::string(id)));
+}
+
 FixSSPH::~FixSSPH()
 {
+  if (gradient && modify->get_compute_by_id(gradient_id)) modify->delete_compute(gradient_id);
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   peratom.destroy(memory);
@@ -84,7 +99,6 @@ FixSSPH::~FixSSPH()
 
 int FixSSPH::setmask()
 {
-  // PRE_FORCE only for setup_pre_force (pre_force itself is a no-op)
   return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | POST_FORCE | FINAL_INTEGRATE;
 }
 
@@ -96,7 +110,83 @@ void FixSSPH::init()
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph requires pair style ssph");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph does not support run_style respa");
+  pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
+  const SSPHModel &m = *model();
+  bool history = false;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (m.material(t) && m.material(t)->eos->has_history()) history = true;
+  carry_history(history);
+  peratom.use("ssph:R", m.plan.artificial, memory);
+  peratom.use("ssph:Rf", m.plan.artificial, memory);
+  plastic = nullptr;
+  plastic_fix = nullptr;
+  for (auto *ifix : modify->get_fix_list()) {
+    auto *p = dynamic_cast<SSPHPlasticity *>(ifix);
+    if (!p) continue;
+    if (plastic)
+      error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: only one plasticity fix may be defined (found {})",
+                 ifix->id);
+    plastic = p;
+    plastic_fix = ifix;
+  }
+  warn_scene();
   reset_dt();
+}
+
+const SSPHModel *FixSSPH::model() const
+{
+  auto *p = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
+  if (!p || !p->model())
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph energies are used before a run set up pair style ssph "
+               "(fix {})", id);
+  return p->model();
+}
+
+// WARNINGs (once) for a scene that misses what its materials need or whose
+// neighbour skin cannot keep the lists for more than a step.
+void FixSSPH::warn_scene()
+{
+  const SSPHModel &m = *model();
+  double hmin = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (m.type2mat[t] >= 0 && (hmin == 0.0 || m.h[t] < hmin)) hmin = m.h[t];
+  if (!warned_skin && comm->me == 0 && neighbor->skin < 0.1 * hmin) {
+    error->warning(FLERR, "Pair style ssph: the neighbor skin {} is tiny against the smoothing length h = {} "
+                   "(kernel support {}): the lists are rebuilt nearly every step; a skin of about 0.2 h is "
+                   "typical", neighbor->skin, hmin, 2.0 * hmin);
+    warned_skin = true;
+  }
+  if (warned_plastic) return;
+  // atoms of a material with a yield strength outside the plasticity fix's
+  // group, per material (count), and the fix's atoms with one (last entries)
+  const int nm = m.materials.size();
+  std::vector<int> count(nm + 2, 0), all(nm + 2, 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int k = m.type2mat[atom->type[i]];
+    const bool yields = k >= 0 && m.materials[k].yield_strength(m.materials[k].rho0) >= 0.0;
+    const bool in_fix = plastic && (atom->mask[i] & plastic_fix->groupbit);
+    if (yields && !in_fix) count[k]++;
+    if (in_fix) {
+      count[nm]++;
+      if (yields) count[nm + 1]++;
+    }
+  }
+  MPI_Allreduce(count.data(), all.data(), nm + 2, MPI_INT, MPI_SUM, world);
+  for (int k = 0; k < nm; k++)
+    if (all[k] > 0) {
+      if (comm->me == 0)
+        error->warning(FLERR, "Pair style ssph: material {} has a yield strength, but {} of its atoms are in "
+                       "no plasticity fix (fix ssph/vonmises): they stay elastic at any stress",
+                       m.materials[k].name, all[k]);
+      warned_plastic = true;
+    }
+  if (all[nm] > 0 && all[nm + 1] == 0) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix {} {}: no atom of group {} has a material with a yield strength "
+                     "(yield_strength or eos sirono): the fix does nothing", plastic_fix->id,
+                     plastic_fix->style, group->names[plastic_fix->igroup]);
+    warned_plastic = true;
+  }
 }
 
 void FixSSPH::reset_dt()
@@ -105,17 +195,130 @@ void FixSSPH::reset_dt()
   dtf = 0.5 * update->dt * force->ftm2v;
 }
 
-// The setup force evaluation sees the state of step n as it is: the pair
+// The setup force evaluation sees the state of step n as it is: the update
 // computes rates from v for output, but advances nothing.
 void FixSSPH::setup_pre_force(int)
 {
-  dt_step = 0.0;
   double **v = atom->v;
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) {
       w[i][k] = v[i][k];
       hd[i][k] = 0.0;
     }
+  step(0.0);
+  gradient->check_neighbours();
+}
+
+void FixSSPH::pre_force(int)
+{
+  step(dtv);
+}
+
+// The step before the forces: the gradient pass, then each owned atom's
+// state update (threads: each a share of the atoms and its own tally).
+void FixSSPH::step(double dt)
+{
+  // lists rebuilt on every step for long: the skin is too small for the motion
+  rebuilds_in_row = neighbor->ago == 0 ? rebuilds_in_row + 1 : 0;
+  if (rebuilds_in_row == 100 && !warned_rebuild) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Pair style ssph: the neighbor lists were rebuilt on each of the last 100 steps; "
+                     "the skin {} is small for the distance the particles move per step", neighbor->skin);
+    warned_rebuild = true;
+  }
+  // atoms new to the fix start at the rest state of their material
+  const SSPHModel &m = *pair->model();
+  for (int i = 0; i < atom->nlocal; i++) {
+    const ssph::Material *mat = m.material(atom->type[i]);
+    if (rho[i] <= 0.0 && mat) {
+      rho[i] = mat->rho0;
+      mat->eos->init_state(eos[i]);
+    }
+  }
+  gradient->compute_peratom();
+
+  const int nthreads = std::max(1, comm->nthreads);
+  std::vector<Tally> tally(nthreads);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
+#endif
+  for (int t = 0; t < nthreads; t++) {
+    int from, to;
+    SSPHThreads::share(atom->nlocal, nthreads, t, from, to);
+    update_atoms(from, to, dt, tally[t]);
+  }
+  for (int t = 1; t < nthreads; t++) tally[0].add(tally[t]);
+  if (tally[0].invalid >= 0) stop_invalid(tally[0].invalid, tally[0].invalid_what, tally[0].invalid_value);
+  strain_rate_max = tally[0].srmax;
+  strain_rate_tag = tally[0].srtag;
+  for (int k = 0; k < NENERGY; k++) energy_local[k] += tally[0].energy[k];
+}
+
+void FixSSPH::Tally::add(const Tally &o)
+{
+  for (int k = 0; k < NENERGY; k++) energy[k] += o.energy[k];
+  if (o.srmax > srmax) {
+    srmax = o.srmax;
+    srtag = o.srtag;
+  }
+  if (invalid < 0 && o.invalid >= 0) {
+    invalid = o.invalid;
+    invalid_what = o.invalid_what;
+    invalid_value = o.invalid_value;
+  }
+}
+
+// the update of owned atoms [from, to) (physics/state_update.h) into the arrays of the fix
+void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
+{
+  const SSPHModel &m = *pair->model();
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  for (int i = from; i < to; i++) {
+    const ssph::Material *mat = m.material(type[i]);
+    if (!mat) {
+      if (R)
+        for (int k = 0; k < 6; k++) R[i][k] = 0.0;
+      if (Rf)
+        for (int k = 0; k < 9; k++) Rf[i][k] = 0.0;
+      continue;
+    }
+    const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+    ssph::PlasticityModel *ret = (plastic && (mask[i] & plastic_fix->groupbit)) ? plastic : nullptr;
+    ssph::AtomUpdate u{};
+    ssph::update_atom(m.scheme, m.plan, m.dim, dt, {mat, mi, gradient->sums[i], rho[i], pressure[i], S[i], eos[i],
+                      ret, i}, u);
+    if (u.invalid && tally.invalid < 0) {
+      tally.invalid = i;
+      tally.invalid_what = u.invalid;
+      tally.invalid_value = u.invalid_value;
+    }
+    rho[i] = u.rho;
+    drho[i] = u.drho;
+    pressure[i] = u.p;
+    cs[i] = u.cs;
+    cl[i] = u.cl;
+    crank[i] = u.crank;
+    power[i] = u.power;
+    for (int k = 0; k < 6; k++) {
+      S[i][k] = u.S[k];
+      dS[i][k] = u.dS[k];
+    }
+    for (int k = 0; k < 9; k++) fstress[i][k] = u.F[k];
+    if (R) {
+      for (int k = 0; k < 6; k++) R[i][k] = u.R[k];
+      for (int k = 0; k < 9; k++) Rf[i][k] = u.Rf[k];
+    }
+    wcompact[i] += u.w_compaction;
+    wtensile[i] += u.w_tensile;
+    tally.energy[COMPACTION] += u.w_compaction;
+    tally.energy[TENSILE] += u.w_tensile;
+    tally.energy[STRESS_RATE] += u.w_stress_rate;
+    if (u.strain_rate > tally.srmax) {
+      tally.srmax = u.strain_rate;
+      tally.srtag = atom->tag[i];
+    }
+  }
 }
 
 // The continuing run computed the force of step n with the velocity v(n-1/2)
@@ -185,11 +388,13 @@ void FixSSPH::post_integrate()
                  "(fix ssph/adjust_dt) or enlarge the skin", atom->tag[i], std::sqrt(d2), update->ntimestep,
                  neighbor->skin);
   }
-  dt_step = dtv;
 }
 
+// the force pass's share of the ledger: its heat and artificial-stress power over the step
 void FixSSPH::post_force(int)
 {
+  energy_local[HEAT] += dtv * pair->heat_power;
+  energy_local[ART] += dtv * pair->art_power;
   double **f = atom->f;
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) fsave[i][k] = f[i][k];
@@ -232,23 +437,22 @@ void FixSSPH::copy_arrays(int i, int j, int)
   peratom.copy(i, j);
 }
 
-// New atoms (create_atoms after the fix): density unset (the pair sets rho0
-// and the EOS history of the atom's material), stress-free, at rest.
+// New atoms (create_atoms after the fix): density unset (the next step sets
+// rho0 and the EOS history of the atom's material), stress-free, at rest.
 void FixSSPH::set_arrays(int i)
 {
   peratom.set(i);
   for (int k = 0; k < 3; k++) xprev[i][k] = atom->x[i][k];
 }
 
-// Set by pair ssph at init, from its materials: whether an EOS of the scene
-// keeps history.  Without, the history leaves the exchange and restart
+// At init, from the materials: whether an EOS of the scene keeps history.  Without, the history leaves the exchange and restart
 // records; when it comes back, the owned atoms start at their material's
 // initial history (what they carried meanwhile is not kept).
 void FixSSPH::carry_history(bool on)
 {
   if (on && !history_carried)
     for (int i = 0; i < atom->nlocal; i++) {
-      const ssph::Material *mat = type_material[atom->type[i]];
+      const ssph::Material *mat = model()->material(atom->type[i]);
       if (mat) mat->eos->init_state(eos[i]);
       wcompact[i] = wtensile[i] = 0.0;
     }
@@ -337,17 +541,18 @@ double FixSSPH::compute_vector(int n)
 void FixSSPH::state_energies(double *e)
 {
   double local[3] = {0.0, 0.0, 0.0};
-  if (type_material.empty()) error->all(FLERR, Error::NOLASTLINE, "Fix ssph energies are used before a run");
+  const SSPHModel &model_of_run = *model();
   double **v = atom->v;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const ssph::Material *mat = type_material[atom->type[i]];
+    const ssph::Material *mat = model_of_run.material(atom->type[i]);
     if (!mat) continue;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    if (rho[i] <= 0.0) continue;    // not yet evaluated by the pair
-    local[1] += m * mat->eos->specific_energy(rho[i], eos[i]);
-    local[2] += m * mat->specific_shear_energy(rho[i], 2.0 * ssph::second_invariant(S[i]));
+    if (rho[i] <= 0.0) continue;    // not yet updated
+    const auto stored = ssph::elastic_energy(*mat, m, rho[i], eos[i], S[i]);
+    local[1] += stored.bulk;
+    local[2] += stored.shear;
   }
   local[0] *= force->mvv2e;
   MPI_Allreduce(local, e, 3, MPI_DOUBLE, MPI_SUM, world);

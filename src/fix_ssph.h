@@ -12,34 +12,24 @@ FixStyle(ssph,FixSSPH);
 #define LMP_FIX_SSPH_H
 
 #include "fix.h"
+#include "physics/state_update.h"
+#include "ssph_model.h"
 #include "ssph_peratom.h"
 
+#include <limits>
+#include <string>
 #include <vector>
-
-namespace ssph {
-struct Material;
-}
 
 namespace LAMMPS_NS {
 
-// The contract between pair ssph and a plasticity fix (fix ssph/vonmises; a
+// The contract between fix ssph and a plasticity fix (fix ssph/vonmises; a
 // new yield model, e.g. a pressure-dependent one, derives from it the same
-// way): after the elastic trial update of the deviatoric stress of an owned
-// atom of the fix's group, pair ssph calls plastic_return, before the forces.
-// The fix may scale S back to its yield surface and keeps its own tallies.
-struct SSPHStressPoint {
-  double rho;    // density after the step
-  double p;      // pressure of the equation of state at rho
-  double mu;     // shear modulus at rho
-  const ssph::Material *mat;
-};
-
-class SSPHPlasticity {
+// way): in the state update of an owned atom of the plasticity fix's group,
+// after the elastic trial update of its deviatoric stress and before the
+// forces, fix ssph calls plastic_return (physics/state_update.h).  The
+// plasticity fix may scale S back to its yield surface and keeps its own tallies.
+class SSPHPlasticity : public ssph::PlasticityModel {
  public:
-  // S: trial deviatoric stress in, returned stress out; S_old: at the start
-  // of the step (both xx yy zz xy xz yz).  Returns the plastic work of the
-  // step (energy; what the fix adds to its tally), for the pair's budget.
-  virtual double plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) = 0;
   // plastic work of the fix's atoms, summed over the ranks (fix ssph's global vector)
   virtual double plastic_work() = 0;
 
@@ -47,15 +37,17 @@ class SSPHPlasticity {
   ~SSPHPlasticity() = default;    // deleted as the Fix it is
 };
 
-// Owns the per-atom SPH state (density, deviatoric stress) and integrates
-// x, v with velocity Verlet, rho and S with the central-difference
+// Owns the per-atom SPH state (density, deviatoric stress), runs the step and
+// integrates x, v with velocity Verlet, rho and S with the central-difference
 // (leapfrog) update of explicit solid codes:
-//   initial:  v(n+1/2) = v(n) + dt/2 a(n);   x(n+1) = x(n) + dt v(n+1/2)
-//   pair:     pass 1, velocity gradient of the chord velocities
-//             (x(n+1) - x(n))/dt at the midpoint configuration, then
-//             rho(n+1) = rho(n) exp(-dt div v),  S(n+1) = Jaumann/Hooke step;
-//             pass 2, forces from sigma(n+1) at x(n+1)
-//   final:    v(n+1) = v(n+1/2) + dt/2 a(n+1)
+//   initial:    v(n+1/2) = v(n) + dt/2 a(n);   x(n+1) = x(n) + dt v(n+1/2)
+//   pre_force:  the gradient pass (compute ssph/gradient) of the chord
+//               velocities w = (x(n+1) - x(n))/dt at the midpoint
+//               configuration, then each owned atom's state update
+//               (physics/state_update.h): rho(n+1) = rho(n) exp(-dt div w),
+//               S(n+1) by the Jaumann/Hooke step, the force stress
+//   force:      pair ssph, forces from sigma(n+1) at x(n+1)
+//   final:      v(n+1) = v(n+1/2) + dt/2 a(n+1)
 // For a linear elastic solid this is the symplectic Verlet scheme of the
 // displacements, so the elastic energy does not grow at a stable step.
 // x and v are integrated for the fix group only (others may be moved by
@@ -64,10 +56,11 @@ class FixSSPH : public Fix {
  public:
   FixSSPH(class LAMMPS *, int, char **);
   ~FixSSPH() override;
+  void post_constructor() override;
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
-  void pre_force(int) override {}
+  void pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
   void post_integrate() override;
@@ -88,23 +81,21 @@ class FixSSPH : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
-  void state_energies(double *);
-  // the guard: stops the run at the step a state turns non-finite (or a density
-  // non-positive), with an ERROR naming the atom, the step and the quantity
-  [[noreturn]] void stop_invalid(int i, const char *quantity, double value);
+
+  // the model of pair ssph (its scheme, plan and materials); an ERROR before a run
+  const SSPHModel *model() const;
+  // the gradient pass, created with the fix (ID gradient_id)
+  std::string gradient_id;
+  class ComputeSSPHGradient *gradient;
 
   // the per-atom arrays below, declared once (what each is, where it travels)
   SSPHPerAtom peratom;
-  // the contract with pair ssph: at init it says whether an EOS of the scene
-  // keeps history (eos, wcompact, wtensile); only then do they travel
-  void carry_history(bool);
 
   // Per-atom arrays are public, as those of class Atom, for computes and tests.
   double dtv, dtf;
-  double dt_step;    // step the pair advances rho and S by (0 at setup: no update)
-  // energy bookkeeping of this rank since the fix was defined (the pair adds
-  // to it): the heat from the artificial viscosity, the work done by the
-  // artificial stress, the compaction and tensile-yield work of a porous EOS,
+  // energy bookkeeping of this rank since the fix was defined: the heat from
+  // the artificial viscosity and the work done by the artificial stress (pair
+  // ssph's force pass), the compaction and tensile-yield work of a porous EOS,
   // and the stress-rate work: the change of the stored shear energy
   // S:S/(4 mu rho) over the elastic step beyond the stress power S:D/rho.
   // The Jaumann rate of the Cauchy stress has no exactly conserved energy
@@ -116,9 +107,9 @@ class FixSSPH : public Fix {
   enum { HEAT, ART, COMPACTION, TENSILE, STRESS_RATE, NENERGY };
   enum { KINETIC = NENERGY, BULK, SHEAR, PLASTIC, TOTAL, NVECTOR };
   double energy_local[NENERGY];
-  // material of each atom type (nullptr: mapped to NULL), for the stored
-  // elastic energies of the global vector; set by pair ssph (init_style)
-  std::vector<const ssph::Material *> type_material;
+  // largest strain rate |eps_dot| (Frobenius) of the last update on this rank, and its atom
+  double strain_rate_max;
+  tagint strain_rate_tag;
 
   // persistent state (exchanged, written to restart files)
   double *rho;       // density (continuity equation)
@@ -127,27 +118,51 @@ class FixSSPH : public Fix {
   double **fsave;    // force of the last step, restored at setup for exact continuation
   double **vsave;    // velocity when fsave was taken; restore only if unchanged
   int *saved;        // 1 if fsave/vsave hold valid data
+  double *wcompact;    // compaction work of the atom (porous EOS), energy
+  double *wtensile;    // tensile-yield work of the atom
   // per step (exchanged: they live from post_integrate to the force evaluation)
   double **w;        // velocity of the gradient pass: (x(n+1) - x(n))/dt, v at setup
   double **hd;       // half the displacement of the step, (x(n+1) - x(n))/2
   // owned only, set at the end of a step
   double **xprev;
-  // transient, filled by the pair style (owned + ghost where communicated)
-  double *wcompact;    // compaction work of the atom (porous EOS), energy
-  double *wtensile;    // tensile-yield work of the atom
+  // the state update's results for the owned atoms (the force pass reads them)
   double **fstress;    // force stress (Q S R - p I)/rho^2, row-major 3x3 (physics/correction.h)
   double *pressure;    // p (travels with the atom while an EOS keeps history: the next step's work reads it)
   double *cs;          // bulk sound speed
   double *cl;          // longitudinal (P-wave) speed, for the time step
-  double *drho;        // d rho/dt and dS/dt of the last evaluation (output)
+  double *drho;        // d rho/dt and dS/dt of the last update (output)
   double **dS;
-  int *nneigh;       // neighbours within the kernel support
   double *crank;     // tr Q of the correction (physics/correction.h): dim = fully corrected, 0 = none
-  double *power;     // stress power V sigma:L of the last evaluation (energy/time)
+  double *power;     // stress power V sigma:L of the last update (energy/time)
+  double **R;        // artificial stress (xx yy zz xy xz yz), only with it (else nullptr)
+  double **Rf;       // its force form, row-major 3x3
 
  private:
-  bool history_carried;    // the EOS history is exchanged and written to restarts
+  class PairSSPH *pair;
+  SSPHPlasticity *plastic;    // the plasticity fix (fix ssph/vonmises); nullptr: none
+  class Fix *plastic_fix;     // the same, as a fix
+  bool history_carried;       // the EOS history is exchanged and written to restarts
+  bool warned_plastic, warned_skin, warned_rebuild;    // each WARNING once
+  int rebuilds_in_row;                                 // steps in a row with new neighbour lists
   int omit() const { return history_carried ? 0 : SSPHPerAtom::HISTORY; }
+  // what a thread's share of the state update adds up
+  struct Tally {
+    double energy[NENERGY] = {};
+    double srmax = 0.0;    // largest strain rate, and its atom
+    tagint srtag = 0;
+    int invalid = -1;      // the first atom whose state is not valid
+    const char *invalid_what = "";
+    double invalid_value = 0.0;
+    void add(const Tally &o);
+  };
+  void step(double dt);
+  void update_atoms(int from, int to, double dt, Tally &tally);
+  void carry_history(bool);
+  void warn_scene();
+  void state_energies(double *);
+  // the guard: stops the run at the step a state turns non-finite (or a density
+  // non-positive), with an ERROR naming the atom, the step and the quantity
+  [[noreturn]] void stop_invalid(int i, const char *quantity, double value);
 };
 
 }    // namespace LAMMPS_NS

@@ -10,6 +10,8 @@
 
 #include "fix_ssph_adjust_dt.h"
 
+#include "fix_ssph.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -73,6 +75,8 @@ void FixSSPHAdjustDt::init()
   int dim;
   if (!force->pair || !force->pair->extract("ssph/dt_cfl", dim))
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt requires pair style ssph");
+  if (modify->get_fix_by_style("^ssph$").empty())
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt requires fix ssph");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph/adjust_dt does not support run_style respa");
 }
@@ -93,8 +97,9 @@ void FixSSPHAdjustDt::adjust()
   const double big = std::numeric_limits<double>::max();
   const double *dtc = (double *) force->pair->extract("ssph/dt_cfl", dim);
   const auto *dtc_tag = (tagint *) force->pair->extract("ssph/dt_cfl_tag", dim);
-  const double *srmax = (double *) force->pair->extract("ssph/strain_rate_max", dim);
-  const auto *srmax_tag = (tagint *) force->pair->extract("ssph/strain_rate_tag", dim);
+  auto *state = dynamic_cast<FixSSPH *>(modify->get_fix_by_style("^ssph$").front());
+  const double *srmax = &state->strain_rate_max;
+  const tagint *srmax_tag = &state->strain_rate_tag;
   const double *htype = (double *) force->pair->extract("ssph/h", dim);
 
   // per limit: this rank's value and the atom that sets it

@@ -62,7 +62,7 @@ void FixSSPHVonMises::init()
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
 }
 
-double FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at)
+double FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const ssph::StressPoint &at)
 {
   const auto ret = ssph::von_mises_return(form, S_old, S, at.mat->yield_strength(at.rho), at.mu, at.rho);
   factor[i] = ret.factor;

@@ -18,7 +18,7 @@ FixStyle(ssph/vonmises,FixSSPHVonMises);
 namespace LAMMPS_NS {
 
 // Limits the deviatoric stress of its group to the yield stress Y(rho) of the
-// material: S -> f S (ssph::von_mises_return).  pair ssph calls it right after
+// material: S -> f S (ssph::von_mises_return).  fix ssph calls it right after
 // each stress update, before the forces (SSPHPlasticity); the fix keeps the
 // per-atom factor and plastic work.
 class FixSSPHVonMises : public Fix, public SSPHPlasticity {
@@ -28,7 +28,7 @@ class FixSSPHVonMises : public Fix, public SSPHPlasticity {
   int setmask() override { return 0; }
   void init() override;
   double compute_scalar() override;
-  double plastic_return(int i, double *S, const double *S_old, const SSPHStressPoint &at) override;
+  double plastic_return(int i, double *S, const double *S_old, const ssph::StressPoint &at) override;
   double plastic_work() override { return compute_scalar(); }
 
   void grow_arrays(int) override;

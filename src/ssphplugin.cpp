@@ -7,6 +7,7 @@
 #include "version.h"
 
 #include "compute_ssph_atom.h"
+#include "compute_ssph_gradient.h"
 #include "fix_ssph.h"
 #include "fix_ssph_adjust_dt.h"
 #include "fix_ssph_vonmises.h"
@@ -37,6 +38,11 @@ static Fix *fix_ssph_vonmises_creator(LAMMPS *lmp, int argc, char **argv)
 static Compute *compute_ssph_atom_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeSSPHAtom(lmp, argc, argv);
+}
+
+static Compute *compute_ssph_gradient_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeSSPHGradient(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -75,5 +81,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "ssph/atom";
   plugin.info = "SSPH per-atom quantities";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_ssph_atom_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "ssph/gradient";
+  plugin.info = "SSPH gradient pass (internal to fix ssph)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_ssph_gradient_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -45,7 +45,7 @@ target_include_directories(test_mpi PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_C
 target_compile_definitions(test_mpi PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
   SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-target_link_libraries(test_mpi PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so")
+target_link_libraries(test_mpi PRIVATE ssph_lammps_test_main Eigen3::Eigen "${LAMMPS_BUILD_DIR}/liblammps.so")
 set_target_properties(test_mpi PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")
 add_dependencies(test_mpi ssphplugin)
 add_test(NAME mpi.OneVsTwoRanks

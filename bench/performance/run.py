@@ -12,6 +12,7 @@ One run, variants alternating (ABAB...) over --repeats rounds, medians:
     loop on this core, the reference for how far each loop is from it.
 
     bench/performance/run.py [--repeats 3] [--steps 200] [--only NAME,...] [--no-doc]
+    bench/performance/run.py --against OLD_LMP [--only ...]   (a build against another: speed ratios)
 
 Costs are measured on this machine at the time of the run; the machine must
 be otherwise idle (the command says how loaded it was).
@@ -62,6 +63,8 @@ VARIANTS = [
     ssph("strengthless (ice_fluid)", "option", mat="ice_fluid", yield_="off"),
     ssph("2 MPI ranks", "parallel", np_=2),
     ssph("1 rank x 2 threads", "parallel", threads=2),
+    ssph("1 rank, per-atom virial every step", "virial", vatom=1),
+    ssph("1 rank x 2 threads, per-atom virial every step", "virial", threads=2, vatom=1),
     smd("smd/ulsph, 2 MPI ranks", "parallel", np_=2),
     # the sizes at the same 50 steps from the same start (the first contact): equal phases
     ssph("quick", "size", res="quick", steps=50),
@@ -122,6 +125,18 @@ def measure(variants, repeats, lmp, steps):
             print(f"  round {r + 1}/{repeats}  {v['name']:40s} {ps:10.4g} particle-steps/s  "
                   f"({time.time() - t0:.0f} s)", flush=True)
     return results
+
+
+def against(variants, repeats, old, new, steps):
+    """each variant with the other build and this one in turn (old, new, old, new, ...): the speed
+    ratio new/old of each round (the machine's drift cancels), its median and range"""
+    for v in variants:
+        q = []
+        for r in range(repeats):
+            o, n = run_variant(v, old, steps), run_variant(v, new, steps)
+            q.append((o["loop"] / o["atoms"] / o["steps"]) / (n["loop"] / n["atoms"] / n["steps"]))
+        med = statistics.median(q)
+        print(f"{v['name']:48s} speed new/old {med:.3f}  (rounds {min(q):.3f} .. {max(q):.3f})", flush=True)
 
 
 def medians(runs):
@@ -330,8 +345,17 @@ def main():
     p.add_argument("--only", default="", help="comma-separated variant names (default: all)")
     p.add_argument("--no-doc", action="store_true", help="print only; do not write doc/performance.md")
     p.add_argument("--lmp", default=lmp_runner.default_lmp())
+    p.add_argument("--against", metavar="OLD_LMP", help="another build's lmp-ssph: print the speed of --lmp over it "
+                   "(alternating rounds), write nothing")
     a = p.parse_args()
     variants = [v for v in VARIANTS if not a.only or v["name"] in a.only.split(",")]
+    if not variants:
+        sys.exit(f"--only {a.only}: no such variant (known: {', '.join(v['name'] for v in VARIANTS)})")
+    if a.against:
+        print(f"machine load {loadavg():.2f} before", flush=True)
+        against(variants, a.repeats, a.against, a.lmp, a.steps)
+        print(f"machine load {loadavg():.2f} after", flush=True)
+        return
     info = dict(date=time.strftime("%Y-%m-%d"), repeats=a.repeats, steps=a.steps, load_before=loadavg(),
                 cores=os.cpu_count())
     with open("/proc/cpuinfo") as f:

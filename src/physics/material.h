@@ -22,6 +22,7 @@
 #pragma once
 
 #include "eos.h"
+#include "voigt.h"
 
 #include <map>
 #include <memory>
@@ -71,12 +72,19 @@ struct Material {
     const double m = shear_modulus(rho);
     return m > 0.0 ? SS / (4.0 * m * rho) : 0.0;
   }
-  // elastic energy per unit mass: compression u(rho) plus shear S:S/(4 mu rho)
-  double specific_elastic_energy(double rho, const double *state, double SS) const
-  {
-    return eos->specific_energy(rho, state) + specific_shear_energy(rho, SS);
-  }
 };
+
+// The stored elastic energy of a particle of mass m at density rho with EOS
+// history `state` and deviatoric stress S (six values): compression m u(rho)
+// and shear m S:S/(4 mu rho).  The one definition of the package: fix ssph's
+// global vector and compute ssph/atom energy, ebulk, eshear.
+struct ElasticEnergy {
+  double bulk, shear;
+};
+inline ElasticEnergy elastic_energy(const Material &mat, double m, double rho, const double *state, const double *S)
+{
+  return {m * mat.eos->specific_energy(rho, state), m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S))};
+}
 
 class MaterialError : public std::runtime_error {
  public:

@@ -18,4 +18,10 @@ inline void sym_to6(const Eigen::Matrix3d &m, double *v)
   v[3] = m(0, 1); v[4] = m(0, 2); v[5] = m(1, 2);
 }
 
+// J2 = 1/2 S:S of a symmetric tensor in six values
+inline double second_invariant(const double *s)
+{
+  return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
+}
+
 }    // namespace ssph

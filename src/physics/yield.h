@@ -17,18 +17,14 @@
 // particle-scale strain oscillations yield every step.)
 #pragma once
 
+#include "voigt.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace ssph {
 
 enum class VonMisesForm { BENZ, RADIAL };
-
-// S stored as xx yy zz xy xz yz; returns J2 = 1/2 S:S
-inline double second_invariant(const double *s)
-{
-  return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
-}
 
 inline double von_mises_factor(VonMisesForm form, double J2, double Y)
 {

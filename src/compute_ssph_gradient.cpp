@@ -1,0 +1,319 @@
+/* ----------------------------------------------------------------------
+   SSPH plugin: compute ssph/gradient -- the gradient pass of fix ssph
+------------------------------------------------------------------------- */
+
+#include "compute_ssph_gradient.h"
+
+#include "fix_ssph.h"
+#include "pair_ssph.h"
+#include "physics/artificial_stress.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using ssph::Plan;
+
+ComputeSSPHGradient::ComputeSSPHGradient(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), sums(nullptr), rec(nullptr), fix(nullptr), model(nullptr), list(nullptr), nmax(0),
+    carry(nullptr), ncarry(6), thread_sums(lmp->memory, "ssph/gradient:thread_sums"), warned(false)
+{
+  if (narg != 4) error->all(FLERR, "Illegal compute ssph/gradient command: expected the ID of fix ssph");
+  auto *f = dynamic_cast<FixSSPH *>(modify->get_fix_by_id(arg[3]));
+  if (!f || f->gradient_id != id)
+    error->all(FLERR, 3, "Compute ssph/gradient is internal to fix ssph, which creates it");
+  fix = f;
+}
+
+ComputeSSPHGradient::~ComputeSSPHGradient()
+{
+  memory->destroy(sums);
+  memory->destroy(rec);
+  memory->destroy(carry);
+}
+
+void ComputeSSPHGradient::init()
+{
+  // (computes are set up before fixes: without pair ssph fix ssph's init stops the run)
+  auto *pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
+  if (!pair || !pair->model()) return;
+  model = pair->model();
+  ncarry = atom->rmass ? 7 : 6;
+  comm_forward = ncarry;
+  comm_reverse = model->plan.reverse_values();
+  neighbor->add_request(this);
+  // the width of the sums follows the plan
+  memory->destroy(sums);
+  nmax = 0;
+}
+
+void ComputeSSPHGradient::init_list(int, NeighList *ptr)
+{
+  list = ptr;
+}
+
+void ComputeSSPHGradient::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  const Plan &plan = model->plan;
+  const int width = plan.width();
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(rec);
+    memory->create(rec, (bigint) nmax * GREC, "ssph/gradient:rec");
+    memory->grow(carry, nmax, 7, "ssph/gradient:carry");
+    memory->destroy(sums);
+    memory->create(sums, nmax, width, "ssph/gradient:sums");
+  }
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  double **x = atom->x;
+  const int *type = atom->type;
+
+  // what the neighbours' records need of the owned atoms, then the ghosts'
+  for (int i = 0; i < nlocal; i++) {
+    for (int k = 0; k < 3; k++) {
+      carry[i][k] = fix->hd[i][k];
+      carry[i][3 + k] = fix->w[i][k];
+    }
+    carry[i][6] = atom->rmass ? atom->rmass[i] : 0.0;
+  }
+  comm->forward_comm(this);
+
+  const int nthreads = std::max(1, comm->nthreads);
+  const int inum = list->inum;
+  int maxneigh = 0;
+  for (int ii = 0; ii < inum; ii++) maxneigh = std::max(maxneigh, list->numneigh[list->ilist[ii]]);
+  pairs.resize(2 * nthreads);
+  for (auto &p : pairs) p.fit(maxneigh);
+  if (nthreads > 1) thread_sums.fit(nthreads, nall, width, atom->nmax);
+  const int nclear = force->newton_pair ? nall : nlocal;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+#endif
+  {
+    const int tid = SSPHThreads::id();
+    int from, to;
+    SSPHThreads::share(nall, nthreads, tid, from, to);
+    for (int i = from; i < to; i++) {    // x(n+1/2) = x(n+1) - hd, m, w
+      double *r = rec + GREC * i;
+      for (int k = 0; k < 3; k++) r[GX + k] = x[i][k] - carry[i][k];
+      r[GM] = rmass ? carry[i][6] : mass[type[i]];
+      for (int k = 0; k < 3; k++) r[GW + k] = carry[i][3 + k];
+      r[GREC - 1] = 0.0;
+    }
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+    double **acc = thread_sums.of(tid, sums);
+    SSPHThreads::Copies::zero(acc, nclear, width);
+    SSPHThreads::share(inum, nthreads, tid, from, to);
+    if (force->newton_pair) pass_of_plan<1>(from, to, acc);
+    else pass_of_plan<0>(from, to, acc);
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+    thread_sums.reduce(sums, nclear, width);
+  }
+  if (force->newton_pair) comm->reverse_comm(this);
+}
+
+// At the set-up of a run: a smoothing length too small for the particle
+// spacing leaves too few neighbours in the support for the kernel sums
+// (fewer than 20 on average in 3d, 8 in 2d; h = 1.3 spacings gives about 60
+// and 20): WARNING once with the mean count.
+void ComputeSSPHGradient::check_neighbours()
+{
+  if (warned) return;
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (model->type2mat[atom->type[i]] >= 0) {
+      local[0] += sums[i][Plan::NN];
+      local[1] += 1.0;
+    }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double fewest = domain->dimension == 3 ? 20.0 : 8.0;
+  if (all[1] < 2.0 || all[0] / all[1] >= fewest) return;    // (one particle alone is no lattice)
+  warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "Pair style ssph: the atoms have {:.1f} neighbours within the kernel support 2h on "
+                   "average (fewer than {:.0f}): the smoothing length is small for the particle spacing "
+                   "(h of 1.2-1.5 spacings is usual)", all[0] / all[1], fewest);
+}
+
+// the pass compiled for what the scene sums
+template <int NEWTON> void ComputeSSPHGradient::pass_of_plan(int iifrom, int iito, double **acc)
+{
+  switch (model->plan.sums) {
+    case Plan::SUM_DIV: pass<NEWTON, Plan::SUM_DIV>(iifrom, iito, acc); break;
+    case Plan::SUM_G: pass<NEWTON, Plan::SUM_G>(iifrom, iito, acc); break;
+    case Plan::SUM_GB: pass<NEWTON, Plan::SUM_GB>(iifrom, iito, acc); break;
+    default: pass<NEWTON, Plan::SUM_GBF>(iifrom, iito, acc);
+  }
+}
+
+template <int NEWTON, int SUMS> void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc)
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const bool art = model->plan.art_moments;
+  const int as_n = model->scheme.as_n;
+  const bool uniform = model->uniform_kernel;
+  double **cutsq = force->pair->cutsq;
+  SSPHPairs &p = pairs[2 * SSPHThreads::id()];
+  SSPHPairs &pf = pairs[2 * SSPHThreads::id() + 1];
+  const int *ilist = list->ilist;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (model->type2mat[itype] < 0) continue;
+    const double *reci = rec + GREC * i;
+    const double mi = reci[GM];
+    int n, nf;
+    if (SUMS == Plan::SUM_GBF)
+      gather_pairs_twice<GREC, 3>(list, i, type, cutsq[itype], uniform, reci + GX, rec + GX, p, n, x[i], x[0], pf,
+                                  nf);
+    else
+      n = p.gather<GREC>(list, i, type, cutsq[itype], uniform, reci + GX, rec + GX);
+    if (SUMS == Plan::SUM_GBF) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
+      pf.kernel_gradients(*model, itype, nf);
+      double Bfi[6] = {0, 0, 0, 0, 0, 0};
+      double Bai[6] = {0, 0, 0, 0, 0, 0};
+      for (int m = 0; m < nf; m++) {
+        const int j = pf.j[m];
+        const double fdx = pf.dx[m], fdy = pf.dy[m], fdz = pf.dz[m];
+        const double c = -pf.dwr[m];
+        const double bf[6] = {c * fdx * fdx, c * fdy * fdy, c * fdz * fdz,
+                              c * fdx * fdy, c * fdx * fdz, c * fdy * fdz};
+        const double mj = rec[GREC * j + GM];
+        for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
+        if (NEWTON || j < nlocal)
+          for (int k = 0; k < 6; k++) acc[j][Plan::BF + k] += mi * bf[k];
+        if (art) {    // the same with the artificial stress's weights f^n
+          const int jtype = pf.jtype[m];
+          const double fn = ssph::artificial_stress_factor(model->kernel_of(itype, jtype).w(pf.r[m]),
+                                                           model->inv_wdp_of(itype, jtype), as_n);
+          for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
+          if (NEWTON || j < nlocal)
+            for (int k = 0; k < 6; k++) acc[j][Plan::BA + k] += fn * mi * bf[k];
+        }
+      }
+      for (int k = 0; k < 6; k++) acc[i][Plan::BF + k] += Bfi[k];
+      if (art)
+        for (int k = 0; k < 6; k++) acc[i][Plan::BA + k] += Bai[k];
+    }
+
+    p.kernel_gradients(*model, itype, n);
+    const double wxi = reci[GW], wyi = reci[GW + 1], wzi = reci[GW + 2];
+    double Gi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double Bi[6] = {0, 0, 0, 0, 0, 0};
+    for (int m = 0; m < n; m++) {
+      const int j = p.j[m];
+      const double delx = p.dx[m], dely = p.dy[m], delz = p.dz[m];
+      const double dwr = p.dwr[m];
+      const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
+      const double *recj = rec + GREC * j;
+      const double dvx = recj[GW] - wxi, dvy = recj[GW + 1] - wyi, dvz = recj[GW + 2] - wzi;
+      const double mj = recj[GM];
+      double *accj = acc[j];
+      const bool tally_j = NEWTON || j < nlocal;
+
+      if (SUMS == Plan::SUM_DIV) {    // only the trace of G: dv . g, kept in G_xx
+        const double d = dvx * gx + dvy * gy + dvz * gz;
+        Gi[0] += mj * d;
+        if (tally_j) {
+          accj[Plan::G] += mi * d;
+          accj[Plan::NN] += 1.0;
+        }
+        continue;
+      }
+      // i and j share the outer products: (w_i - w_j) (x) grad_j W_ji = dv (x) g
+      const double o[9] = {dvx * gx, dvx * gy, dvx * gz, dvy * gx, dvy * gy,
+                           dvy * gz, dvz * gx, dvz * gy, dvz * gz};
+      for (int k = 0; k < 9; k++) Gi[k] += mj * o[k];
+      double b[6];
+      if (SUMS >= Plan::SUM_GB) {
+        const double c = -dwr;    // (x_j - x_i) (x) grad_i W_ij = -dwr del (x) del
+        b[0] = c * delx * delx;
+        b[1] = c * dely * dely;
+        b[2] = c * delz * delz;
+        b[3] = c * delx * dely;
+        b[4] = c * delx * delz;
+        b[5] = c * dely * delz;
+        for (int k = 0; k < 6; k++) Bi[k] += mj * b[k];
+      }
+      if (tally_j) {
+        for (int k = 0; k < 9; k++) accj[Plan::G + k] += mi * o[k];
+        if (SUMS >= Plan::SUM_GB)
+          for (int k = 0; k < 6; k++) accj[Plan::B + k] += mi * b[k];
+        accj[Plan::NN] += 1.0;
+      }
+    }
+    for (int k = 0; k < 9; k++) acc[i][Plan::G + k] += Gi[k];
+    if (SUMS >= Plan::SUM_GB)
+      for (int k = 0; k < 6; k++) acc[i][Plan::B + k] += Bi[k];
+    acc[i][Plan::NN] += n;
+  }
+}
+
+// forward: hd, w (and per-atom masses) of the neighbours' owners
+int ComputeSSPHGradient::pack_forward_comm(int n, int *slist, double *buf, int, int *)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++)
+    for (int k = 0; k < ncarry; k++) buf[m++] = carry[slist[ii]][k];
+  return m;
+}
+
+void ComputeSSPHGradient::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < ncarry; k++) carry[i][k] = buf[m++];
+}
+
+// reverse: the sums of the plan (what the pass summed, the neighbours, Bf and Ba)
+int ComputeSSPHGradient::pack_reverse_comm(int n, int first, double *buf)
+{
+  const Plan &plan = model->plan;
+  const int nsum = plan.summed(), nmoment = plan.reverse_values() - nsum - 1;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int k = 0; k < nsum; k++) buf[m++] = sums[i][k];
+    buf[m++] = sums[i][Plan::NN];
+    for (int k = 0; k < nmoment; k++) buf[m++] = sums[i][Plan::BF + k];
+  }
+  return m;
+}
+
+void ComputeSSPHGradient::unpack_reverse_comm(int n, int *slist, double *buf)
+{
+  const Plan &plan = model->plan;
+  const int nsum = plan.summed(), nmoment = plan.reverse_values() - nsum - 1;
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    double *s = sums[slist[ii]];
+    for (int k = 0; k < nsum; k++) s[k] += buf[m++];
+    s[Plan::NN] += buf[m++];
+    for (int k = 0; k < nmoment; k++) s[Plan::BF + k] += buf[m++];
+  }
+}
+
+double ComputeSSPHGradient::memory_usage()
+{
+  return (double) nmax * (GREC + 7 + (model ? model->plan.width() : 0)) * sizeof(double);
+}

@@ -1,0 +1,64 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SSPH plugin: compute ssph/gradient -- the gradient pass of fix ssph
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(ssph/gradient,ComputeSSPHGradient);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_SSPH_GRADIENT_H
+#define LMP_COMPUTE_SSPH_GRADIENT_H
+
+#include "compute.h"
+#include "ssph_pairs.h"
+#include "ssph_threads.h"
+
+namespace LAMMPS_NS {
+
+// Internal to fix ssph, which creates it and runs it in its pre_force: the sums
+// of physics/scheme.h (Plan) of each atom at the midpoint configuration
+// x(n+1/2) = x(n+1) - hd with the chord velocities w of the step, and the
+// records of the neighbours it reads (owned + ghost).  It owns the sums, the
+// records and their communication.
+class ComputeSSPHGradient : public Compute {
+ public:
+  ComputeSSPHGradient(class LAMMPS *, int, char **);
+  ~ComputeSSPHGradient() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void compute_peratom() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+  // WARNING (once) when the atoms have too few neighbours for the kernel sums
+  void check_neighbours();
+
+  // the sums of the last pass, one row per atom (Plan's columns), owned atoms
+  double **sums;
+  // per atom (owned + ghost): x(n+1/2), mass, w; the force pass reads the
+  // ghosts' mass and w from here
+  enum { GX = 0, GM = 3, GW = 4, GREC = 8 };
+  double *rec;
+
+ private:
+  class FixSSPH *fix;
+  const SSPHModel *model;
+  class NeighList *list;
+  int nmax;
+  double **carry;    // what the forward communication carries: hd, w, mass
+  int ncarry;        // 6, or 7 with per-atom masses
+  SSPHThreads::Copies thread_sums;
+  std::vector<SSPHPairs> pairs;    // two per thread (the second: angular's force configuration)
+  bool warned;
+  template <int NEWTON> void pass_of_plan(int iifrom, int iito, double **acc);
+  template <int NEWTON, int SUMS> void pass(int iifrom, int iito, double **acc);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,67 @@
+// The numerical scheme of a run (pair_style ssph's keywords) and the plan of
+// its passes, decided once at init from the scheme and the materials; every
+// pass and the state update read the plan instead of testing options.
+#pragma once
+
+#include "viscosity.h"
+
+namespace ssph {
+
+// correction of the gradient (doc/pair_ssph.rst): OFF the standard SPH
+// gradient; RATES the paper's (strain and rotation rates only, all or
+// nothing); CONSISTENT one tapered operator (Q, R) in the deviatoric rates and
+// force (the force is the adjoint of the rates); ANGULAR as CONSISTENT, the
+// force with the torque-free operator of the force configuration
+enum class Correction { OFF, RATES, CONSISTENT, ANGULAR };
+
+struct Scheme {
+  Correction correction = Correction::ANGULAR;
+  double correction_limit = 5.0;    // the floor 1/limit of B's eigenvalues
+  ViscosityMode viscosity = ViscosityMode::SWITCHED;
+  // artificial stress (Monaghan 2000, J. Comput. Phys. 159, 290): off unless eps > 0
+  double as_eps = 0.0, as_dp = 0.0;
+  int as_n = 4;
+};
+
+// What the gradient pass sums per atom, in one row of the sums (weights m_j):
+//   G  = sum_j m_j (w_j - w_i) (x) grad_i W_ij      columns 0..8 (row-major)
+//   B  = sum_j m_j (x_j - x_i) (x) grad_i W_ij      9..14 (xx yy zz xy xz yz)
+//   nn = the neighbours within the support          15
+//   Bf = B at the force configuration x(n+1)        16..21 (correction angular)
+//   Ba = Bf with the artificial stress's weights    22..27 (angular and artificial stress)
+// SUM_DIV sums only tr G (in column 0): a fluid scene needs the divergence alone.
+struct Plan {
+  enum Sums { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } sums = SUM_GB;
+  enum Column { G = 0, B = 9, NN = 15, BF = 16, BA = 22 };
+  bool strength = true;       // a material of the scene has a shear modulus
+  bool artificial = false;    // artificial stress on
+  bool art_moments = false;   // the artificial stress's own moment matrix Ba (angular)
+  bool viscosity = true;      // the force pass reads the neighbours' rho and cs
+  int force_components = 9;   // force stress per atom: 1 (p I), 6 (symmetric), 9
+
+  // values per row of the sums, and those the reverse communication sends
+  int width() const { return sums == SUM_GBF ? (art_moments ? 28 : 22) : 16; }
+  int summed() const { return sums == SUM_DIV ? 1 : (sums == SUM_G ? 9 : 15); }
+  int reverse_values() const { return summed() + 1 + (sums == SUM_GBF ? (art_moments ? 12 : 6) : 0); }
+};
+
+inline Plan make_plan(const Scheme &s, bool strength)
+{
+  Plan p;
+  p.strength = strength;
+  if (!strength) p.sums = Plan::SUM_DIV;
+  else if (s.correction == Correction::OFF) p.sums = Plan::SUM_G;
+  else if (s.correction == Correction::ANGULAR) p.sums = Plan::SUM_GBF;
+  else p.sums = Plan::SUM_GB;
+  p.artificial = s.as_eps > 0.0;
+  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF;
+  p.viscosity = s.viscosity != ViscosityMode::OFF;
+  // the force stress is p I without strength, symmetric unless a correction acts on it
+  if (!strength) p.force_components = 1;
+  else if (s.correction == Correction::OFF || s.correction == Correction::RATES) p.force_components = 6;
+  else p.force_components = 9;
+  if (p.artificial) p.force_components = 9;
+  return p;
+}
+
+}    // namespace ssph

@@ -1,0 +1,164 @@
+#include "state_update.h"
+
+#include "artificial_stress.h"
+#include "correction.h"
+#include "hooke.h"
+#include "voigt.h"
+
+#include <cmath>
+
+namespace ssph {
+
+namespace {
+
+using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+void invalidate(AtomUpdate &out, const char *what, double value)
+{
+  if (out.invalid) return;
+  out.invalid = what;
+  out.invalid_value = value;
+}
+
+// the artificial stress of sigma and its force form: R itself, or P R P K of
+// the artificial forces' own moment matrix Ma (angular), scaled to a mean
+// eigenvalue of one, which makes those forces torque-free as well
+void artificial(const Scheme &scheme, const Plan &plan, int dim, const Eigen::Matrix3d &sigma, double rho,
+                const double *sums, AtomUpdate &out)
+{
+  const Eigen::Matrix3d Ri = artificial_stress(sigma, rho, scheme.as_eps, dim);
+  sym_to6(Ri, out.R);
+  Eigen::Map<RowMajor3> Rf(out.Rf);
+  if (!plan.art_moments) {    // (in a fluid scene R is isotropic: central forces, no torque)
+    Rf = Ri;
+    return;
+  }
+  const Eigen::Matrix3d Ma = sym_from6(sums + Plan::BA);
+  const double mean = Ma.trace() / dim;
+  if (mean > 0.0) {
+    const auto t = torque_free_correction(Ma / mean, dim, scheme.correction_limit);
+    Rf = t.Q * Ri * t.R;
+  } else {
+    Rf.setZero();    // no neighbour within reach of the artificial forces
+  }
+}
+
+}    // namespace
+
+void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
+                 AtomUpdate &out)
+{
+  const Material &mat = *in.mat;
+  const Eos &eos = *mat.eos;
+  out.invalid = nullptr;
+  out.w_compaction = out.w_tensile = out.w_stress_rate = 0.0;
+  out.strain_rate = 0.0;
+
+  // continuity with the uncorrected divergence (the paper corrects only the
+  // strain and rotation rates)
+  const double r_sum = in.rho;
+  const Eigen::Matrix3d Gm = Eigen::Map<const RowMajor3>(in.sums + Plan::G) / r_sum;
+  const double div = Gm.trace();
+  double r = r_sum;
+  if (dt > 0.0) {
+    r = r_sum * std::exp(-dt * div);
+    out.drho = (r - r_sum) / dt;
+  } else {
+    out.drho = -r * div;
+  }
+  out.rho = r;
+  if (!(r > 0.0) || !std::isfinite(r)) {
+    invalidate(out, "density", r);
+    return;
+  }
+
+  // equation of state first: it may move the history (rho0') of porous materials
+  double p, c;
+  const bool dissipates = dt > 0.0 && eos.dissipative();
+  const double u_old = dissipates ? eos.specific_energy(r_sum, in.eos) : 0.0;
+  eos.evaluate(r, in.eos, p, c);
+  if (dissipates) {    // irreversible work of the step: compaction or tensile yield
+    const auto process = eos.process(in.eos);
+    if (process != Eos::NONE) {
+      const double w =
+          in.mass * irreversible_work(r_sum, in.pressure, u_old, r, p, eos.specific_energy(r, in.eos));
+      (process == Eos::COMPACTION ? out.w_compaction : out.w_tensile) = w;
+    }
+  }
+  const double cdt = eos.signal_speed(r, in.eos, c);
+  const double mu = mat.shear_modulus(r);
+
+  // the deviatoric rates: rates corrects them all or nothing (the paper),
+  // consistent and angular with the operator (Q, R) of their force
+  const bool strength = mat.has_strength();
+  const bool consistent_force = strength && (scheme.correction == Correction::CONSISTENT ||
+                                             scheme.correction == Correction::ANGULAR);
+  const Eigen::Matrix3d Sold = sym_from6(in.S);
+  TorqueFreeCorrection op;
+  out.crank = 0.0;
+  Eigen::Matrix3d L = Gm;
+  if (strength && scheme.correction == Correction::RATES) {
+    const auto res = correction_tensor(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit);
+    if (res.corrected) {
+      L = Gm * res.C;
+      out.crank = dim;
+    }
+  } else if (consistent_force) {
+    op = torque_free_correction(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit,
+                                scheme.correction == Correction::ANGULAR);
+    L = op.Q * Gm * op.R;
+    out.crank = op.rank;
+  }
+  // Hooke/Jaumann step and the plastic return; the stress-rate work of the
+  // step: the change of the stored shear energy and the plastic work, less the
+  // stress power of the trapezoid stress (fix_ssph.h)
+  const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
+  Eigen::Matrix3d Snew = Eigen::Matrix3d::Zero(), dS = Eigen::Matrix3d::Zero();
+  if (strength && dt > 0.0) {
+    sym_to6(jaumann_stress_update(L, Sold, mu, dt), out.S);
+    double wplastic = 0.0;
+    if (in.plastic) wplastic = in.plastic->plastic_return(in.index, out.S, in.S, {r, p, mu, &mat});
+    Snew = sym_from6(out.S);
+    const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() * 0.5 * (1.0 / r_sum + 1.0 / r);
+    out.w_stress_rate = in.mass * (mat.specific_shear_energy(r, Snew.squaredNorm()) -
+                                   mat.specific_shear_energy(r_sum, Sold.squaredNorm()) - power * dt) +
+        wplastic;
+    dS = (Snew - Sold) / dt;
+  } else if (strength) {
+    Snew = Sold;
+    dS = jaumann_stress_rate(L, Sold, mu);
+  }
+  if (strength) out.strain_rate = D.norm();
+  sym_to6(Snew, out.S);
+  sym_to6(dS, out.dS);
+
+  if (!std::isfinite(p)) invalidate(out, "pressure", p);
+  if (!std::isfinite(c)) invalidate(out, "sound speed", c);
+  const double s_sum = out.S[0] + out.S[1] + out.S[2] + out.S[3] + out.S[4] + out.S[5];
+  if (!std::isfinite(s_sum)) invalidate(out, "deviatoric stress", s_sum);
+  out.p = p;
+  out.cs = c;
+  // the time step's P-wave speed with the EOS's fastest (unloading) bulk speed;
+  // the viscosity keeps the EOS's c (the paper's sqrt(dSigma/drho) while compacting)
+  out.cl = std::sqrt(cdt * cdt + 4.0 * mu / (3.0 * r));
+
+  // force stress F = (Q S R - p I)/rho^2 (Q = R = I: correction off or rates):
+  // the momentum equation f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
+  // is the adjoint of the rates L = Q G R and of the continuity equation's tr G;
+  // angular takes (Q, R) of the force configuration (no torque)
+  const Eigen::Matrix3d pI = p * Eigen::Matrix3d::Identity();
+  Eigen::Map<RowMajor3> F(out.F);
+  if (strength && scheme.correction == Correction::ANGULAR) {
+    const auto t = torque_free_correction(sym_from6(in.sums + Plan::BF) / r_sum, dim, scheme.correction_limit);
+    F = (t.Q * Snew * t.R - pI) / (r * r);
+  } else if (consistent_force) {
+    F = (op.Q * Snew * op.R - pI) / (r * r);
+  } else {
+    F = (Snew - pI) / (r * r);
+  }
+  // the stress power of the new state with the rates of the step, V (S:L - p tr G)
+  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * div);
+  if (plan.artificial) artificial(scheme, plan, dim, Snew - pI, r, in.sums, out);
+}
+
+}    // namespace ssph

@@ -1,0 +1,75 @@
+// The state update of one SPH particle over a step, free of LAMMPS: from the
+// sums of the gradient pass to the new density, deviatoric stress, pressure,
+// signal speeds, the force stress of the momentum equation and the energy of
+// the step.  In order:
+//   continuity    rho' = rho exp(-dt tr G)            (uncorrected divergence)
+//   EOS           p, c at rho' (a porous EOS may move its history), and the
+//                 irreversible work of the step (compaction or tensile yield)
+//   correction    L = G (off), G C (rates: all or nothing), Q G R (consistent,
+//                 angular) with the operator of physics/correction.h
+//   Jaumann       S' = Hooke/Jaumann step (physics/hooke.h)
+//   plastic       the plasticity model's return of S' (optional)
+//   energy        the stress-rate work: the change of the stored shear energy
+//                 and the plastic work less the stress power of the step
+//   force stress  F = (Q S R - p I)/rho^2, and the artificial stress R
+// G and B carry the weight 1/rho_i of the density the sums were taken with
+// (weights m_j/rho_i instead of the paper's m_j/rho_j, the same to first
+// order): the continuity equation is then the exact partner of the momentum
+// equation, and in the corrected L the weight cancels.
+#pragma once
+
+#include "material.h"
+#include "scheme.h"
+
+namespace ssph {
+
+// the state of an atom where a plasticity model returns its stress
+struct StressPoint {
+  double rho;    // density after the step
+  double p;      // pressure of the equation of state at rho
+  double mu;     // shear modulus at rho
+  const Material *mat;
+};
+
+// A plasticity model (fix ssph/vonmises): scales the trial deviatoric stress S
+// of atom i back to its yield surface (S_old: at the start of the step, both
+// xx yy zz xy xz yz) and returns the plastic work of the step (energy).
+class PlasticityModel {
+ public:
+  virtual double plastic_return(int i, double *S, const double *S_old, const StressPoint &at) = 0;
+
+ protected:
+  ~PlasticityModel() = default;
+};
+
+// one atom's input: its material, mass, the sums of the gradient pass (one row,
+// Plan's columns), and its state at the start of the step
+struct AtomStep {
+  const Material *mat;
+  double mass;
+  const double *sums;
+  double rho;         // density the sums were taken with
+  double pressure;    // pressure of the last step (the trapezoid of the irreversible work)
+  const double *S;    // deviatoric stress, xx yy zz xy xz yz
+  double *eos;        // history of the EOS: updated in place
+  PlasticityModel *plastic;    // nullptr: elastic
+  int index;                 // the atom, as the plasticity model knows it
+};
+
+// what the update gives; invalid names the first non-finite (or non-positive
+// density) quantity, nullptr when the state is valid
+struct AtomUpdate {
+  double rho, drho, p, cs, cl, crank, power, strain_rate;
+  double S[6], dS[6];
+  double F[9];             // force stress, row-major
+  double R[6], Rf[9];      // artificial stress (symmetric) and its force form (only with it)
+  double w_compaction, w_tensile, w_stress_rate;
+  const char *invalid;
+  double invalid_value;
+};
+
+// dt = 0: the rates of the state as it is (the set-up of a run), nothing advanced
+void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
+                 AtomUpdate &out);
+
+}    // namespace ssph

@@ -1,0 +1,124 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SSPH plugin: the pairs of one atom within the kernel support
+------------------------------------------------------------------------- */
+
+// The pairs of atom i are gathered before the work on them, so that the
+// roots, divisions and kernel branches of all pairs overlap instead of
+// standing on the critical path of each: neighbour j, x_i - x_j, r^2, r,
+// (dW/dr)/r and 1/r (infinite for coincident particles, whose kernel branch
+// and approach speed do not use it).  One set per thread and configuration.
+#ifndef LMP_SSPH_PAIRS_H
+#define LMP_SSPH_PAIRS_H
+
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "ssph_model.h"
+
+#include <cmath>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+struct SSPHPairs {
+  std::vector<int> j, jtype;
+  std::vector<double> dx, dy, dz, rsq, r, dwr, rinv;
+
+  void fit(int n)
+  {
+    if ((int) j.size() >= n) return;
+    for (auto *v : {&j, &jtype}) v->resize(n);
+    for (auto *v : {&dx, &dy, &dz, &rsq, &r, &dwr, &rinv}) v->resize(n);
+  }
+  // entry m: neighbour jn of type jt at x_i - x_j = (ddx, ddy, ddz), |x_i - x_j|^2 = rr
+  void put(int m, int jn, int jt, double ddx, double ddy, double ddz, double rr)
+  {
+    j[m] = jn;
+    jtype[m] = jt;
+    dx[m] = ddx;
+    dy[m] = ddy;
+    dz[m] = ddz;
+    rsq[m] = rr;
+  }
+
+  // the neighbours of i within the support (cut: squared cutoffs of itype's
+  // pairs), their positions at pos + STRIDE j; returns their number.  Every
+  // neighbour is written and kept only when inside, so that the loop has no
+  // branch to mispredict.
+  template <int STRIDE>
+  int gather(const NeighList *list, int i, const int *type, const double *cut, bool uniform, const double *xi,
+             const double *pos)
+  {
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const double cut0 = cut[type[i]];
+    const double x0 = xi[0], y0 = xi[1], z0 = xi[2];
+    int n = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int jn = jlist[jj] & NEIGHMASK;
+      const double *xj = pos + STRIDE * jn;
+      const double ddx = x0 - xj[0], ddy = y0 - xj[1], ddz = z0 - xj[2];
+      const double rr = ddx * ddx + ddy * ddy + ddz * ddz;
+      const int jt = type[jn];
+      put(n, jn, jt, ddx, ddy, ddz, rr);
+      n += rr < (uniform ? cut0 : cut[jt]);
+    }
+    return n;
+  }
+
+  // (dW/dr)/r, r and 1/r of the n gathered pairs of an atom of type itype
+  void kernel_gradients(const SSPHModel &model, int itype, int n)
+  {
+    const double *rr = rsq.data();
+    double *g = dwr.data(), *ri = rinv.data(), *rv = r.data();
+    if (model.uniform_kernel) {
+      const ssph::CubicSpline k = model.kernel_of(itype, itype);
+      for (int m = 0; m < n; m++) {
+        const double d = std::sqrt(rr[m]);
+        rv[m] = d;
+        ri[m] = 1.0 / d;
+        g[m] = k.dw_over_r(d, ri[m]);
+      }
+    } else {
+      const ssph::CubicSpline *k = &model.kernel[itype * model.ntp1];
+      for (int m = 0; m < n; m++) {
+        const double d = std::sqrt(rr[m]);
+        rv[m] = d;
+        ri[m] = 1.0 / d;
+        g[m] = k[jtype[m]].dw_over_r(d, ri[m]);
+      }
+    }
+  }
+};
+
+// The same at two configurations in one walk of the list (correction angular:
+// the midpoint for the gradient and the end x(n+1) for the moment matrix).
+template <int S1, int S2>
+void gather_pairs_twice(const NeighList *list, int i, const int *type, const double *cut, bool uniform,
+                        const double *xi1, const double *pos1, SSPHPairs &p1, int &n1, const double *xi2,
+                        const double *pos2, SSPHPairs &p2, int &n2)
+{
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  const double cut0 = cut[type[i]];
+  const double x1 = xi1[0], y1 = xi1[1], z1 = xi1[2], x2 = xi2[0], y2 = xi2[1], z2 = xi2[2];
+  int m1 = 0, m2 = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const int jtype = type[j];
+    const double c = uniform ? cut0 : cut[jtype];
+    const double *a = pos1 + S1 * j, *b = pos2 + S2 * j;
+    const double dx1 = x1 - a[0], dy1 = y1 - a[1], dz1 = z1 - a[2];
+    const double dx2 = x2 - b[0], dy2 = y2 - b[1], dz2 = z2 - b[2];
+    const double r1 = dx1 * dx1 + dy1 * dy1 + dz1 * dz1, r2 = dx2 * dx2 + dy2 * dy2 + dz2 * dz2;
+    p1.put(m1, j, jtype, dx1, dy1, dz1, r1);
+    m1 += r1 < c;
+    p2.put(m2, j, jtype, dx2, dy2, dz2, r2);
+    m2 += r2 < c;
+  }
+  n1 = m1;
+  n2 = m2;
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
