@@ -7,12 +7,16 @@
 
 Each run is examples/collisions/in.collision with the series' parameters,
 on --np MPI ranks (mpirun), followed by scripts/collision_analysis.py.  A
-run whose summary exists is not run again (delete its folder to redo it).
-Progress: one line per run.  The report holds the Q-vs-b plot, the picture
-table, the fragment table and the paper's statements beside ours.
+finished run is reused while its variables, ranks, scene and plugin build are
+the same (scripts/lmp_runner.py); otherwise it runs again and the line says
+why.  Progress: a line with step, time and Q every minute of a run, one line
+per finished run.  The report holds the Q-vs-b plot, the picture table, the
+fragment table and the paper's statements beside ours; it goes to --report,
+else beside the runs of --out, else to doc/results[_<res>].md.
 With --restart-every N (default 500 steps at fine resolution, else 0) a run
-writes restart files; an interrupted run (restart files, no summary) is
-resumed from the newest one when the campaign is called again.
+writes restart files; an interrupted run is resumed from the newest readable
+one when the campaign is called again.  A failed run is reported with its
+ERROR and the campaign goes on; it exits with status 1 at the end.
 """
 import argparse
 import concurrent.futures
@@ -144,68 +148,6 @@ def reasons(docdir):
 
     with open(os.path.join(top, "doc", "templates", "results_reasons.md")) as f:
         return report_template.sections(f.read(), lookup)
-
-
-def run(case, res, np_, outdir, tend_scale, lmp, reanalyse=False, restart_every=0, threads=1):
-    name = case["name"]
-    d = os.path.join(outdir, name)
-    summary = os.path.join(d, name + ".json")
-    if os.path.exists(summary):
-        with open(summary) as f:
-            s = json.load(f)
-        if reanalyse:    # the rules changed: analyse the stored end state again
-            keep = {k: s[k] for k in ("wall_seconds", "picture", "variant", "resumed") if k in s}
-            s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
-            s.update(keep)
-            with open(summary, "w") as f:
-                json.dump(s, f, indent=1)
-        return s, 0.0, True
-    os.makedirs(d, exist_ok=True)
-    # an interrupted run continues from its newest restart file (from the older
-    # one if the newest cannot be read: the run may have stopped while writing it)
-    restarts = sorted(glob.glob(os.path.join(d, name + ".restart.[12]")), key=os.path.getmtime, reverse=True)
-    if not os.path.exists(os.path.join(d, name + ".ke0")):
-        restarts = []
-    variables = {"name": name, "res": res, "restart_every": restart_every, "tend": case["tend"] * tend_scale}
-    for key in ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl"):
-        if key in case:
-            variables[key] = case[key]
-    script = os.path.join(top, "examples", "collisions", "in.collision")
-    for k, resume in enumerate(restarts or [None]):
-        log = name + (".resume.log" if resume else ".log")
-        extra = {}
-        if resume:
-            extra["resume"] = os.path.basename(resume)
-            print(f"        {name}: resuming from {os.path.basename(resume)}", flush=True)
-        t0 = time.time()
-        # threads: "package omp N" (-pk omp N), as in bench/performance
-        r = lmp_runner.run(script, dict(variables, **extra), cwd=d, np_=np_, lmp=lmp, log=log, threads=threads,
-                           extra=["-pk", "omp", str(threads)] if threads > 1 else [])
-        if r.returncode == 0:
-            break
-        unreadable = False
-        if resume and os.path.exists(os.path.join(d, log)):
-            with open(os.path.join(d, log)) as f:
-                unreadable = "read_restart CPU" not in f.read()
-        if unreadable and k + 1 < len(restarts):
-            os.replace(resume, resume + ".unreadable")
-            print(f"        {name}: {os.path.basename(resume)} cannot be read (renamed *.unreadable)", flush=True)
-            continue
-        sys.exit(f"run {name} failed (see {d}/{log})")
-    collision_analysis.write_q(os.path.join(d, name + ".q.dat"))    # one row per time
-    s = collision_analysis.analyse(os.path.join(d, name), case["vimp"])
-    s["wall_seconds"] = time.time() - t0
-    if resume:    # the wall time of the earlier, interrupted parts is not known
-        s["resumed"] = True
-    if "variant" in case:
-        s["variant"] = case["variant"]
-    pngs = sorted(glob.glob(os.path.join(d, name + ".*.png")), key=os.path.getmtime)
-    s["picture"] = pngs[-1] if pngs else ""
-    with open(summary, "w") as f:
-        json.dump(s, f, indent=1)
-    for f in glob.glob(os.path.join(d, name + ".restart.*")):    # large; the run is complete
-        os.remove(f)
-    return s, time.time() - t0, False
 
 
 def q_plot(results, path):
@@ -426,60 +368,86 @@ def report(results, res, path, outdir):
 
 
 def main():
+    res_known = collision_analysis.resolutions()
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--series", default="A,B,sirono")
-    ap.add_argument("--res", default="quick")
+    ap.add_argument("--series", default="A,B,sirono", help=f"comma-separated: {', '.join(SERIES)} or all")
+    ap.add_argument("--res", default="quick", choices=sorted(res_known))
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--jobs", type=int, default=1, help="runs at a time, each on --np ranks (e.g. --jobs 2 --np 1)")
-    ap.add_argument("--out")
-    ap.add_argument("--report")
+    ap.add_argument("--out", help="the runs' folder (default runs/<res>); the report goes beside it")
+    ap.add_argument("--report", help="the report's path (default: beside --out, else doc/results[_<res>].md)")
     ap.add_argument("--tend-scale", type=float, default=1.0)
     ap.add_argument("--reanalyse", action="store_true", help="analyse finished runs again")
     ap.add_argument("--restart-every", type=int, help="steps between restart files (default: 500 at fine, else 0)")
     ap.add_argument("--lmp", default=lmp_runner.default_lmp())
-    ap.add_argument("--match", help="run (and report) only the runs whose name matches this regular expression")
+    ap.add_argument("--match", help="run only the runs whose name matches this regular expression (the report keeps "
+                                    "the series' other finished runs)")
     ap.add_argument("--report-only", action="store_true",
                     help="write the report from the runs kept beside it (doc/results_<res>/*.json); run nothing")
     a = ap.parse_args()
     names = list(SERIES) if a.series == "all" else a.series.split(",")
+    unknown = [n for n in names if n not in SERIES]
+    if unknown:
+        ap.error(f"unknown series {', '.join(unknown)} (known: {', '.join(SERIES)}, all)")
     if "all" == a.series:    # the test scene and the numerical variants are asked for by name
         names.remove("test")
         names.remove("numerics")
     outdir = os.path.abspath(a.out or os.path.join(top, "runs", a.res))
-    cases = [c for n in names for c in SERIES[n] if not a.match or re.search(a.match, c["name"])]
-    rep = a.report or os.path.join(top, "doc", "results.md" if a.res == "paper" else f"results_{a.res}.md")
-    seen, results = set(), {}
+    doc_report = os.path.join(top, "doc", "results.md" if a.res == "paper" else f"results_{a.res}.md")
+    rep = os.path.abspath(a.report or (os.path.join(outdir, f"results_{a.res}.md") if a.out else doc_report))
+    cases, seen = [], set()
+    for c in (c for n in names for c in SERIES[n]):
+        if c["name"] not in seen:
+            seen.add(c["name"])
+            cases.append(c)
+    todo = [c for c in cases if not a.match or re.search(a.match, c["name"])]
+    if not todo:
+        ap.error(f"--match {a.match}: no run of series {a.series} matches")
+    results = {}
     if a.report_only:
-        kept = os.path.join(os.path.dirname(os.path.abspath(rep)), "results_" + a.res)
+        kept = os.path.join(os.path.dirname(rep), "results_" + a.res)
         for c in cases:
             f = os.path.join(kept, c["name"] + ".json")
-            if c["name"] not in results and os.path.exists(f):
+            if os.path.exists(f):
                 with open(f) as fh:
                     results[c["name"]] = json.load(fh)
         report(results, a.res, rep, outdir)
         print("wrote", rep)
         return
     every = a.restart_every if a.restart_every is not None else (500 if a.res == "fine" else 0)
-    todo = []
-    for c in cases:
-        if c["name"] not in seen:
-            seen.add(c["name"])
-            todo.append(c)
-    t_start = time.time()
+    t_start, failed = time.time(), {}
+
+    def one(c):
+        return collision_analysis.run(c, a.res, outdir, np_=a.np, lmp=a.lmp, tend_scale=a.tend_scale,
+                                      restart_every=every, reanalyse=a.reanalyse)
     # --jobs N: N runs at a time (each on --np ranks), in the order of the series
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        futures = {pool.submit(run, c, a.res, a.np, outdir, a.tend_scale, a.lmp, a.reanalyse, every): c
-                   for c in todo}
+        futures = {pool.submit(one, c): c for c in todo}
         for k, fut in enumerate(concurrent.futures.as_completed(futures)):
             c = futures[fut]
-            s, dt, cached = fut.result()
+            s, rec = fut.result()
+            how = "(cached) " if rec["cached"] else (f"(ran: {rec['why']}) " if rec["why"] != "no record of it" else "")
+            if s is None:
+                failed[c["name"]] = rec["message"]
+                print(f"[{k + 1}/{len(todo)}] {c['name']:22s} FAILED: {rec['message']} (see {rec['log']} in "
+                      f"{os.path.join(outdir, c['name'])})", flush=True)
+                continue
             results[c["name"]] = s
-            print(f"[{k + 1}/{len(todo)}] {c['name']:22s} {'(cached) ' if cached else ''}Q = {s['Q_end']:.4f} "
-                  f"{s['outcome']:22s} {s['particles']} particles {dt:.0f} s", flush=True)
+            print(f"[{k + 1}/{len(todo)}] {c['name']:22s} {how}Q = {s['Q_end']:.4f} {s['outcome']:22s} "
+                  f"{s['particles']} particles {0.0 if rec['cached'] else rec['wall']:.0f} s", flush=True)
     print(f"runs done in {time.time() - t_start:.0f} s wall ({a.jobs} at a time on {a.np} rank(s) each)", flush=True)
-    results = {c["name"]: results[c["name"]] for c in todo}    # the series' order, not the finishing order
-    report(results, a.res, rep, outdir)
-    print("wrote", rep)
+    # --match: the series' other runs finished with the same key join the report, unchanged
+    for c in cases:
+        if c["name"] not in results and c not in todo:
+            s = collision_analysis.finished(c, a.res, outdir, np_=a.np, lmp=a.lmp, tend_scale=a.tend_scale)
+            if s:
+                results[c["name"]] = s
+    results = {c["name"]: results[c["name"]] for c in cases if c["name"] in results}    # the series' order
+    if results:
+        report(results, a.res, rep, outdir)
+        print("wrote", rep)
+    if failed:
+        sys.exit(f"{len(failed)} run(s) failed: {', '.join(failed)}")
 
 
 if __name__ == "__main__":

@@ -26,10 +26,20 @@ Outcome rules (doc/collisions.md):
     bouncing                otherwise
 """
 import argparse
+import glob
 import json
+import os
+import re
 import sys
 
 import numpy as np
+
+import lmp_runner
+
+SCRIPT = os.path.join(lmp_runner.TOP, "examples", "collisions", "in.collision")
+# the variables of in.collision a case may set; restart_every only says how often
+# the run keeps a restart file, not what it computes
+CASE_KEYS = ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "viscosity", "form", "hfac", "cfl")
 
 REMNANT = 0.01
 EJECTA_FRAG = 0.10
@@ -88,6 +98,79 @@ def body_stats(sel, m, x, v, rho):
         omega = 0.0
     return dict(mass=M, n=int(sel.sum()), x=xc, v=vc, omega=omega,
                 rho_mean=float((mm * rho[sel]).sum() / M))
+
+
+def defaults(script=SCRIPT):
+    """the case in.collision runs without variables: vimp, b, mat, tend (its index defaults)"""
+    with open(script) as f:
+        text = f.read()
+    d = {m.group(1): m.group(2) for m in re.finditer(r"^variable\s+(\w+)\s+index\s+(\S+)", text, re.M)}
+    return dict(vimp=float(d["vimp"]), b=float(d["b"]), mat=d["mat"], tend=float(d["tend"]))
+
+
+def resolutions(script=SCRIPT):
+    """res name -> fcc lattice constant, as in.collision defines them"""
+    with open(script) as f:
+        text = f.read()
+    return {m.group(1): float(m.group(2))
+            for m in re.finditer(r'"\$\{res\} == (\w+)"\s+(?:then\s+)?"variable a equal ([0-9.eE+-]+)"', text)}
+
+
+def variables(case, res, tend_scale=1.0):
+    """the variables of in.collision for a case"""
+    v = {"name": case["name"], "res": res, "tend": case["tend"] * tend_scale}
+    v.update({k: case[k] for k in CASE_KEYS if k in case})
+    return v
+
+
+def finished(case, res, outdir, np_=1, lmp=None, tend_scale=1.0, threads=1):
+    """the summary of a finished run of this case with these settings, without running it (None: none)"""
+    d = os.path.join(outdir, case["name"])
+    key = lmp_runner.run_key(SCRIPT, variables(case, res, tend_scale), np_, threads, lmp)
+    f = os.path.join(d, case["name"] + ".json")
+    if lmp_runner.why_rerun(lmp_runner.read_record(d), key) is None and os.path.exists(f):
+        with open(f) as fh:
+            return json.load(fh)
+    return None
+
+
+def run(case, res, outdir, np_=1, lmp=None, tend_scale=1.0, restart_every=0, threads=1, reanalyse=False):
+    """One collision of examples/collisions/in.collision through the run record of
+    scripts/lmp_runner.py, and its analysis (<name>.json beside it).  Returns (summary or
+    None, the run's record); an interrupted run continues from its newest readable restart file."""
+    name = case["name"]
+    d = os.path.join(outdir, name)
+    var = variables(case, res, tend_scale)
+    restarts = sorted(glob.glob(os.path.join(d, name + ".restart.[12]")), key=os.path.getmtime, reverse=True)
+    if not os.path.exists(os.path.join(d, name + ".ke0")):    # (what a resumed run reads its reference from)
+        restarts = []
+    rec = lmp_runner.execute(name, SCRIPT, dict(var, restart_every=restart_every), d, np_=np_, threads=threads,
+                             lmp=lmp, log=name + ".log", screen=name + ".screen", resume=restarts,
+                             progress=("Step", "Time", "v_Q"), not_in_key=("restart_every",))
+    if rec["status"] != "ok":
+        return None, rec
+    summary = os.path.join(d, name + ".json")
+    if rec["cached"] and os.path.exists(summary) and not reanalyse:
+        with open(summary) as f:
+            return json.load(f), rec
+    keep = {}
+    if rec["cached"] and os.path.exists(summary):    # the rules changed: the stored end state analysed again
+        with open(summary) as f:
+            keep = {k: v for k, v in json.load(f).items() if k in ("wall_seconds", "picture", "variant", "resumed")}
+    else:
+        write_q(os.path.join(d, name + ".q.dat"))    # one row per time
+    s = analyse(os.path.join(d, name), case["vimp"])
+    s.update(wall_seconds=rec["wall"], **({"resumed": True} if rec.get("resumed") else {}))
+    if "variant" in case:
+        s["variant"] = case["variant"]
+    pngs = sorted(glob.glob(os.path.join(d, name + ".*.png")), key=os.path.getmtime)
+    s["picture"] = pngs[-1] if pngs else ""
+    s.update(keep)
+    with open(summary, "w") as f:
+        json.dump(s, f, indent=1)
+    for f in glob.glob(os.path.join(d, name + ".restart.*")):    # large; the run is complete
+        os.remove(f)
+    return s, rec
 
 
 def analyse(prefix, vimp):

@@ -1,21 +1,32 @@
 #!/usr/bin/python3
 """The one way the project's scripts run LAMMPS with the plugin.
 
-Used by scripts/campaign.py, scripts/validation.py, scripts/quickstart.sh and
-the benchmarks in bench/: the command line (lmp-ssph wrapper, -in, -var
-list, -log, -screen), mpirun with its flags (and --allow-run-as-root when
-run as root, as in CI), the environment (one OpenMP thread unless asked),
-and the parsing of what LAMMPS prints ("Loop time of ...", thermo blocks).
+Used by scripts/campaign.py, scripts/validation.py, scripts/trade.py,
+scripts/quickstart.sh and the benchmarks in bench/: the command line
+(lmp-ssph wrapper, -in, -var list, -log, -screen), mpirun with its flags (and
+--allow-run-as-root when run as root, as in CI), the environment (one OpenMP
+thread unless asked), the parsing of what LAMMPS prints ("Loop time of ...",
+thermo blocks), and the run record of a campaign's run (execute): one cache
+rule for every campaign -- a finished run is reused only while its variables,
+ranks, threads, scene (the input, what it includes and the materials of
+potentials/) and plugin build are the same; otherwise it runs again and says why.
 
 As a command:
     scripts/lmp_runner.py [--np N] [--threads T] [--log FILE] [--screen] SCRIPT [NAME=VALUE ...]
 runs SCRIPT with the variables NAME=VALUE (-var NAME VALUE) in the current folder.
 """
 import argparse
+import functools
+import glob
+import hashlib
+import json
 import os
 import re
+import shutil
 import subprocess
 import sys
+import threading
+import time
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -120,6 +131,219 @@ def thermo(text):
         for c, v in zip(cols, vals):
             rows[c].append(v)
     return blocks
+
+
+# ---------------------------------------------------------------- the run record
+
+RECORD = "run.json"
+PROGRESS_EVERY = float(os.environ.get("SSPH_PROGRESS_EVERY", "60"))    # seconds between progress lines
+
+
+def _sha1_files(paths):
+    h = hashlib.sha1()
+    for p in paths:
+        h.update(os.path.basename(p).encode())
+        with open(p, "rb") as f:
+            h.update(f.read())
+    return h.hexdigest()[:12]
+
+
+@functools.lru_cache(maxsize=None)
+def plugin_digest(lmp=None):
+    """the build a run used: the plugin its lmp wrapper loads (LAMMPS_PLUGIN_PATH in the
+    wrapper), or the lmp file itself"""
+    lmp = os.path.abspath(lmp or default_lmp())
+    with open(lmp, "rb") as f:
+        head = f.read(65536).decode("utf-8", "replace")
+    m = re.search(r'LAMMPS_PLUGIN_PATH="([^"$:]+)', head)
+    so = os.path.join(m.group(1), "ssphplugin.so") if m else None
+    return _sha1_files([so if so and os.path.exists(so) else lmp])
+
+
+def scene_digest(script):
+    """the scene of a run: its input, the files it includes (by a literal name) and the
+    materials of potentials/"""
+    files = [script]
+    with open(script, errors="replace") as f:
+        for line in f:
+            w = line.split()
+            if len(w) >= 2 and w[0] == "include" and "$" not in w[1]:
+                inc = os.path.join(os.path.dirname(script), w[1])
+                if os.path.exists(inc):
+                    files.append(inc)
+    return _sha1_files(files + sorted(glob.glob(os.path.join(TOP, "potentials", "*.ssph"))))
+
+
+def run_key(script, variables, np_=1, threads=1, lmp=None, not_in_key=()):
+    """what a finished run's record must match to be reused (not_in_key: variables that do not
+    change what the run computes, e.g. how often it writes restart files)"""
+    script = os.path.abspath(script)
+    var = {str(k): str(v) for k, v in (variables or {}).items() if k not in not_in_key}
+    return dict(script=os.path.relpath(script, TOP), var=var, np=np_, threads=threads, scene=scene_digest(script),
+                plugin=plugin_digest(lmp))
+
+
+def why_rerun(old, key):
+    """why a run whose record is `old` runs again for `key` (None: it is reused)"""
+    if not old:
+        return "no record of it"
+    if old.get("status") != "ok":
+        return "its last run " + ("did not finish" if old.get("status") == "running" else "failed")
+    k = old.get("key", {})
+    why = []
+    a, b = k.get("var", {}), key["var"]
+    for n in sorted(set(a) | set(b)):
+        if a.get(n) != b.get(n):
+            why.append(f"{n} {a.get(n, '(unset)')} -> {b.get(n, '(unset)')}")
+    for n, what in (("np", "ranks"), ("threads", "threads")):
+        if k.get(n) != key[n]:
+            why.append(f"{what} {k.get(n)} -> {key[n]}")
+    if k.get("script") != key["script"]:
+        why.append(f"input {k.get('script')} -> {key['script']}")
+    elif k.get("scene") != key["scene"]:
+        why.append("the scene changed (its input or the materials)")
+    if k.get("plugin") != key["plugin"]:
+        why.append("another plugin build")
+    return "; ".join(why) or None
+
+
+def read_record(folder):
+    f = os.path.join(folder, RECORD)
+    if not os.path.exists(f):
+        return None
+    with open(f) as fh:
+        return json.load(fh)
+
+
+def _write_record(folder, rec):
+    with open(os.path.join(folder, RECORD), "w") as f:
+        json.dump(rec, f, indent=1)
+
+
+def last_thermo(path, columns):
+    """the named columns of the last thermo row of a log, as text (None before the first row)"""
+    try:
+        with open(path, errors="replace") as f:
+            lines = f.readlines()[-400:]
+    except OSError:
+        return None
+    head = None
+    for k in range(len(lines) - 1, -1, -1):
+        w = lines[k].split()
+        if w and w[0] == "Step":
+            head = (k, w)
+            break
+    if not head:
+        return None
+    k, cols = head
+    row = None
+    for line in lines[k + 1:]:
+        w = line.split()
+        if len(w) == len(cols) and re.match(r"^-?[0-9]", w[0]):
+            row = w
+    if not row:
+        return None
+    return ", ".join(f"{c} {row[cols.index(c)]}" for c in columns if c in cols)
+
+
+def error_of(folder, log, screen):
+    """the first ERROR line LAMMPS wrote (log, then screen)"""
+    for f in (log, screen):
+        p = os.path.join(folder, f) if f else None
+        if p and os.path.exists(p):
+            with open(p, errors="replace") as fh:
+                m = re.search(r"^ERROR.*", fh.read(), re.M)
+            if m:
+                return m.group(0)
+    return None
+
+
+def execute(name, script, variables, folder, np_=1, threads=1, lmp=None, log="log.lammps", screen="screen.out",
+            timeout=None, resume=(), progress=("Step", "Time"), not_in_key=(), say=print):
+    """Runs `script` in `folder` unless the folder's record shows a finished run of the same key.
+    Returns the record: key, status ("ok" or "failed"), message, wall, cached (bool: the stored
+    record of an earlier run), why (the reason it ran again), loop costs.  A failure is a result, not an exception.
+    resume: restart files to continue an interrupted run of the same key from, newest first
+    (the input reads the variable `resume`); one LAMMPS cannot read is set aside and the next
+    tried.  progress: thermo columns printed every PROGRESS_EVERY s while it runs (from the log:
+    the input flushes it with thermo_modify flush yes)."""
+    key = run_key(script, variables, np_, threads, lmp, not_in_key)
+    old = read_record(folder)
+    why = why_rerun(old, key)
+    if why is None:
+        return dict(old, cached=True, why=None)
+    interrupted = old is not None and old.get("status") == "running" and old.get("key") == key
+    files = [f for f in resume if os.path.exists(f)] if interrupted else []
+    if not interrupted and os.path.isdir(folder):
+        shutil.rmtree(folder)
+    os.makedirs(folder, exist_ok=True)
+    rec = dict(key=key, name=name, status="running", cached=False, why=why)
+    _write_record(folder, rec)
+    t0 = time.time()
+    extra = ["-pk", "omp", str(threads)] if threads > 1 else []
+    done = threading.Event()
+    current = [log]    # the log of the attempt running
+
+    def report_progress():
+        while not done.wait(PROGRESS_EVERY):
+            row = last_thermo(os.path.join(folder, current[0]), progress)
+            if row:
+                say(f"      {name}: {row} ({time.time() - t0:.0f} s)", flush=True)
+    if progress:
+        threading.Thread(target=report_progress, daemon=True).start()
+    status, message, this_log = "failed", None, log
+    try:
+        for k, start in enumerate(files or [None]):
+            var = dict(variables or {})
+            this_log = log
+            if start:
+                var["resume"] = os.path.basename(start)
+                this_log = os.path.splitext(log)[0] + ".resume" + os.path.splitext(log)[1]
+                current[0] = this_log
+                say(f"        {name}: resuming from {os.path.basename(start)}", flush=True)
+            with open(os.path.join(folder, screen), "w") as out:
+                try:
+                    p = run(script, var, cwd=folder, np_=np_, lmp=lmp, log=this_log, threads=threads, stdout=out,
+                            extra=extra, timeout=timeout)
+                    code = p.returncode
+                except subprocess.TimeoutExpired:
+                    status, message = "failed", f"no answer within {timeout} s (stopped)"
+                    break
+            message = error_of(folder, this_log, screen)
+            if code == 0 and not message:
+                status = "ok"
+                break
+            message = message or f"exit {code}"
+            if start and k + 1 < len(files):
+                with open(os.path.join(folder, this_log), errors="replace") as f:
+                    readable = "read_restart CPU" in f.read()
+                if not readable:
+                    os.replace(start, start + ".unreadable")
+                    say(f"        {name}: {os.path.basename(start)} cannot be read (renamed *.unreadable)",
+                        flush=True)
+                    continue
+            break
+    finally:
+        done.set()
+    rec.update(status=status, message=message, wall=time.time() - t0, resumed=bool(files), log=this_log)
+    if os.path.exists(os.path.join(folder, this_log)):
+        with open(os.path.join(folder, this_log), errors="replace") as f:
+            add_costs(rec, f.read())
+    if "cpu_seconds" not in rec:    # (a run stopped early: its cost to the stop)
+        rec["cpu_seconds"] = rec["wall"] * np_ * threads
+    _write_record(folder, rec)
+    return rec
+
+
+def add_costs(rec, text):
+    """the loop time, steps, atoms, CPU seconds and particle-steps per second of a log into rec"""
+    lt = loop_totals(text) if text else None
+    if lt:
+        secs, procs, steps, atoms = lt
+        # (LAMMPS counts ranks x threads as its "procs")
+        rec.update(loop_seconds=secs, steps=steps, atoms=atoms, cpu_seconds=secs * procs,
+                   pss=steps * atoms / secs if secs > 0 else float("nan"))
+    return rec
 
 
 def main():

@@ -8,8 +8,10 @@ Each problem (a scene of examples/ with a known or converged answer) is run
 at its base setting and once per choice changed alone from it: resolution,
 correction, viscosity, von Mises form, artificial stress, h factor, Courant
 factor, ranks and threads; SMD's styles where the scene has an SMD version.
-A run is kept in <out>/<run>/ with its variables; it runs again only when
-its variables change (or its folder is deleted).  --jobs N runs N one-rank
+A run is kept in <out>/<run>/ with its record (scripts/lmp_runner.py): it
+runs again, and says why, when its variables, ranks, threads, scene or the
+plugin build change; --match runs only the matching runs, the report keeps
+the others' finished records.  --jobs N runs N one-rank
 runs at a time (one per core); the runs on two cores (2 ranks, 2 threads)
 and one one-rank run for comparison run afterwards, alone.  Progress: one
 line per run.  Cost = CPU-seconds to the answer (the loop time of the run
@@ -18,13 +20,10 @@ reduced grid (the test suite's) and writes its report beside the runs.
 """
 import argparse
 import concurrent.futures
-import hashlib
 import json
 import math
 import os
 import re
-import shutil
-import subprocess
 import sys
 import threading
 import time
@@ -34,19 +33,21 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(here)
 sys.path.insert(0, here)
-import campaign  # noqa: E402
+import analyses  # noqa: E402
+import collision_analysis  # noqa: E402
 import lmp_runner  # noqa: E402
 import report_template  # noqa: E402
-import validation  # noqa: E402
+import ssph_materials  # noqa: E402
 
 EX = os.path.join(top, "examples")
 DOC = os.path.join(top, "doc")
-_ICE_C0 = math.sqrt(6.0e5 / 100.0)    # potentials/ice.ssph: K0 = 6e5 Pa, rho0 = 100 kg/m^3
+_ICE = ssph_materials.material("ice.ssph", "ice")
+_ICE_C0 = math.sqrt(_ICE["bulk_modulus"] / _ICE["density"])    # the porous ice's sound speed at rho0
 # a scene that breaks may go on at a collapsing step: stopped after CAP seconds
 # (1.5 x the longest scene of the grid, the finest rings: 380 s)
 CAP = 600
 # the lattice constant of each collision resolution (examples/collisions/in.collision)
-COLLISION_A = {"quick": 0.2235, "paper": 0.1134, "fine": 0.0571}
+COLLISION_A = collision_analysis.resolutions()
 
 
 # ---------------------------------------------------------------- the runs
@@ -162,7 +163,8 @@ def collision_runs(coll):
     """the paper's head-on and b = 0.8 collisions (campaign series A): the paper's
     choices at quick resolution, each choice changed alone, the paper's resolution,
     the fine run of the resolution campaign, ranks and threads"""
-    case = [c for c in campaign.SERIES["A"] if c["name"] == coll][0]
+    # the paper's series A: in.collision's defaults (v = 20 m/s, ice, 0.662 s after contact) at b
+    case = dict(collision_analysis.defaults(), name=coll, b=float(coll.split("_b")[1]))
     fam = "coll_" + coll
     base = dict(res="quick", correction="rates", viscosity="switched", form="benz", hfac=1.3, cfl=0.3)
     axes = [("res", "paper", dict(res="paper"), "paper resolution")]
@@ -188,83 +190,26 @@ def collision_runs(coll):
 
 # ---------------------------------------------------------------- running
 
-def _costs(rec, text):
-    lt = lmp_runner.loop_totals(text) if text else None
-    if lt:
-        secs, procs, steps, atoms = lt
-        # (LAMMPS counts ranks x threads as its "procs")
-        rec.update(loop_seconds=secs, steps=steps, atoms=atoms, cpu_seconds=secs * procs,
-                   pss=steps * atoms / secs if secs > 0 else float("nan"))
-    return rec
+def key_of(r, lmp):
+    """the run record's key of r (scripts/lmp_runner.py)"""
+    if r["kind"] == "collision":
+        return lmp_runner.run_key(collision_analysis.SCRIPT, collision_analysis.variables(r["case"], r["var"]["res"]),
+                                  r["np"], r["threads"], lmp)
+    return lmp_runner.run_key(r["script"], dict({"name": r["name"]}, **r["var"]), r["np"], r["threads"], lmp)
 
 
-def run_key(r):
-    """what a run's record must match to be reused: its variables, ranks, threads and the
-    text of its scene (a change of the plugin itself is not seen: delete the run's folder)"""
-    script = r["script"] or os.path.join(EX, "collisions", "in.collision")
-    with open(script, "rb") as f:
-        digest = hashlib.sha1(f.read()).hexdigest()[:12]
-    return dict(var=r["var"], np=r["np"], threads=r["threads"], script=os.path.relpath(script, top), sha1=digest)
-
-
-def cached_record(r, outdir, key=None):
-    f = os.path.join(outdir, r["name"], "trade.json")
-    if os.path.exists(f):
-        with open(f) as fh:
-            rec = json.load(fh)
-        if rec.get("key") == (key or run_key(r)):
-            return rec
-    return None
-
-
-def log_text(r, outdir):
-    d = os.path.join(outdir, r["name"])
-    log = os.path.join(d, r["name"] + ".log") if r["kind"] == "collision" else os.path.join(d, "log.lammps")
-    if not os.path.exists(log):
-        return ""
-    with open(log) as f:
-        return f.read()
+def finished(r, outdir, lmp):
+    """r's record if it finished with the same key (None: it would run)"""
+    rec = lmp_runner.read_record(os.path.join(outdir, r["name"]))
+    return rec if lmp_runner.why_rerun(rec, key_of(r, lmp)) is None else None
 
 
 def execute(r, outdir, lmp):
-    """runs r unless its folder holds a record of the same variables; returns (record, cached)"""
-    key = run_key(r)
-    rec = cached_record(r, outdir, key)
-    if rec:    # (the costs again from the log: how they are counted may have changed)
-        return _costs(rec, log_text(r, outdir)), True
-    d = os.path.join(outdir, r["name"])
-    f = os.path.join(d, "trade.json")
-    if os.path.isdir(d):
-        shutil.rmtree(d)
-    os.makedirs(d)
-    rec = dict(key=key, name=r["name"], threads=r["threads"], status="ok")
-    t0 = time.time()
+    """r through the run record: the record (failures as results)"""
     if r["kind"] == "collision":
-        try:
-            campaign.run(r["case"], r["var"]["res"], r["np"], outdir, 1.0, lmp, threads=r["threads"])
-        except SystemExit as e:    # (the campaign stops on a failed run; here it is a result)
-            rec.update(status="failed", message=str(e))
-    else:
-        with open(os.path.join(d, "screen.out"), "w") as out:
-            extra = ["-pk", "omp", str(r["threads"])] if r["threads"] > 1 else []
-            try:
-                p = lmp_runner.run(r["script"], dict({"name": r["name"]}, **r["var"]), cwd=d, np_=r["np"],
-                                   threads=r["threads"], lmp=lmp, stdout=out, extra=extra, timeout=CAP)
-                if p.returncode != 0:
-                    rec.update(status="failed", message=f"exit {p.returncode}")
-            except subprocess.TimeoutExpired:
-                rec.update(status="failed", message=f"no answer within {CAP} s (stopped)")
-    rec["wall"] = time.time() - t0
-    text = log_text(r, outdir)
-    error = re.search(r"^ERROR.*", text, re.M)    # (not the script's echo of an ERROR text)
-    if error:
-        rec.update(status="failed", message=error.group(0))
-    _costs(rec, text)
-    if "cpu_seconds" not in rec:    # (a run stopped by an error: its cost to the stop)
-        rec["cpu_seconds"] = rec["wall"] * r["np"] * r["threads"]
-    with open(f, "w") as fh:
-        json.dump(rec, fh, indent=1)
-    return rec, False
+        return collision_analysis.run(r["case"], r["var"]["res"], outdir, np_=r["np"], lmp=lmp, threads=r["threads"])[1]
+    return lmp_runner.execute(r["name"], r["script"], dict({"name": r["name"]}, **r["var"]), os.path.join(outdir, r["name"]),
+                              np_=r["np"], threads=r["threads"], lmp=lmp, timeout=CAP)
 
 
 def reused(r):
@@ -310,30 +255,20 @@ def summary(r, rec, outdir):
     if fam.startswith("coll_"):
         return _collision(d, n)
     if fam.startswith("wave_"):
-        return validation.analyse_wave(d, n, r["var"]["kind"])
+        return analyses.analyse_wave(d, n, r["var"]["kind"])
     if fam == "plate":
-        return validation.analyse_plate(d, n)
+        return analyses.analyse_plate(d, n)
     if fam == "spin":
-        return validation.analyse_spin(d, n)
+        return analyses.analyse_spin(d, n)
     if fam == "spheres":
         e = np.loadtxt(os.path.join(d, n + ".e.dat"))
         drift = (e[:, 4] - e[0, 4]) / e[0, 4]
         return dict(energy_drift_max=float(drift[np.argmax(np.abs(drift))]), vrel=float(e[-1, 5]))
     if fam == "rings":    # (SMD's version writes the same columns)
-        return validation.analyse_rings(d, n)
+        return analyses.analyse_rings(d, n)
     if fam == "porous":
-        return analyse_porous(d)
+        return analyses.analyse_porous(d)
     raise ValueError(fam)
-
-
-def analyse_porous(d):
-    """the block's mean pressure against Sigma(mean density) while it is loaded,
-    once the compaction front has crossed it (mean density above 1.05 rho0)"""
-    a = np.loadtxt(os.path.join(d, "compression.dat"))
-    rho, p, sig = a[:, 1], a[:, 3], a[:, 4]
-    m = (a[:, 6] == 1) & (rho > 105.0)
-    dev = (p[m] - sig[m]) / sig[m]
-    return dict(rms_dev=float(np.sqrt(np.mean(dev ** 2))), rho_end=float(rho[m][-1]), points=int(m.sum()))
 
 
 def _rel(v, ref):
@@ -344,11 +279,11 @@ def _rel(v, ref):
 # f(summary) is the error of an analytic metric, the value of one against the reference run
 # (its error: abs(value / the reference's - 1))
 PROBLEMS = [
-    ("wave_p", "wave_p", "P-wave speed", f"analytic c_L = {validation.C_P:.1f} m/s",
+    ("wave_p", "wave_p", "P-wave speed", f"analytic c_L = {analyses.C_P:.1f} m/s",
      [("speed", "P-wave speed", lambda s: abs(s["rel"]), False)], None),
-    ("wave_bar", "wave_bar", "bar-wave speed", f"analytic c_0 = {validation.C_BAR:.1f} m/s",
+    ("wave_bar", "wave_bar", "bar-wave speed", f"analytic c_0 = {analyses.C_BAR:.1f} m/s",
      [("speed", "bar-wave speed", lambda s: abs(s["rel"]), False)], None),
-    ("plate", "plate", "oscillating plate: period", f"thin-plate theory {validation.PLATE_PERIOD:.4f} s",
+    ("plate", "plate", "oscillating plate: period", f"thin-plate theory {analyses.PLATE_PERIOD:.4f} s",
      [("period", "period", lambda s: abs(s["period_rel"]) if not s["broke"] else None, False)], None),
     # (an elastic sphere's kinetic energy is not conserved: at fixed L it changes by
     # -2 dR/R as the sphere breathes under its centrifugal load, rho w^2 R^2 / K ~ 4e-3)
@@ -795,14 +730,16 @@ def main():
     total, done, t0, lock = len(order) + len(solo), [0], time.time(), threading.Lock()
 
     def one(r):
-        if not cached_record(r, outdir):
+        if not finished(r, outdir, a.lmp):
             with lock:
                 print(f"      running {r['name']} ({r['np']} rank(s) x {r['threads']} thread(s))", flush=True)
-        rec, cached = execute(r, outdir, a.lmp)
+        rec = execute(r, outdir, a.lmp)
+        how = "(cached) " if rec["cached"] else (f"(ran: {rec['why']}) " if rec["why"] != "no record of it" else "")
         with lock:
             done[0] += 1
-            print(f"[{done[0]}/{total}] {r['name']:34s} {'(cached) ' if cached else ''}{rec['status']:6s} "
-                  f"{fmt_cost(rec.get('cpu_seconds'))} CPU-s  ({time.time() - t0:.0f} s so far)", flush=True)
+            print(f"[{done[0]}/{total}] {r['name']:34s} {how}{rec['status']:6s} "
+                  f"{fmt_cost(rec.get('cpu_seconds'))} CPU-s  ({time.time() - t0:.0f} s so far)"
+                  + (f"  {rec['message']}" if rec["status"] != "ok" else ""), flush=True)
         return r["name"], rec
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for fut in concurrent.futures.as_completed([pool.submit(one, r) for r in order]):
@@ -811,10 +748,10 @@ def main():
     for r in solo:    # alone on the machine
         name, rec = one(r)
         records[name] = rec
-    for r in runs:    # (--match: the others' records as they are)
-        rec = cached_record(r, outdir) if r["name"] not in records else None
+    for r in runs:    # (--match: the others' finished records as they are)
+        rec = finished(r, outdir, a.lmp) if r["name"] not in records else None
         if rec:
-            records[r["name"]] = _costs(rec, log_text(r, outdir))
+            records[r["name"]] = rec
     runs = [r for r in runs if r["name"] in records]
     records = {r["name"]: records[r["name"]] for r in runs}    # (the grid's order, not the finishing order)
     E = evaluate(runs, records, outdir)

@@ -20,32 +20,18 @@ import os
 import re
 import shutil
 import sys
-import time
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lmp_runner  # noqa: E402
 import report_template  # noqa: E402
-import ssph_materials  # noqa: E402
+from analyses import (C_BAR, C_P, E_AL, PLATE_PERIOD, Y_AL, analyse_body_pair, analyse_plate,  # noqa: E402
+                      analyse_rings, analyse_rod, analyse_spin, analyse_wave)
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(here)
 EX = os.path.join(top, "examples")
-
-# reference values
-# the materials of the scenes (potentials/); the plate of Gray et al. (2001):
-# thickness 0.02 m, free length 0.2 m, first mode k L = 1.875 (thin-plate theory)
-_PLATE = ssph_materials.material("elastic.ssph", "gray_plate")
-_E_PLATE, _NU_PLATE = ssph_materials.elastic(_PLATE)
-PLATE_PERIOD = 2 * np.pi / np.sqrt(_E_PLATE * 0.02 ** 2 * (1.875 / 0.2) ** 4 /
-                                   (12 * _PLATE["density"] * (1 - _NU_PLATE ** 2)))
-_AL = ssph_materials.material("metal.ssph", "aluminium")
-E_AL, _ = ssph_materials.elastic(_AL)
-Y_AL, RHO_AL = _AL["yield_strength"], _AL["density"]
-K_AL, MU_AL = _AL["bulk_modulus"], _AL["shear_modulus"]
-C_P = np.sqrt((K_AL + 4 * MU_AL / 3) / RHO_AL)
-C_BAR = np.sqrt(E_AL / RHO_AL)
 
 AS_RINGS = "artificial_stress 0.3 4 {dx}"
 
@@ -162,110 +148,17 @@ def lammps_source():
 
 
 def run_case(name, script, var, outdir, lmp):
+    """the case through the run record of scripts/lmp_runner.py: (folder, record)"""
     d = os.path.join(outdir, name)
-    done = os.path.join(d, "done")
-    if os.path.exists(done):
-        return d, 0.0, True
-    if os.path.isdir(d):
-        shutil.rmtree(d)
-    os.makedirs(d)
-    t0 = time.time()
-    with open(os.path.join(d, "screen.out"), "w") as out:    # MACHDYN prints to stdout
-        r = lmp_runner.run(script, dict({"name": name}, **var), cwd=d, lmp=lmp, stdout=out)
-    if r.returncode != 0:
-        sys.exit(f"case {name} failed (see {d}/log.lammps)")
-    wall = time.time() - t0
-    with open(done, "w") as f:
-        f.write(f"{wall}\n")
-    return d, wall, False
+    # (MACHDYN prints to the screen: screen.out)
+    return d, lmp_runner.execute(name, script, dict({"name": name}, **var), d, lmp=lmp, log="log.lammps",
+                                 screen="screen.out")
 
 
 def loop_stats(d):
     """steps, atoms and seconds of the run from its log"""
     secs, _, steps, atoms = lmp_runner.loop_time_of_log(os.path.join(d, "log.lammps"))
     return steps, atoms, secs
-
-
-# ---------------------------------------------------------------- analyses
-
-def analyse_rings(d, name):
-    e = np.loadtxt(os.path.join(d, name + ".e.dat"))
-    t, et = e[:, 0], e[:, 5]
-    drift = (et - et[0]) / et[0]
-    s = dict(t_end=t[-1], vrel=e[-1, 6], restitution=e[-1, 6] / 0.118, clusters=(int(e[-1, 7]), int(e[-1, 8])),
-             energy_drift_end=drift[-1], energy_drift_max=drift[np.argmax(np.abs(drift))],
-             heat_fraction=e[-1, 3] / et[0], rho_range=(e[-1, 9], e[-1, 10]))
-    s["separated"] = bool(s["vrel"] > 0.0)
-    s["intact"] = s["clusters"] == (1, 1)
-    s["blew_up"] = bool(np.max(np.abs(drift)) > 1.0)
-    return s
-
-
-def analyse_plate(d, name):
-    a = np.loadtxt(os.path.join(d, name + ".tip.dat"))
-    t, y, v, e = a[:, 0], a[:, 1], a[:, 2], a[:, 3]
-    # extrema of the deflection = sign changes of the tip velocity; keep those
-    # at least a quarter period apart (particle-scale noise)
-    sgn = np.sign(v)
-    idx = np.where(sgn[:-1] * sgn[1:] < 0)[0]
-    tc = t[idx] - v[idx] * (t[idx + 1] - t[idx]) / (v[idx + 1] - v[idx])
-    keep = []
-    for x in tc:
-        if not keep or x - keep[-1] > 0.25 * PLATE_PERIOD:
-            keep.append(x)
-    half = np.diff(keep)
-    s = dict(extrema=list(map(float, keep)), amplitude=float(np.max(np.abs(y))),
-             energy_drift_max=float(np.max(np.abs(e - e[0])) / e[0]))
-    # a plate that breaks at the clamp flies off and never swings back
-    s["broke"] = bool(np.min(y) > -0.25 * np.max(y))
-    s["period"] = float(2 * np.mean(half)) if len(half) and not s["broke"] else float("nan")
-    s["period_rel"] = s["period"] / PLATE_PERIOD - 1
-    return s
-
-
-def analyse_rod(d, name):
-    a = np.loadtxt(os.path.join(d, name + ".ss.dat"))
-    eps, sig, vm, fa = a[:, 0], a[:, 1], a[:, 2], -a[:, 3]
-    ey = Y_AL / E_AL
-    el = (eps > 0.1 * ey) & (eps < 0.6 * ey)
-    s = {}
-    for key, y in (("grip", fa), ("particles", sig)):
-        s[f"E_{key}"] = float(np.polyfit(eps[el], y[el], 1)[0]) if el.sum() > 3 else float("nan")
-    # the plateau by the grips' nominal strain: perfectly plastic flow may
-    # localise anywhere along the rod, not necessarily in the gauge section
-    pl = a[:, 4] > 2.0 * ey
-    s["plateau_grip"] = float(np.mean(fa[pl])) if pl.sum() else float("nan")
-    s["plateau_particles"] = float(np.mean(sig[pl])) if pl.sum() else float("nan")
-    s["plateau_vm"] = float(np.mean(vm[pl])) if pl.sum() else float("nan")
-    s["strain_end"] = float(eps[-1])
-    return s
-
-
-def analyse_wave(d, name, kind):
-    a = np.loadtxt(os.path.join(d, name + ".dat"))
-    dx = 0.002
-    m = (a[:, 0] > 60 * dx / C_P) & (a[:, 0] <= 120 * dx / C_P)
-    c = float(np.polyfit(a[m, 0], a[m, 1], 1)[0])
-    ref = C_P if kind == "p" else C_BAR
-    return dict(speed=c, reference=float(ref), rel=c / ref - 1)
-
-
-def analyse_body_pair(d, name, p0, vcol):
-    """two bodies: energy budget, relative velocity, momentum drift (columns:
-    time ke ... etot(5) ... px, L, vrel at vcol)"""
-    e = np.loadtxt(os.path.join(d, name + ".e.dat"))
-    et = e[:, 5]
-    drift = (et - et[0]) / et[0]
-    pcol = 7 if vcol == 6 else 6
-    return dict(t_end=float(e[-1, 0]), steps_end=None, energy_drift_end=float(drift[-1]),
-                energy_drift_max=float(drift[np.argmax(np.abs(drift))]), vrel=float(e[-1, vcol]),
-                momentum_drift=float(np.max(np.abs(e[:, pcol])) / p0),
-                angmom_drift=float(np.max(np.abs(e[:, pcol + 1] - e[0, pcol + 1]))))
-
-
-def analyse_spin(d, name):
-    a = np.loadtxt(os.path.join(d, name + ".dat"))
-    return dict(dL=float(abs(a[-1, 1] - a[0, 1]) / abs(a[0, 1])), KE_change=float(a[-1, 2] / a[0, 2] - 1))
 
 
 # ---------------------------------------------------------------- report
@@ -290,7 +183,9 @@ def plots(results, outdir, picdir):
     for group, title, xlabel, ylim in (("rings", "2D rubber rings: energy", "time", (0.5, 2.0)),
                                        ("washers", "rubber_rings_3d washers: energy", "time [ms]", (0.8, 1.5)),
                                        ("spheres", "plastic spheres: energy", "time [s]", (0.9, 1.1))):
-        members = [n for n in results if results[n]["group"] == group]
+        # (--match: the kept cases whose runs are no longer here stay out of the picture)
+        members = [n for n in results if results[n]["group"] == group and
+                   os.path.exists(os.path.join(outdir, n, n + ".e.dat"))]
         if not members:
             continue
         fig, ax = plt.subplots(figsize=(6.5, 4))
@@ -300,7 +195,8 @@ def plots(results, outdir, picdir):
         ax.set_ylim(*ylim)
         save(fig, ax, group, group + "_energy.png", xlabel, "total energy / initial (incl. heat, plastic work)",
              title)
-    plates = [n for n in results if results[n]["group"] == "plate"]
+    plates = [n for n in results if results[n]["group"] == "plate" and
+              os.path.exists(os.path.join(outdir, n, n + ".tip.dat"))]
     if plates:
         fig, ax = plt.subplots(figsize=(6.5, 4))
         for n in plates:
@@ -311,7 +207,7 @@ def plots(results, outdir, picdir):
         ax.plot(t, np.sin(2 * np.pi * t / PLATE_PERIOD), "k--", label=f"analytic period {PLATE_PERIOD:.4f} s")
         save(fig, ax, "plate", "plate_tip.png", "time [s]", "tip deflection / its maximum",
              "Oscillating plate (Gray et al. 2001)")
-    rods = [n for n in results if results[n]["group"] == "rod"]
+    rods = [n for n in results if results[n]["group"] == "rod" and os.path.exists(os.path.join(outdir, n, n + ".ss.dat"))]
     if rods:
         fig, ax = plt.subplots(figsize=(6.5, 4))
         for n in rods:
@@ -566,6 +462,7 @@ KEEP = {"rings_off_standard_as": ("rubber_rings_2d", "rubber_rings_2d"),
 
 
 def keep_example_outputs(results, outdir):
+    """the examples' logs and pictures, from this build's full runs"""
     for n, (folder, stem) in KEEP.items():
         if n not in results:
             continue
@@ -579,27 +476,40 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="rings,plate,rod,waves,spin,washers,spheres")
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--match", help="run only the cases whose name matches this regular expression "
-                                    "(and report only those)")
-    ap.add_argument("--out")
-    ap.add_argument("--report")
+    ap.add_argument("--match", help="run only the cases whose name matches this regular expression (the report "
+                                    "keeps the other cases of the summary beside it)")
+    ap.add_argument("--out", help="the runs' folder (default runs/validation[_quick]); the report goes beside it")
+    ap.add_argument("--report", help="the report's path (default: beside --out, else doc/validation.md; "
+                                     "--quick: beside the runs)")
     ap.add_argument("--lmp", default=lmp_runner.default_lmp())
     ap.add_argument("--report-only", action="store_true",
                     help="write the report from the summary.json beside it (no runs, plots kept)")
     a = ap.parse_args()
+    outdir = os.path.abspath(a.out or os.path.join(top, "runs", "validation" + ("_quick" if a.quick else "")))
+    rep = os.path.abspath(a.report or (os.path.join(outdir, "validation" + ("_quick" if a.quick else "") + ".md")
+                                       if a.quick or a.out else os.path.join(top, "doc", "validation.md")))
+    picdir = os.path.splitext(rep)[0]
     if a.report_only:
-        rep = a.report or os.path.join(top, "doc", "validation.md")
-        with open(os.path.join(os.path.splitext(os.path.abspath(rep))[0], "summary.json")) as f:
+        with open(os.path.join(picdir, "summary.json")) as f:
             results = json.load(f)
         report(results, rep, None, replot=False)
         print("wrote", rep)
         return
     groups = a.only.split(",")
-    outdir = os.path.abspath(a.out or os.path.join(top, "runs", "validation" + ("_quick" if a.quick else "")))
+    known = sorted({c[0] for c in cases(a.quick).values()})
+    if [g for g in groups if g not in known]:
+        ap.error(f"--only {a.only}: unknown group (known: {', '.join(known)})")
     C = {n: c for n, c in cases(a.quick).items() if c[0] in groups and (not a.match or re.search(a.match, n))}
-    results = {}
+    if not C:
+        ap.error(f"--match {a.match}: no case of {a.only} matches")
+    results, failed = {}, {}
     for k, (n, (group, script, var, label)) in enumerate(C.items()):
-        d, wall, cached = run_case(n, script, var, outdir, a.lmp)
+        d, rec = run_case(n, script, var, outdir, a.lmp)
+        how = "(cached) " if rec["cached"] else (f"(ran: {rec['why']}) " if rec["why"] != "no record of it" else "")
+        if rec["status"] != "ok":
+            failed[n] = rec["message"]
+            print(f"[{k + 1}/{len(C)}] {n:34s} FAILED: {rec['message']} (see {d})", flush=True)
+            continue
         if group == "rings":
             s = analyse_rings(d, n)
         elif group == "plate":
@@ -625,21 +535,28 @@ def main():
         final = os.path.join(d, n + ".final.png")
         s["picture"] = final if os.path.exists(final) else (pngs[-1] if pngs else "")
         results[n] = s
-        print(f"[{k + 1}/{len(C)}] {n:34s} {'(cached) ' if cached else ''}{wall:.0f} s", flush=True)
-    # the quick report stays beside its runs: the repository keeps the full one
-    rep = a.report or (os.path.join(outdir, "validation_quick.md") if a.quick else
-                       os.path.join(top, "doc", "validation.md"))
-    picdir = os.path.splitext(os.path.abspath(rep))[0]
+        print(f"[{k + 1}/{len(C)}] {n:34s} {how}{0.0 if rec['cached'] else rec['wall']:.0f} s", flush=True)
     os.makedirs(picdir, exist_ok=True)
+    # --match: the summary's other cases stay as they were
+    kept = os.path.join(picdir, "summary.json")
+    if a.match and os.path.exists(kept):
+        with open(kept) as f:
+            old = json.load(f)
+        results = dict({n: s for n, s in old.items() if n not in C}, **results)
+        order = list(cases(a.quick))
+        results = {n: results[n] for n in sorted(results, key=lambda n: order.index(n) if n in order else 10 ** 6)}
     for n, s in results.items():
-        if s["picture"]:
+        if s["picture"] and n in C and os.path.exists(s["picture"]):
             shutil.copyfile(s["picture"], os.path.join(picdir, n + ".png"))
-    with open(os.path.join(picdir, "summary.json"), "w") as f:
+    with open(kept, "w") as f:
         json.dump(results, f, indent=1)
     report(results, rep, outdir)
-    if not a.quick:
+    # the examples keep the logs and pictures of this build's full campaign
+    if not a.quick and not a.out and not a.match and a.lmp == lmp_runner.default_lmp():
         keep_example_outputs(results, outdir)
     print("wrote", rep)
+    if failed:
+        sys.exit(f"{len(failed)} case(s) failed: {', '.join(failed)}")
 
 
 if __name__ == "__main__":

@@ -135,7 +135,7 @@ std::function<double(int)> ComputeSSPHAtom::pack_of(int q)
     case CS: return [=](int i) { return f->cs[i]; };
     case CL: return [=](int i) { return f->cl[i]; };
     case VONMISES: return [=](int i) { return std::sqrt(3.0 * ssph::second_invariant(f->S[i])); };
-    case NNEIGH: return [=](int i) { return f->gradient->sums[i][ssph::Plan::NN]; };
+    case NNEIGH: return [=](int i) { return f->gradient->neighbours[i][0]; };
     case CORRECTED: return [=](int i) { return f->crank[i] == model->dim ? 1.0 : 0.0; };
     case CRANK: return [=](int i) { return f->crank[i]; };
     case POWER: return [=](int i) { return f->power[i]; };

@@ -26,8 +26,10 @@ using namespace LAMMPS_NS;
 using ssph::Plan;
 
 ComputeSSPHGradient::ComputeSSPHGradient(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), sums(nullptr), rec(nullptr), fix(nullptr), model(nullptr), list(nullptr), nmax(0),
-    carry(nullptr), ncarry(6), thread_sums(lmp->memory, "ssph/gradient:thread_sums"), warned(false)
+    Compute(lmp, narg, arg), sums(nullptr), moments(nullptr), neighbours(nullptr), rec(nullptr), fix(nullptr), model(nullptr),
+    list(nullptr), nmax(0), carry(nullptr), ncarry(6), thread_sums(lmp->memory, "ssph/gradient:thread_sums"),
+    thread_moments(lmp->memory, "ssph/gradient:thread_moments"),
+    thread_neighbours(lmp->memory, "ssph/gradient:thread_neighbours"), warned(false)
 {
   if (narg != 4) error->all(FLERR, "Illegal compute ssph/gradient command: expected the ID of fix ssph");
   auto *f = dynamic_cast<FixSSPH *>(modify->get_fix_by_id(arg[3]));
@@ -39,6 +41,8 @@ ComputeSSPHGradient::ComputeSSPHGradient(LAMMPS *lmp, int narg, char **arg) :
 ComputeSSPHGradient::~ComputeSSPHGradient()
 {
   memory->destroy(sums);
+  memory->destroy(moments);
+  memory->destroy(neighbours);
   memory->destroy(rec);
   memory->destroy(carry);
 }
@@ -53,8 +57,8 @@ void ComputeSSPHGradient::init()
   comm_forward = ncarry;
   comm_reverse = model->plan.reverse_values();
   neighbor->add_request(this);
-  // the width of the sums follows the plan
-  memory->destroy(sums);
+  // the moments follow the plan
+  memory->destroy(moments);
   nmax = 0;
 }
 
@@ -67,14 +71,15 @@ void ComputeSSPHGradient::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
   const Plan &plan = model->plan;
-  const int width = plan.width();
+  const int nmom = plan.moments();
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(rec);
     memory->create(rec, (bigint) nmax * GREC, "ssph/gradient:rec");
     memory->grow(carry, nmax, 7, "ssph/gradient:carry");
-    memory->destroy(sums);
-    memory->create(sums, nmax, width, "ssph/gradient:sums");
+    memory->grow(sums, nmax, Plan::WIDTH, "ssph/gradient:sums");
+    memory->grow(neighbours, nmax, 1, "ssph/gradient:neighbours");
+    if (nmom) memory->grow(moments, nmax, nmom, "ssph/gradient:moments");
   }
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -97,7 +102,11 @@ void ComputeSSPHGradient::compute_peratom()
   for (int ii = 0; ii < inum; ii++) maxneigh = std::max(maxneigh, list->numneigh[list->ilist[ii]]);
   pairs.resize(2 * nthreads);
   for (auto &p : pairs) p.fit(maxneigh);
-  if (nthreads > 1) thread_sums.fit(nthreads, nall, width, atom->nmax);
+  if (nthreads > 1) {
+    thread_sums.fit(nthreads, nall, Plan::WIDTH, atom->nmax);
+    thread_neighbours.fit(nthreads, nall, 1, atom->nmax);
+    if (nmom) thread_moments.fit(nthreads, nall, nmom, atom->nmax);
+  }
   const int nclear = force->newton_pair ? nall : nlocal;
   const double *rmass = atom->rmass, *mass = atom->mass;
 #if defined(_OPENMP)
@@ -118,14 +127,22 @@ void ComputeSSPHGradient::compute_peratom()
 #pragma omp barrier
 #endif
     double **acc = thread_sums.of(tid, sums);
-    SSPHThreads::Copies::zero(acc, nclear, width);
+    double **accm = nmom ? thread_moments.of(tid, moments) : nullptr;
+    double **accn = thread_neighbours.of(tid, neighbours);
+    SSPHThreads::Copies::zero(acc, nclear, Plan::WIDTH);
+    SSPHThreads::Copies::zero(accn, nclear, 1);
+    if (nmom) SSPHThreads::Copies::zero(accm, nclear, nmom);
     SSPHThreads::share(inum, nthreads, tid, from, to);
-    if (force->newton_pair) pass_of_plan<1>(from, to, acc);
-    else pass_of_plan<0>(from, to, acc);
+    if (force->newton_pair) pass_of_plan<1>(from, to, acc, accm, accn);
+    else pass_of_plan<0>(from, to, acc, accm, accn);
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif
-    thread_sums.reduce(sums, nclear, width);
+    if (nthreads > 1) {
+      thread_sums.reduce(sums, nclear, Plan::WIDTH);
+      thread_neighbours.reduce(neighbours, nclear, 1);
+      if (nmom) thread_moments.reduce(moments, nclear, nmom);
+    }
   }
   if (force->newton_pair) comm->reverse_comm(this);
 }
@@ -140,7 +157,7 @@ void ComputeSSPHGradient::check_neighbours()
   double local[2] = {0.0, 0.0}, all[2];
   for (int i = 0; i < atom->nlocal; i++)
     if (model->type2mat[atom->type[i]] >= 0) {
-      local[0] += sums[i][Plan::NN];
+      local[0] += neighbours[i][0];
       local[1] += 1.0;
     }
   MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
@@ -154,17 +171,19 @@ void ComputeSSPHGradient::check_neighbours()
 }
 
 // the pass compiled for what the scene sums
-template <int NEWTON> void ComputeSSPHGradient::pass_of_plan(int iifrom, int iito, double **acc)
+template <int NEWTON>
+void ComputeSSPHGradient::pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn)
 {
   switch (model->plan.sums) {
-    case Plan::SUM_DIV: pass<NEWTON, Plan::SUM_DIV>(iifrom, iito, acc); break;
-    case Plan::SUM_G: pass<NEWTON, Plan::SUM_G>(iifrom, iito, acc); break;
-    case Plan::SUM_GB: pass<NEWTON, Plan::SUM_GB>(iifrom, iito, acc); break;
-    default: pass<NEWTON, Plan::SUM_GBF>(iifrom, iito, acc);
+    case Plan::SUM_DIV: pass<NEWTON, Plan::SUM_DIV>(iifrom, iito, acc, accm, accn); break;
+    case Plan::SUM_G: pass<NEWTON, Plan::SUM_G>(iifrom, iito, acc, accm, accn); break;
+    case Plan::SUM_GB: pass<NEWTON, Plan::SUM_GB>(iifrom, iito, acc, accm, accn); break;
+    default: pass<NEWTON, Plan::SUM_GBF>(iifrom, iito, acc, accm, accn);
   }
 }
 
-template <int NEWTON, int SUMS> void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc)
+template <int NEWTON, int SUMS>
+void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc, double **accm, double **accn)
 {
   double **x = atom->x;
   const int *type = atom->type;
@@ -176,6 +195,7 @@ template <int NEWTON, int SUMS> void ComputeSSPHGradient::pass(int iifrom, int i
   SSPHPairs &p = pairs[2 * SSPHThreads::id()];
   SSPHPairs &pf = pairs[2 * SSPHThreads::id() + 1];
   const int *ilist = list->ilist;
+  double *nn = accn[0];    // (a column of one: contiguous)
 
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
@@ -202,19 +222,19 @@ template <int NEWTON, int SUMS> void ComputeSSPHGradient::pass(int iifrom, int i
         const double mj = rec[GREC * j + GM];
         for (int k = 0; k < 6; k++) Bfi[k] += mj * bf[k];
         if (NEWTON || j < nlocal)
-          for (int k = 0; k < 6; k++) acc[j][Plan::BF + k] += mi * bf[k];
+          for (int k = 0; k < 6; k++) accm[j][Plan::BF + k] += mi * bf[k];
         if (art) {    // the same with the artificial stress's weights f^n
           const int jtype = pf.jtype[m];
           const double fn = ssph::artificial_stress_factor(model->kernel_of(itype, jtype).w(pf.r[m]),
                                                            model->inv_wdp_of(itype, jtype), as_n);
           for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
           if (NEWTON || j < nlocal)
-            for (int k = 0; k < 6; k++) acc[j][Plan::BA + k] += fn * mi * bf[k];
+            for (int k = 0; k < 6; k++) accm[j][Plan::BA + k] += fn * mi * bf[k];
         }
       }
-      for (int k = 0; k < 6; k++) acc[i][Plan::BF + k] += Bfi[k];
+      for (int k = 0; k < 6; k++) accm[i][Plan::BF + k] += Bfi[k];
       if (art)
-        for (int k = 0; k < 6; k++) acc[i][Plan::BA + k] += Bai[k];
+        for (int k = 0; k < 6; k++) accm[i][Plan::BA + k] += Bai[k];
     }
 
     p.kernel_gradients(*model, itype, n);
@@ -237,7 +257,7 @@ template <int NEWTON, int SUMS> void ComputeSSPHGradient::pass(int iifrom, int i
         Gi[0] += mj * d;
         if (tally_j) {
           accj[Plan::G] += mi * d;
-          accj[Plan::NN] += 1.0;
+          nn[j] += 1.0;
         }
         continue;
       }
@@ -260,13 +280,13 @@ template <int NEWTON, int SUMS> void ComputeSSPHGradient::pass(int iifrom, int i
         for (int k = 0; k < 9; k++) accj[Plan::G + k] += mi * o[k];
         if (SUMS >= Plan::SUM_GB)
           for (int k = 0; k < 6; k++) accj[Plan::B + k] += mi * b[k];
-        accj[Plan::NN] += 1.0;
+        nn[j] += 1.0;
       }
     }
     for (int k = 0; k < 9; k++) acc[i][Plan::G + k] += Gi[k];
     if (SUMS >= Plan::SUM_GB)
       for (int k = 0; k < 6; k++) acc[i][Plan::B + k] += Bi[k];
-    acc[i][Plan::NN] += n;
+    nn[i] += n;
   }
 }
 
@@ -290,12 +310,12 @@ void ComputeSSPHGradient::unpack_forward_comm(int n, int first, double *buf)
 int ComputeSSPHGradient::pack_reverse_comm(int n, int first, double *buf)
 {
   const Plan &plan = model->plan;
-  const int nsum = plan.summed(), nmoment = plan.reverse_values() - nsum - 1;
+  const int nsum = plan.summed(), nmom = plan.moments();
   int m = 0;
   for (int i = first; i < first + n; i++) {
     for (int k = 0; k < nsum; k++) buf[m++] = sums[i][k];
-    buf[m++] = sums[i][Plan::NN];
-    for (int k = 0; k < nmoment; k++) buf[m++] = sums[i][Plan::BF + k];
+    buf[m++] = neighbours[i][0];
+    for (int k = 0; k < nmom; k++) buf[m++] = moments[i][k];
   }
   return m;
 }
@@ -303,17 +323,17 @@ int ComputeSSPHGradient::pack_reverse_comm(int n, int first, double *buf)
 void ComputeSSPHGradient::unpack_reverse_comm(int n, int *slist, double *buf)
 {
   const Plan &plan = model->plan;
-  const int nsum = plan.summed(), nmoment = plan.reverse_values() - nsum - 1;
+  const int nsum = plan.summed(), nmom = plan.moments();
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
-    double *s = sums[slist[ii]];
-    for (int k = 0; k < nsum; k++) s[k] += buf[m++];
-    s[Plan::NN] += buf[m++];
-    for (int k = 0; k < nmoment; k++) s[Plan::BF + k] += buf[m++];
+    const int j = slist[ii];
+    for (int k = 0; k < nsum; k++) sums[j][k] += buf[m++];
+    neighbours[j][0] += buf[m++];
+    for (int k = 0; k < nmom; k++) moments[j][k] += buf[m++];
   }
 }
 
 double ComputeSSPHGradient::memory_usage()
 {
-  return (double) nmax * (GREC + 7 + (model ? model->plan.width() : 0)) * sizeof(double);
+  return (double) nmax * (GREC + 8 + Plan::WIDTH + (model ? model->plan.moments() : 0)) * sizeof(double);
 }

@@ -37,8 +37,10 @@ class ComputeSSPHGradient : public Compute {
   // WARNING (once) when the atoms have too few neighbours for the kernel sums
   void check_neighbours();
 
-  // the sums of the last pass, one row per atom (Plan's columns), owned atoms
-  double **sums;
+  // the sums and moments of the last pass, one row per atom (Plan's columns),
+  // owned atoms (moments: nullptr unless the plan sums them), and the neighbours
+  // within the support (a column of one)
+  double **sums, **moments, **neighbours;
   // per atom (owned + ghost): x(n+1/2), mass, w; the force pass reads the
   // ghosts' mass and w from here
   enum { GX = 0, GM = 3, GW = 4, GREC = 8 };
@@ -51,11 +53,11 @@ class ComputeSSPHGradient : public Compute {
   int nmax;
   double **carry;    // what the forward communication carries: hd, w, mass
   int ncarry;        // 6, or 7 with per-atom masses
-  SSPHThreads::Copies thread_sums;
+  SSPHThreads::Copies thread_sums, thread_moments, thread_neighbours;
   std::vector<SSPHPairs> pairs;    // two per thread (the second: angular's force configuration)
   bool warned;
-  template <int NEWTON> void pass_of_plan(int iifrom, int iito, double **acc);
-  template <int NEWTON, int SUMS> void pass(int iifrom, int iito, double **acc);
+  template <int NEWTON> void pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn);
+  template <int NEWTON, int SUMS> void pass(int iifrom, int iito, double **acc, double **accm, double **accn);
 };
 
 }    // namespace LAMMPS_NS

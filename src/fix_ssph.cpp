@@ -285,13 +285,17 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     }
     const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
     ssph::PlasticityModel *ret = (plastic && (mask[i] & plastic_fix->groupbit)) ? plastic : nullptr;
-    ssph::AtomUpdate u{};
-    ssph::update_atom(m.scheme, m.plan, m.dim, dt, {mat, mi, gradient->sums[i], rho[i], pressure[i], S[i], eos[i],
-                      ret, i}, u);
-    if (u.invalid && tally.invalid < 0) {
-      tally.invalid = i;
-      tally.invalid_what = u.invalid;
-      tally.invalid_value = u.invalid_value;
+    ssph::AtomUpdate u;
+    const double *moments = gradient->moments ? gradient->moments[i] : nullptr;
+    ssph::update_atom(m.scheme, m.plan, m.dim, dt,
+                      {mat, mi, gradient->sums[i], moments, rho[i], pressure[i], S[i], eos[i], ret, i}, u);
+    if (u.invalid) {    // (the run stops at this step: nothing of it is kept)
+      if (tally.invalid < 0) {
+        tally.invalid = i;
+        tally.invalid_what = u.invalid;
+        tally.invalid_value = u.invalid_value;
+      }
+      continue;
     }
     rho[i] = u.rho;
     drho[i] = u.drho;

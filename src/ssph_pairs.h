@@ -65,8 +65,9 @@ struct SSPHPairs {
     return n;
   }
 
-  // (dW/dr)/r, r and 1/r of the n gathered pairs of an atom of type itype
-  void kernel_gradients(const SSPHModel &model, int itype, int n)
+  // (dW/dr)/r, r and 1/r of the n gathered pairs of an atom of type itype (out of
+  // line: one copy for both passes)
+  __attribute__((noinline)) void kernel_gradients(const SSPHModel &model, int itype, int n)
   {
     const double *rr = rsq.data();
     double *g = dwr.data(), *ri = rinv.data(), *rv = r.data();

@@ -10,7 +10,8 @@ add_executable(test_physics
   physics/test_sirono.cpp
   physics/test_artificial_stress.cpp
   physics/test_yield.cpp
-  physics/test_viscosity.cpp)
+  physics/test_viscosity.cpp
+  physics/test_state_update.cpp)
 target_link_libraries(test_physics PRIVATE ssph_physics GTest::gtest_main)
 gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 

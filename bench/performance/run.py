@@ -63,8 +63,8 @@ VARIANTS = [
     ssph("strengthless (ice_fluid)", "option", mat="ice_fluid", yield_="off"),
     ssph("2 MPI ranks", "parallel", np_=2),
     ssph("1 rank x 2 threads", "parallel", threads=2),
-    ssph("1 rank, per-atom virial every step", "virial", vatom=1),
-    ssph("1 rank x 2 threads, per-atom virial every step", "virial", threads=2, vatom=1),
+    ssph("1 rank (per-atom virial every step)", "virial", vatom=1),
+    ssph("1 rank x 2 threads (per-atom virial every step)", "virial", threads=2, vatom=1),
     smd("smd/ulsph, 2 MPI ranks", "parallel", np_=2),
     # the sizes at the same 50 steps from the same start (the first contact): equal phases
     ssph("quick", "size", res="quick", steps=50),

@@ -23,26 +23,29 @@ struct Scheme {
   int as_n = 4;
 };
 
-// What the gradient pass sums per atom, in one row of the sums (weights m_j):
+// What the gradient pass sums per atom (weights m_j), in one row of the sums:
 //   G  = sum_j m_j (w_j - w_i) (x) grad_i W_ij      columns 0..8 (row-major)
 //   B  = sum_j m_j (x_j - x_i) (x) grad_i W_ij      9..14 (xx yy zz xy xz yz)
-//   nn = the neighbours within the support          15
-//   Bf = B at the force configuration x(n+1)        16..21 (correction angular)
-//   Ba = Bf with the artificial stress's weights    22..27 (angular and artificial stress)
+// and the neighbours within the support in an array of their own (beside the
+// sums' vector stores a count in their row would wait for them); with correction angular, in one row of the moments (a loop of its own
+// over the pairs of the force configuration: an array of its own):
+//   Bf = B at the force configuration x(n+1)        0..5
+//   Ba = Bf with the artificial stress's weights    6..11 (with the artificial stress)
 // SUM_DIV sums only tr G (in column 0): a fluid scene needs the divergence alone.
 struct Plan {
   enum Sums { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } sums = SUM_GB;
-  enum Column { G = 0, B = 9, NN = 15, BF = 16, BA = 22 };
+  enum Column { G = 0, B = 9, WIDTH = 16, BF = 0, BA = 6 };
   bool strength = true;       // a material of the scene has a shear modulus
   bool artificial = false;    // artificial stress on
   bool art_moments = false;   // the artificial stress's own moment matrix Ba (angular)
   bool viscosity = true;      // the force pass reads the neighbours' rho and cs
   int force_components = 9;   // force stress per atom: 1 (p I), 6 (symmetric), 9
 
-  // values per row of the sums, and those the reverse communication sends
-  int width() const { return sums == SUM_GBF ? (art_moments ? 28 : 22) : 16; }
+  // values per row of the moments (0: none); of the sums, those the pass sums
+  int moments() const { return sums == SUM_GBF ? (art_moments ? 12 : 6) : 0; }
   int summed() const { return sums == SUM_DIV ? 1 : (sums == SUM_G ? 9 : 15); }
-  int reverse_values() const { return summed() + 1 + (sums == SUM_GBF ? (art_moments ? 12 : 6) : 0); }
+  // what the reverse communication sends per atom: the summed columns, nn, the moments
+  int reverse_values() const { return summed() + 1 + moments(); }
 };
 
 inline Plan make_plan(const Scheme &s, bool strength)

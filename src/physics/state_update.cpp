@@ -24,7 +24,7 @@ void invalidate(AtomUpdate &out, const char *what, double value)
 // the artificial forces' own moment matrix Ma (angular), scaled to a mean
 // eigenvalue of one, which makes those forces torque-free as well
 void artificial(const Scheme &scheme, const Plan &plan, int dim, const Eigen::Matrix3d &sigma, double rho,
-                const double *sums, AtomUpdate &out)
+                const double *moments, AtomUpdate &out)
 {
   const Eigen::Matrix3d Ri = artificial_stress(sigma, rho, scheme.as_eps, dim);
   sym_to6(Ri, out.R);
@@ -33,7 +33,7 @@ void artificial(const Scheme &scheme, const Plan &plan, int dim, const Eigen::Ma
     Rf = Ri;
     return;
   }
-  const Eigen::Matrix3d Ma = sym_from6(sums + Plan::BA);
+  const Eigen::Matrix3d Ma = sym_from6(moments + Plan::BA);
   const double mean = Ma.trace() / dim;
   if (mean > 0.0) {
     const auto t = torque_free_correction(Ma / mean, dim, scheme.correction_limit);
@@ -149,7 +149,7 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
   const Eigen::Matrix3d pI = p * Eigen::Matrix3d::Identity();
   Eigen::Map<RowMajor3> F(out.F);
   if (strength && scheme.correction == Correction::ANGULAR) {
-    const auto t = torque_free_correction(sym_from6(in.sums + Plan::BF) / r_sum, dim, scheme.correction_limit);
+    const auto t = torque_free_correction(sym_from6(in.moments + Plan::BF) / r_sum, dim, scheme.correction_limit);
     F = (t.Q * Snew * t.R - pI) / (r * r);
   } else if (consistent_force) {
     F = (op.Q * Snew * op.R - pI) / (r * r);
@@ -158,7 +158,7 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
   }
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
   out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * div);
-  if (plan.artificial) artificial(scheme, plan, dim, Snew - pI, r, in.sums, out);
+  if (plan.artificial) artificial(scheme, plan, dim, Snew - pI, r, in.moments, out);
 }
 
 }    // namespace ssph

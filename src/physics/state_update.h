@@ -42,12 +42,13 @@ class PlasticityModel {
   ~PlasticityModel() = default;
 };
 
-// one atom's input: its material, mass, the sums of the gradient pass (one row,
-// Plan's columns), and its state at the start of the step
+// one atom's input: its material, mass, the sums and moments of the gradient
+// pass (one row each, Plan's columns), and its state at the start of the step
 struct AtomStep {
   const Material *mat;
   double mass;
   const double *sums;
+  const double *moments;    // nullptr unless the plan sums moments
   double rho;         // density the sums were taken with
   double pressure;    // pressure of the last step (the trapezoid of the irreversible work)
   const double *S;    // deviatoric stress, xx yy zz xy xz yz

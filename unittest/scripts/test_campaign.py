@@ -2,9 +2,11 @@
 """The campaign on a tiny scene: runs, analyses, reports."""
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -17,12 +19,20 @@ COLLISION = os.path.join(top, "examples", "collisions", "in.collision")
 class Campaign(unittest.TestCase):
     def test_tiny_series(self):
         with tempfile.TemporaryDirectory() as d:
-            # the series' two runs at a time, one rank each
+            # the series' two runs at a time, one rank each (a progress line every half second)
+            with open(os.path.join(top, "doc", "results_quick.md"), "rb") as f:
+                committed = f.read()
             r = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
                                 "--res", "quick", "--np", "1", "--jobs", "2", "--out", d,
-                                "--report", os.path.join(d, "r.md"), "--lmp", os.environ["SSPH_LMP"]],
-                               capture_output=True, text=True)
+                                "--lmp", os.environ["SSPH_LMP"]],
+                               capture_output=True, text=True, env=dict(os.environ, SSPH_PROGRESS_EVERY="0.5"))
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertRegex(r.stdout, r"\n +test_b0: Step \d+, Time [0-9.e+-]+, v_Q [0-9.e+-]+ \(\d+ s\)\n")
+            # --out: the report beside the runs; the committed report is left alone
+            self.assertTrue(os.path.exists(os.path.join(d, "results_quick.md")))
+            with open(os.path.join(top, "doc", "results_quick.md"), "rb") as f:
+                self.assertEqual(f.read(), committed)
+            os.replace(os.path.join(d, "results_quick.md"), os.path.join(d, "r.md"))
             self.assertIn("/2] test_b0 ", r.stdout)
             self.assertIn("/2] test_b1.0 ", r.stdout)
             self.assertIn("(2 at a time on 1 rank(s) each)", r.stdout)
@@ -58,24 +68,49 @@ class Campaign(unittest.TestCase):
                                  "--match", "test_b0$", "--res", "quick", "--np", "1", "--out", d, "--report", os.path.join(d, "r.md"),
                                  "--lmp", os.environ["SSPH_LMP"]], capture_output=True, text=True)
             self.assertIn("(cached)", r2.stdout)
-
-            # an interrupted run (restart files, no summary) is resumed from its newest
-            # readable restart file and ends where the uninterrupted run ended
-            d2 = os.path.join(d, "interrupted")
-            os.makedirs(os.path.join(d2, "test_b0"))
-            r3 = lmp_runner.run(COLLISION, dict(name="test_b0", res="quick", tend=0.01, restart_every=10),
-                                cwd=os.path.join(d2, "test_b0"), log="none", capture=True)
+            # a changed setting runs it again and says why; the resolution is the run's, not the stored one's
+            camp = [sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test", "--np", "1",
+                    "--out", d, "--report", os.path.join(d, "r2.md"), "--lmp", os.environ["SSPH_LMP"]]
+            r3 = subprocess.run(camp + ["--match", "test_b1.0$", "--res", "quick", "--tend-scale", "0.5"],
+                                capture_output=True, text=True)
+            self.assertIn("test_b1.0              (ran: tend 0.005 -> 0.0025) Q = ", r3.stdout)
+            r3 = subprocess.run(camp + ["--match", "test_b1.0$", "--res", "paper"], capture_output=True, text=True)
             self.assertEqual(r3.returncode, 0, r3.stdout + r3.stderr)
+            self.assertIn("(ran: res quick -> paper; tend 0.0025 -> 0.005)", r3.stdout)
+            with open(os.path.join(d, "test_b1.0", "test_b1.0.json")) as f:
+                # paper resolution: 7.6 times the particles of the quick run (22 992 against 3010)
+                self.assertGreater(json.load(f)["particles"], 5 * s["particles"])
+            # mistakes are one line each, before anything runs
+            for args, said in ((["--series", "nope"], "unknown series nope"),
+                               (["--res", "medium"], "invalid choice: 'medium'"),
+                               (["--match", "no_such_run"], "--match no_such_run: no run of series test matches")):
+                r5 = subprocess.run(camp + args, capture_output=True, text=True)
+                self.assertEqual(r5.returncode, 2, r5.stdout + r5.stderr)
+                self.assertIn(said, r5.stderr)
+                self.assertNotIn("Traceback", r5.stderr)
+
+            # an interrupted run (killed once both restart files exist) is resumed from
+            # its newest readable restart file and ends where the uninterrupted run ended
+            d2 = os.path.join(d, "interrupted")
+            camp = [sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test", "--match",
+                    "test_b0$", "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
+                    "--lmp", os.environ["SSPH_LMP"], "--restart-every", "10"]
+            p = subprocess.Popen(camp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+            stem = os.path.join(d2, "test_b0", "test_b0.restart.")
+            t0 = time.time()
+            while not (os.path.exists(stem + "1") and os.path.exists(stem + "2")) and time.time() - t0 < 200:
+                time.sleep(0.05)
+            time.sleep(0.3)
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+            self.assertFalse(os.path.exists(os.path.join(d2, "test_b0", "test_b0.json")), "killed before the end")
             # the interruption came while the newest restart file was written: it is cut short
             rs = sorted((os.path.join(d2, "test_b0", f) for f in os.listdir(os.path.join(d2, "test_b0"))
                          if ".restart." in f), key=os.path.getmtime)
             self.assertEqual(len(rs), 2)
             with open(rs[-1], "r+b") as f:
                 f.truncate(1000)
-            r4 = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
-                                 "--match", "test_b0$", "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
-                                 "--lmp", os.environ["SSPH_LMP"], "--restart-every", "20"],
-                                capture_output=True, text=True)
+            r4 = subprocess.run(camp, capture_output=True, text=True)
             self.assertEqual(r4.returncode, 0, r4.stdout + r4.stderr)
             self.assertIn(f"test_b0: {os.path.basename(rs[-1])} cannot be read", r4.stdout)
             self.assertIn(f"test_b0: resuming from {os.path.basename(rs[0])}", r4.stdout)

@@ -2,7 +2,6 @@
 """Nothing lost: a run killed with SIGKILL continues from its last restart file
 to the state of the uninterrupted run; dumps and logs written before an ERROR
 stay readable (doc/robustness.md)."""
-import glob
 import json
 import os
 import signal

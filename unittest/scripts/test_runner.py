@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """scripts/lmp_runner.py: the command it builds and what it reads from LAMMPS's output."""
 import os
+import re
+import shutil
 import sys
 import tempfile
 import unittest
@@ -65,6 +67,79 @@ class Runner(unittest.TestCase):
             # all atoms move at 1 m/s: KE = N m / 2 (the force of the uniform motion is zero)
             self.assertAlmostEqual(blocks[0]["KinEng"][0], atoms * 0.2 / 2.0, places=9)
             self.assertAlmostEqual(lmp_runner.particle_steps_per_second(r.stdout), atoms * 10 / secs, places=6)
+
+
+class RunRecord(unittest.TestCase):
+    """The one cache rule of the campaigns (lmp_runner.execute): a finished run is reused while its
+    variables, ranks, threads, scene and plugin build are the same; any change runs it again and
+    says why; a failure is a result."""
+
+    def test_reuse_and_rerun(self):
+        with tempfile.TemporaryDirectory() as d:
+            scene = os.path.join(d, "in.ball")
+            with open(scene, "w") as f:
+                f.write(SCENE.replace("elastic.ssph", os.path.join(top, "potentials", "elastic.ssph")))
+            # a wrapper of its own, whose plugin (a copy of the build's) can change
+            with open(lmp_runner.default_lmp()) as f:
+                wrapper = f.read()
+            plugdir = re.search(r'LAMMPS_PLUGIN_PATH="([^"$:]+)', wrapper).group(1)
+            mine = os.path.join(d, "plugin")
+            os.makedirs(mine)
+            shutil.copy(os.path.join(plugdir, "ssphplugin.so"), mine)
+            lmp = os.path.join(d, "lmp-ssph")
+            with open(lmp, "w") as f:
+                f.write(wrapper.replace(plugdir, mine))
+            os.chmod(lmp, 0o755)
+            said = []
+
+            def run(R, script=scene):
+                lmp_runner.plugin_digest.cache_clear()
+                return lmp_runner.execute("ball", script, {"R": R}, os.path.join(d, "ball"), lmp=lmp,
+                                          say=lambda *a, **k: said.append(" ".join(map(str, a))))
+            first = run(0.5)
+            self.assertEqual((first["status"], first["cached"], first["why"]), ("ok", False, "no record of it"))
+            self.assertEqual(first["steps"], 10)
+            again = run(0.5)
+            self.assertTrue(again["cached"])
+            self.assertEqual(again["wall"], first["wall"])    # the stored record, not a new run
+            self.assertEqual(run(0.6)["why"], "R 0.5 -> 0.6")
+            with open(scene, "a") as f:
+                f.write("# the scene edited\n")
+            self.assertEqual(run(0.6)["why"], "the scene changed (its input or the materials)")
+            self.assertTrue(run(0.6)["cached"])
+            with open(os.path.join(mine, "ssphplugin.so"), "ab") as f:    # another build: its bytes differ
+                f.write(b"\0")
+            rebuilt = run(0.6)
+            self.assertEqual((rebuilt["why"], rebuilt["status"]), ("another plugin build", "ok"))
+            # a failure is a result with LAMMPS's ERROR, and the next call runs it again
+            bad = os.path.join(d, "in.bad")
+            with open(bad, "w") as f:
+                f.write(SCENE.replace("elastic.ssph ice_elastic", os.path.join(top, "potentials", "elastic.ssph")
+                                      + " no_such_material"))
+            failed = run(0.6, bad)
+            self.assertEqual(failed["status"], "failed")
+            self.assertIn("ERROR: Material no_such_material not found", failed["message"])
+            self.assertEqual(run(0.6, bad)["why"], "its last run failed")
+
+    def test_progress_lines(self):
+        # a line with the thermo's step and time while a run goes on (every PROGRESS_EVERY s)
+        with tempfile.TemporaryDirectory() as d:
+            scene = os.path.join(d, "in.ball")
+            with open(scene, "w") as f:
+                f.write(SCENE.replace("elastic.ssph", os.path.join(top, "potentials", "elastic.ssph"))
+                        .replace("run 10", "run 3000").replace("thermo 5", "thermo 50\nthermo_modify flush yes")
+                        .replace("custom step atoms ke", "custom step time ke"))
+            said = []
+            every, lmp_runner.PROGRESS_EVERY = lmp_runner.PROGRESS_EVERY, 0.2
+            try:
+                rec = lmp_runner.execute("long", scene, {"R": 0.5}, os.path.join(d, "long"),
+                                         say=lambda *a, **k: said.append(" ".join(map(str, a))))
+            finally:
+                lmp_runner.PROGRESS_EVERY = every
+            self.assertEqual(rec["status"], "ok")
+            self.assertGreater(rec["wall"], 0.6, "too short a run to see its progress")
+            rows = [x for x in said if re.match(r"^ +long: Step \d+, Time [0-9.e+-]+ \(\d+ s\)$", x)]
+            self.assertGreaterEqual(len(rows), 2, said)
 
 
 class ReadmeScript(unittest.TestCase):

@@ -1,7 +1,6 @@
 #!/usr/bin/python3
 """The trade (scripts/trade.py): its front, orders and picks; its reduced grid run, reported, reused."""
 import json
-import math
 import os
 import subprocess
 import sys
@@ -128,11 +127,11 @@ class ReducedGrid(unittest.TestCase):
             self.assertLess(ser[0.002], ser[0.004])
             self.assertGreater(E["wave_bar"]["metrics"]["speed"]["order"], 0.0)
 
-            # a second call reruns nothing; a run whose variables changed runs again
-            f = os.path.join(d, "spin_cfl_0.5", "trade.json")
+            # a second call reruns nothing; a run whose variables changed runs again and says why
+            f = os.path.join(d, "spin_cfl_0.5", "run.json")
             with open(f) as fh:
                 rec = json.load(fh)
-            rec["key"]["var"]["cfl"] = 0.45
+            rec["key"]["var"]["cfl"] = "0.45"
             with open(f, "w") as fh:
                 json.dump(rec, fh)
             r2 = run_quick(d)
@@ -142,6 +141,7 @@ class ReducedGrid(unittest.TestCase):
             lines = [x for x in r2.stdout.splitlines() if x.startswith("[")]
             self.assertEqual(len(lines), len(names))
             self.assertEqual([x.split()[1] for x in lines if "(cached)" not in x], ["spin_cfl_0.5"])
+            self.assertRegex(r2.stdout, r"spin_cfl_0\.5 +\(ran: cfl 0\.45 -> 0\.5\) ok")
             # --report-only writes the same page from the kept summary
             r3 = subprocess.run([sys.executable, os.path.join(top, "scripts", "trade.py"), "--quick", "--out", d,
                                  "--report-only"], capture_output=True, text=True)

@@ -42,6 +42,15 @@ class Validation(unittest.TestCase):
             self.assertNotIn("Oscillating plate.", rep)    # its cases were not run
             r2 = subprocess.run(cmd, capture_output=True, text=True)
             self.assertIn("(cached)", r2.stdout)
+            # --match one case: the summary and the report keep the other four
+            one = cmd[:cmd.index("--match") + 1] + ["^spin_off$"] + cmd[cmd.index("--match") + 2:]
+            r3 = subprocess.run(one, capture_output=True, text=True)
+            self.assertEqual(r3.returncode, 0, r3.stdout + r3.stderr)
+            self.assertIn("[1/1] spin_off", r3.stdout)
+            with open(os.path.join(d, "v", "summary.json")) as f:
+                self.assertEqual(sorted(json.load(f)), sorted(s))
+            with open(os.path.join(d, "v.md")) as f:
+                self.assertIn("| bar | consistent |", f.read())
 
 
 class Template(unittest.TestCase):
