@@ -154,12 +154,15 @@ def run(case, res, outdir, np_=1, lmp=None, tend_scale=1.0, restart_every=0, thr
         with open(summary) as f:
             return json.load(f), rec
     keep = {}
-    if rec["cached"] and os.path.exists(summary):    # the rules changed: the stored end state analysed again
-        with open(summary) as f:
-            keep = {k: v for k, v in json.load(f).items() if k in ("wall_seconds", "picture", "variant", "resumed")}
-    else:
-        write_q(os.path.join(d, name + ".q.dat"))    # one row per time
-    s = analyse(os.path.join(d, name), case["vimp"])
+    try:
+        if rec["cached"] and os.path.exists(summary):    # the rules changed: the stored end state analysed again
+            with open(summary) as f:
+                keep = {k: v for k, v in json.load(f).items() if k in ("wall_seconds", "picture", "variant", "resumed")}
+        else:
+            write_q(os.path.join(d, name + ".q.dat"))    # one row per time
+        s = analyse(os.path.join(d, name), case["vimp"])
+    except (Exception, SystemExit) as e:    # (a failure is a result: the campaign goes on)
+        return None, dict(rec, status="failed", message=f"analysis: {e}")
     s.update(wall_seconds=rec["wall"], **({"resumed": True} if rec.get("resumed") else {}))
     if "variant" in case:
         s["variant"] = case["variant"]

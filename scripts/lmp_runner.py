@@ -148,16 +148,29 @@ def _sha1_files(paths):
     return h.hexdigest()[:12]
 
 
+def _wrapper(lmp):
+    with open(lmp, "rb") as f:
+        return f.read(65536).decode("utf-8", "replace")
+
+
 @functools.lru_cache(maxsize=None)
 def plugin_digest(lmp=None):
     """the build a run used: the plugin its lmp wrapper loads (LAMMPS_PLUGIN_PATH in the
     wrapper), or the lmp file itself"""
     lmp = os.path.abspath(lmp or default_lmp())
-    with open(lmp, "rb") as f:
-        head = f.read(65536).decode("utf-8", "replace")
-    m = re.search(r'LAMMPS_PLUGIN_PATH="([^"$:]+)', head)
+    m = re.search(r'LAMMPS_PLUGIN_PATH="([^"$:]+)', _wrapper(lmp))
     so = os.path.join(m.group(1), "ssphplugin.so") if m else None
     return _sha1_files([so if so and os.path.exists(so) else lmp])
+
+
+@functools.lru_cache(maxsize=None)
+def lammps_digest(lmp=None):
+    """the LAMMPS an lmp wrapper runs: its path, size and time (the binary is large to read)"""
+    exe = re.search(r'^exec "([^"]+)"', _wrapper(os.path.abspath(lmp or default_lmp())), re.M)
+    if not exe or not os.path.exists(exe.group(1)):
+        return ""
+    st = os.stat(exe.group(1))
+    return hashlib.sha1(f"{exe.group(1)} {st.st_size} {st.st_mtime_ns}".encode()).hexdigest()[:12]
 
 
 def scene_digest(script):
@@ -180,7 +193,7 @@ def run_key(script, variables, np_=1, threads=1, lmp=None, not_in_key=()):
     script = os.path.abspath(script)
     var = {str(k): str(v) for k, v in (variables or {}).items() if k not in not_in_key}
     return dict(script=os.path.relpath(script, TOP), var=var, np=np_, threads=threads, scene=scene_digest(script),
-                plugin=plugin_digest(lmp))
+                plugin=plugin_digest(lmp), lammps=lammps_digest(lmp))
 
 
 def why_rerun(old, key):
@@ -204,20 +217,26 @@ def why_rerun(old, key):
         why.append("the scene changed (its input or the materials)")
     if k.get("plugin") != key["plugin"]:
         why.append("another plugin build")
+    if k.get("lammps") != key["lammps"]:
+        why.append("another LAMMPS build")
     return "; ".join(why) or None
 
 
 def read_record(folder):
+    """the run record of a folder (None: none, or one cut short)"""
     f = os.path.join(folder, RECORD)
-    if not os.path.exists(f):
+    try:
+        with open(f) as fh:
+            return json.load(fh)
+    except (OSError, ValueError):
         return None
-    with open(f) as fh:
-        return json.load(fh)
 
 
 def _write_record(folder, rec):
-    with open(os.path.join(folder, RECORD), "w") as f:
+    tmp = os.path.join(folder, RECORD + ".tmp")
+    with open(tmp, "w") as f:
         json.dump(rec, f, indent=1)
+    os.replace(tmp, os.path.join(folder, RECORD))    # (a kill leaves the old record or the new)
 
 
 def last_thermo(path, columns):
@@ -272,10 +291,13 @@ def execute(name, script, variables, folder, np_=1, threads=1, lmp=None, log="lo
     why = why_rerun(old, key)
     if why is None:
         return dict(old, cached=True, why=None)
-    interrupted = old is not None and old.get("status") == "running" and old.get("key") == key
-    files = [f for f in resume if os.path.exists(f)] if interrupted else []
-    if not interrupted and os.path.isdir(folder):
-        shutil.rmtree(folder)
+    # an interrupted or failed run of the same key with restart files continues from them
+    files = [f for f in resume if os.path.exists(f)]
+    interrupted = old is not None and old.get("status") in ("running", "failed") and old.get("key") == key and files
+    if not interrupted:
+        files = []
+        if os.path.isdir(folder):
+            shutil.rmtree(folder)
     os.makedirs(folder, exist_ok=True)
     rec = dict(key=key, name=name, status="running", cached=False, why=why)
     _write_record(folder, rec)
@@ -298,7 +320,12 @@ def execute(name, script, variables, folder, np_=1, threads=1, lmp=None, log="lo
             this_log = log
             if start:
                 var["resume"] = os.path.basename(start)
-                this_log = os.path.splitext(log)[0] + ".resume" + os.path.splitext(log)[1]
+                stem, ext = os.path.splitext(log)
+                # (each resumption keeps its log: name.resume.log, name.resume2.log, ...)
+                n = 1
+                while os.path.exists(os.path.join(folder, f"{stem}.resume{n if n > 1 else ''}{ext}")):
+                    n += 1
+                this_log = f"{stem}.resume{n if n > 1 else ''}{ext}"
                 current[0] = this_log
                 say(f"        {name}: resuming from {os.path.basename(start)}", flush=True)
             with open(os.path.join(folder, screen), "w") as out:

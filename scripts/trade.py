@@ -200,7 +200,10 @@ def key_of(r, lmp):
 
 def finished(r, outdir, lmp):
     """r's record if it finished with the same key (None: it would run)"""
-    rec = lmp_runner.read_record(os.path.join(outdir, r["name"]))
+    d = os.path.join(outdir, r["name"])
+    rec = lmp_runner.read_record(d)
+    if r["kind"] == "collision" and not os.path.exists(os.path.join(d, r["name"] + ".json")):
+        return None    # (its analysis did not finish)
     return rec if lmp_runner.why_rerun(rec, key_of(r, lmp)) is None else None
 
 

@@ -38,19 +38,47 @@
 using namespace LAMMPS_NS;
 
 ComputeSSPHAtom::ComputeSSPHAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr),
-    plastic(nullptr)
+    Compute(lmp, narg, arg), nmax(0), vec(nullptr), arr(nullptr), fix(nullptr), plastic(nullptr),
+    model(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute ssph/atom", error);
-  static const std::map<std::string, int> names = {
-      {"rho", RHO},     {"pressure", PRESSURE}, {"cs", CS},           {"cl", CL},
-      {"sxx", SXX},     {"syy", SYY},           {"szz", SZZ},         {"sxy", SXY},
-      {"sxz", SXZ},     {"syz", SYZ},           {"vonmises", VONMISES}, {"nneigh", NNEIGH},
-      {"corrected", CORRECTED}, {"crank", CRANK}, {"power", POWER}, {"drho", DRHO}, {"dsxx", DSXX}, {"dsyy", DSYY},
-      {"dszz", DSZZ}, {"dsxy", DSXY}, {"dsxz", DSXZ}, {"dsyz", DSYZ}, {"energy", ENERGY},
-      {"ebulk", EBULK}, {"eshear", ESHEAR}, {"wcompact", WCOMPACT}, {"wtensile", WTENSILE},
-      {"phi", PHI}, {"yield", YIELD}, {"vmfactor", VMFACTOR}, {"wplastic", WPLASTIC}, {"rxx", RXX},
-      {"ryy", RYY}, {"rzz", RZZ}, {"rxy", RXY}, {"rxz", RXZ}, {"ryz", RYZ}};
+  static const std::map<std::string, int> names = {{"rho", RHO},
+                                                   {"pressure", PRESSURE},
+                                                   {"cs", CS},
+                                                   {"cl", CL},
+                                                   {"sxx", SXX},
+                                                   {"syy", SYY},
+                                                   {"szz", SZZ},
+                                                   {"sxy", SXY},
+                                                   {"sxz", SXZ},
+                                                   {"syz", SYZ},
+                                                   {"vonmises", VONMISES},
+                                                   {"nneigh", NNEIGH},
+                                                   {"corrected", CORRECTED},
+                                                   {"crank", CRANK},
+                                                   {"power", POWER},
+                                                   {"drho", DRHO},
+                                                   {"dsxx", DSXX},
+                                                   {"dsyy", DSYY},
+                                                   {"dszz", DSZZ},
+                                                   {"dsxy", DSXY},
+                                                   {"dsxz", DSXZ},
+                                                   {"dsyz", DSYZ},
+                                                   {"energy", ENERGY},
+                                                   {"ebulk", EBULK},
+                                                   {"eshear", ESHEAR},
+                                                   {"wcompact", WCOMPACT},
+                                                   {"wtensile", WTENSILE},
+                                                   {"phi", PHI},
+                                                   {"yield", YIELD},
+                                                   {"vmfactor", VMFACTOR},
+                                                   {"wplastic", WPLASTIC},
+                                                   {"rxx", RXX},
+                                                   {"ryy", RYY},
+                                                   {"rzz", RZZ},
+                                                   {"rxy", RXY},
+                                                   {"rxz", RXZ},
+                                                   {"ryz", RYZ}};
   const auto eos_all = ssph::eos_output_names();
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = names.find(arg[iarg]);
@@ -89,12 +117,13 @@ void ComputeSSPHAtom::init()
   plastic = vm.empty() ? nullptr : dynamic_cast<FixSSPHVonMises *>(vm.front());
   for (int q : which)
     if ((q == VMFACTOR || q == WPLASTIC) && !plastic)
-      error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom vmfactor and wplastic require fix ssph/vonmises");
+      error->all(FLERR, Error::NOLASTLINE,
+                 "Compute ssph/atom vmfactor and wplastic require fix ssph/vonmises");
   // where each EOS quantity sits among the outputs of each type's EOS
-  const SSPHModel &model = *fix->model();
+  model = fix->model();
   eos_index.assign(atom->ntypes + 1, std::vector<int>(eos_names.size(), -1));
   for (int t = 1; t <= atom->ntypes; t++) {
-    const auto *mat = model.material(t);
+    const auto *mat = model->material(t);
     if (!mat) continue;
     const auto out = mat->eos->output_names();
     for (std::size_t n = 0; n < eos_names.size(); n++) {
@@ -111,16 +140,28 @@ void ComputeSSPHAtom::init()
 std::function<double(int)> ComputeSSPHAtom::pack_of(int q)
 {
   FixSSPH *f = fix;
-  const SSPHModel *model = fix->model();
+  const SSPHModel *model = this->model;
   Atom *at = atom;    // (its arrays move as atoms are added: read them at the call)
-  auto mass = [at](int i) { return at->rmass ? at->rmass[i] : at->mass[at->type[i]]; };
+  auto mass = [at](int i) {
+    return at->rmass ? at->rmass[i] : at->mass[at->type[i]];
+  };
   auto energy = [=](int i) {
     const auto *mat = model->material(at->type[i]);
-    return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos[i], f->S[i]) : ssph::ElasticEnergy{0.0, 0.0};
+    return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos[i], f->S[i])
+               : ssph::ElasticEnergy{0.0, 0.0};
   };
-  if (q >= SXX && q <= SYZ) return [=](int i) { return f->S[i][q - SXX]; };
-  if (q >= DSXX && q <= DSYZ) return [=](int i) { return f->dS[i][q - DSXX]; };
-  if (q >= RXX && q <= RYZ) return [=](int i) { return f->R ? f->R[i][q - RXX] : 0.0; };
+  if (q >= SXX && q <= SYZ)
+    return [=](int i) {
+      return f->S[i][q - SXX];
+    };
+  if (q >= DSXX && q <= DSYZ)
+    return [=](int i) {
+      return f->dS[i][q - DSXX];
+    };
+  if (q >= RXX && q <= RYZ)
+    return [=](int i) {
+      return f->R ? f->R[i][q - RXX] : 0.0;
+    };
   if (q >= EOS_OUTPUT) {
     const int n = q - EOS_OUTPUT;
     const auto *index = &eos_index;
@@ -130,41 +171,96 @@ std::function<double(int)> ComputeSSPHAtom::pack_of(int q)
     };
   }
   switch (q) {
-    case RHO: return [=](int i) { return f->rho[i]; };
-    case PRESSURE: return [=](int i) { return f->pressure[i]; };
-    case CS: return [=](int i) { return f->cs[i]; };
-    case CL: return [=](int i) { return f->cl[i]; };
-    case VONMISES: return [=](int i) { return std::sqrt(3.0 * ssph::second_invariant(f->S[i])); };
-    case NNEIGH: return [=](int i) { return f->gradient->neighbours[i][0]; };
-    case CORRECTED: return [=](int i) { return f->crank[i] == model->dim ? 1.0 : 0.0; };
-    case CRANK: return [=](int i) { return f->crank[i]; };
-    case POWER: return [=](int i) { return f->power[i]; };
-    case DRHO: return [=](int i) { return f->drho[i]; };
-    case ENERGY: return [=](int i) {
-      const auto e = energy(i);
-      return e.bulk + e.shear;
-    };
-    case EBULK: return [=](int i) { return energy(i).bulk; };
-    case ESHEAR: return [=](int i) { return energy(i).shear; };
-    case WCOMPACT: return [=](int i) { return f->wcompact[i]; };
-    case WTENSILE: return [=](int i) { return f->wtensile[i]; };
-    case PHI: return [=](int i) {
-      const auto *mat = model->material(at->type[i]);
-      return mat ? f->rho[i] / mat->rho0 : 0.0;
-    };
-    case YIELD: return [=](int i) {
-      const auto *mat = model->material(at->type[i]);
-      return mat ? std::max(0.0, mat->yield_strength(f->rho[i])) : 0.0;
-    };
-    case VMFACTOR: return [this](int i) { return plastic->factor[i]; };
-    default: return [this](int i) { return plastic->wplastic[i]; };    // WPLASTIC
+    case RHO:
+      return [=](int i) {
+        return f->rho[i];
+      };
+    case PRESSURE:
+      return [=](int i) {
+        return f->pressure[i];
+      };
+    case CS:
+      return [=](int i) {
+        return f->cs[i];
+      };
+    case CL:
+      return [=](int i) {
+        return f->cl[i];
+      };
+    case VONMISES:
+      return [=](int i) {
+        return std::sqrt(3.0 * ssph::second_invariant(f->S[i]));
+      };
+    case NNEIGH:
+      return [=](int i) {
+        return i < f->gradient->rows() ? f->gradient->neighbours[i][0] : 0.0;
+      };
+    case CORRECTED:
+      return [=](int i) {
+        return f->crank[i] == model->dim ? 1.0 : 0.0;
+      };
+    case CRANK:
+      return [=](int i) {
+        return f->crank[i];
+      };
+    case POWER:
+      return [=](int i) {
+        return f->power[i];
+      };
+    case DRHO:
+      return [=](int i) {
+        return f->drho[i];
+      };
+    case ENERGY:
+      return [=](int i) {
+        const auto e = energy(i);
+        return e.bulk + e.shear;
+      };
+    case EBULK:
+      return [=](int i) {
+        return energy(i).bulk;
+      };
+    case ESHEAR:
+      return [=](int i) {
+        return energy(i).shear;
+      };
+    case WCOMPACT:
+      return [=](int i) {
+        return f->wcompact[i];
+      };
+    case WTENSILE:
+      return [=](int i) {
+        return f->wtensile[i];
+      };
+    case PHI:
+      return [=](int i) {
+        const auto *mat = model->material(at->type[i]);
+        return mat ? f->rho[i] / mat->rho0 : 0.0;
+      };
+    case YIELD:
+      return [=](int i) {
+        const auto *mat = model->material(at->type[i]);
+        return mat ? std::max(0.0, mat->yield_strength(f->rho[i])) : 0.0;
+      };
+    case VMFACTOR:
+      return [this](int i) {
+        return plastic->factor[i];
+      };
+    default:
+      return [this](int i) {
+        return plastic->wplastic[i];
+      };    // WPLASTIC
   }
 }
 
 void ComputeSSPHAtom::compute_peratom()
 {
   if (!fix)    // e.g. lammps_gather() of a compute defined after the last run
-    error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom {} is used before a run initialised it", id);
+    error->all(FLERR, Error::NOLASTLINE, "Compute ssph/atom {} is used before a run initialised it",
+               id);
+  if (fix->model() != model)    // (its columns read the model of the last init)
+    error->all(FLERR, Error::NOLASTLINE,
+               "Compute ssph/atom {}: pair style ssph was set anew since the last run (run 0 first)", id);
   invoked_peratom = update->ntimestep;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
@@ -181,7 +277,8 @@ void ComputeSSPHAtom::compute_peratom()
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     const bool in = mask[i] & groupbit;
-    if (which.size() == 1) vec[i] = in ? column[0](i) : 0.0;
+    if (which.size() == 1)
+      vec[i] = in ? column[0](i) : 0.0;
     else
       for (size_t k = 0; k < which.size(); k++) arr[i][k] = in ? column[k](i) : 0.0;
   }

@@ -26,12 +26,14 @@ using namespace LAMMPS_NS;
 using ssph::Plan;
 
 ComputeSSPHGradient::ComputeSSPHGradient(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), sums(nullptr), moments(nullptr), neighbours(nullptr), rec(nullptr), fix(nullptr), model(nullptr),
-    list(nullptr), nmax(0), carry(nullptr), ncarry(6), thread_sums(lmp->memory, "ssph/gradient:thread_sums"),
+    Compute(lmp, narg, arg), sums(nullptr), moments(nullptr), neighbours(nullptr), rec(nullptr),
+    fix(nullptr), pair(nullptr), model(nullptr), list(nullptr), nmax(0), carry(nullptr), ncarry(6),
+    thread_sums(lmp->memory, "ssph/gradient:thread_sums"),
     thread_moments(lmp->memory, "ssph/gradient:thread_moments"),
     thread_neighbours(lmp->memory, "ssph/gradient:thread_neighbours"), warned(false)
 {
-  if (narg != 4) error->all(FLERR, "Illegal compute ssph/gradient command: expected the ID of fix ssph");
+  if (narg != 4)
+    error->all(FLERR, "Illegal compute ssph/gradient command: expected the ID of fix ssph");
   auto *f = dynamic_cast<FixSSPH *>(modify->get_fix_by_id(arg[3]));
   if (!f || f->gradient_id != id)
     error->all(FLERR, 3, "Compute ssph/gradient is internal to fix ssph, which creates it");
@@ -50,21 +52,15 @@ ComputeSSPHGradient::~ComputeSSPHGradient()
 void ComputeSSPHGradient::init()
 {
   // (computes are set up before fixes: without pair ssph fix ssph's init stops the run)
-  auto *pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
+  pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
   if (!pair || !pair->model()) return;
   model = pair->model();
   ncarry = atom->rmass ? 7 : 6;
   comm_forward = ncarry;
   comm_reverse = model->plan.reverse_values();
-  neighbor->add_request(this);
   // the moments follow the plan
   memory->destroy(moments);
   nmax = 0;
-}
-
-void ComputeSSPHGradient::init_list(int, NeighList *ptr)
-{
-  list = ptr;
 }
 
 void ComputeSSPHGradient::compute_peratom()
@@ -81,19 +77,14 @@ void ComputeSSPHGradient::compute_peratom()
     memory->grow(neighbours, nmax, 1, "ssph/gradient:neighbours");
     if (nmom) memory->grow(moments, nmax, nmom, "ssph/gradient:moments");
   }
+  // the pair's own list and cutoffs (under pair_style hybrid: those of its ssph types)
+  list = pair->list;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   double **x = atom->x;
   const int *type = atom->type;
 
-  // what the neighbours' records need of the owned atoms, then the ghosts'
-  for (int i = 0; i < nlocal; i++) {
-    for (int k = 0; k < 3; k++) {
-      carry[i][k] = fix->hd[i][k];
-      carry[i][3 + k] = fix->w[i][k];
-    }
-    carry[i][6] = atom->rmass ? atom->rmass[i] : 0.0;
-  }
+  // what the records of the ghosts need of their owners (owned atoms' from fix ssph)
   comm->forward_comm(this);
 
   const int nthreads = std::max(1, comm->nthreads);
@@ -118,9 +109,10 @@ void ComputeSSPHGradient::compute_peratom()
     SSPHThreads::share(nall, nthreads, tid, from, to);
     for (int i = from; i < to; i++) {    // x(n+1/2) = x(n+1) - hd, m, w
       double *r = rec + GREC * i;
-      for (int k = 0; k < 3; k++) r[GX + k] = x[i][k] - carry[i][k];
-      r[GM] = rmass ? carry[i][6] : mass[type[i]];
-      for (int k = 0; k < 3; k++) r[GW + k] = carry[i][3 + k];
+      const double *hd = i < nlocal ? fix->hd[i] : carry[i], *w = i < nlocal ? fix->w[i] : carry[i] + 3;
+      for (int k = 0; k < 3; k++) r[GX + k] = x[i][k] - hd[k];
+      r[GM] = rmass ? (i < nlocal ? rmass[i] : carry[i][6]) : mass[type[i]];
+      for (int k = 0; k < 3; k++) r[GW + k] = w[k];
       r[GREC - 1] = 0.0;
     }
 #if defined(_OPENMP)
@@ -133,8 +125,10 @@ void ComputeSSPHGradient::compute_peratom()
     SSPHThreads::Copies::zero(accn, nclear, 1);
     if (nmom) SSPHThreads::Copies::zero(accm, nclear, nmom);
     SSPHThreads::share(inum, nthreads, tid, from, to);
-    if (force->newton_pair) pass_of_plan<1>(from, to, acc, accm, accn);
-    else pass_of_plan<0>(from, to, acc, accm, accn);
+    if (force->newton_pair)
+      pass_of_plan<1>(from, to, acc, accm, accn);
+    else
+      pass_of_plan<0>(from, to, acc, accm, accn);
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif
@@ -165,25 +159,38 @@ void ComputeSSPHGradient::check_neighbours()
   if (all[1] < 2.0 || all[0] / all[1] >= fewest) return;    // (one particle alone is no lattice)
   warned = true;
   if (comm->me == 0)
-    error->warning(FLERR, "Pair style ssph: the atoms have {:.1f} neighbours within the kernel support 2h on "
-                   "average (fewer than {:.0f}): the smoothing length is small for the particle spacing "
-                   "(h of 1.2-1.5 spacings is usual)", all[0] / all[1], fewest);
+    error->warning(
+        FLERR,
+        "Pair style ssph: the atoms have {:.1f} neighbours within the kernel support 2h on "
+        "average (fewer than {:.0f}): the smoothing length is small for the particle spacing "
+        "(h of 1.2-1.5 spacings is usual)",
+        all[0] / all[1], fewest);
 }
 
 // the pass compiled for what the scene sums
 template <int NEWTON>
-void ComputeSSPHGradient::pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn)
+void ComputeSSPHGradient::pass_of_plan(int iifrom, int iito, double **acc, double **accm,
+                                       double **accn)
 {
   switch (model->plan.sums) {
-    case Plan::SUM_DIV: pass<NEWTON, Plan::SUM_DIV>(iifrom, iito, acc, accm, accn); break;
-    case Plan::SUM_G: pass<NEWTON, Plan::SUM_G>(iifrom, iito, acc, accm, accn); break;
-    case Plan::SUM_GB: pass<NEWTON, Plan::SUM_GB>(iifrom, iito, acc, accm, accn); break;
-    default: pass<NEWTON, Plan::SUM_GBF>(iifrom, iito, acc, accm, accn);
+    case Plan::SUM_DIV:
+      pass<NEWTON, Plan::SUM_DIV>(iifrom, iito, acc, accm, accn);
+      break;
+    case Plan::SUM_G:
+      pass<NEWTON, Plan::SUM_G>(iifrom, iito, acc, accm, accn);
+      break;
+    case Plan::SUM_GB:
+      pass<NEWTON, Plan::SUM_GB>(iifrom, iito, acc, accm, accn);
+      break;
+    default:
+      pass<NEWTON, Plan::SUM_GBF>(iifrom, iito, acc, accm, accn);
   }
 }
 
+// (out of line: inlined into the threads' region it is slower)
 template <int NEWTON, int SUMS>
-void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc, double **accm, double **accn)
+__attribute__((noinline)) void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc,
+                                                         double **accm, double **accn)
 {
   double **x = atom->x;
   const int *type = atom->type;
@@ -191,7 +198,7 @@ void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc, double **accm
   const bool art = model->plan.art_moments;
   const int as_n = model->scheme.as_n;
   const bool uniform = model->uniform_kernel;
-  double **cutsq = force->pair->cutsq;
+  double **cutsq = pair->cutsq;
   SSPHPairs &p = pairs[2 * SSPHThreads::id()];
   SSPHPairs &pf = pairs[2 * SSPHThreads::id() + 1];
   const int *ilist = list->ilist;
@@ -205,11 +212,12 @@ void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc, double **accm
     const double mi = reci[GM];
     int n, nf;
     if (SUMS == Plan::SUM_GBF)
-      gather_pairs_twice<GREC, 3>(list, i, type, cutsq[itype], uniform, reci + GX, rec + GX, p, n, x[i], x[0], pf,
-                                  nf);
+      gather_pairs_twice<GREC, 3>(list, i, type, cutsq[itype], uniform, reci + GX, rec + GX, p, n,
+                                  x[i], x[0], pf, nf);
     else
       n = p.gather<GREC>(list, i, type, cutsq[itype], uniform, reci + GX, rec + GX);
-    if (SUMS == Plan::SUM_GBF) {    // moment matrix of the force configuration x(n+1), as the force pass sees it
+    // moment matrix of the force configuration x(n+1), as the force pass sees it
+    if (SUMS == Plan::SUM_GBF) {
       pf.kernel_gradients(*model, itype, nf);
       double Bfi[6] = {0, 0, 0, 0, 0, 0};
       double Bai[6] = {0, 0, 0, 0, 0, 0};
@@ -225,8 +233,8 @@ void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc, double **accm
           for (int k = 0; k < 6; k++) accm[j][Plan::BF + k] += mi * bf[k];
         if (art) {    // the same with the artificial stress's weights f^n
           const int jtype = pf.jtype[m];
-          const double fn = ssph::artificial_stress_factor(model->kernel_of(itype, jtype).w(pf.r[m]),
-                                                           model->inv_wdp_of(itype, jtype), as_n);
+          const double fn = ssph::artificial_stress_factor(
+              model->kernel_of(itype, jtype).w(pf.r[m]), model->inv_wdp_of(itype, jtype), as_n);
           for (int k = 0; k < 6; k++) Bai[k] += fn * mj * bf[k];
           if (NEWTON || j < nlocal)
             for (int k = 0; k < 6; k++) accm[j][Plan::BA + k] += fn * mi * bf[k];
@@ -290,12 +298,22 @@ void ComputeSSPHGradient::pass(int iifrom, int iito, double **acc, double **accm
   }
 }
 
-// forward: hd, w (and per-atom masses) of the neighbours' owners
+// forward: hd, w (and per-atom masses) of the neighbours' owners (a ghost in the
+// send list, of a multi-hop exchange, sends what it received)
 int ComputeSSPHGradient::pack_forward_comm(int n, int *slist, double *buf, int, int *)
 {
+  const int nlocal = atom->nlocal;
   int m = 0;
-  for (int ii = 0; ii < n; ii++)
-    for (int k = 0; k < ncarry; k++) buf[m++] = carry[slist[ii]][k];
+  for (int ii = 0; ii < n; ii++) {
+    const int j = slist[ii];
+    if (j >= nlocal) {
+      for (int k = 0; k < ncarry; k++) buf[m++] = carry[j][k];
+      continue;
+    }
+    for (int k = 0; k < 3; k++) buf[m++] = fix->hd[j][k];
+    for (int k = 0; k < 3; k++) buf[m++] = fix->w[j][k];
+    if (ncarry == 7) buf[m++] = atom->rmass[j];
+  }
   return m;
 }
 
@@ -335,5 +353,6 @@ void ComputeSSPHGradient::unpack_reverse_comm(int n, int *slist, double *buf)
 
 double ComputeSSPHGradient::memory_usage()
 {
-  return (double) nmax * (GREC + 8 + Plan::WIDTH + (model ? model->plan.moments() : 0)) * sizeof(double);
+  return (double) nmax * (GREC + 8 + Plan::WIDTH + (model ? model->plan.moments() : 0)) *
+      sizeof(double);
 }

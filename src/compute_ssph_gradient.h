@@ -20,20 +20,21 @@ namespace LAMMPS_NS {
 // Internal to fix ssph, which creates it and runs it in its pre_force: the sums
 // of physics/scheme.h (Plan) of each atom at the midpoint configuration
 // x(n+1/2) = x(n+1) - hd with the chord velocities w of the step, and the
-// records of the neighbours it reads (owned + ghost).  It owns the sums, the
-// records and their communication.
+// records of the neighbours it reads (owned + ghost), over pair ssph's
+// neighbour list.  It owns the sums, the records and their communication.
 class ComputeSSPHGradient : public Compute {
  public:
   ComputeSSPHGradient(class LAMMPS *, int, char **);
   ~ComputeSSPHGradient() override;
   void init() override;
-  void init_list(int, class NeighList *) override;
   void compute_peratom() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  // the rows the arrays hold (atoms added since the last pass have none)
+  int rows() const { return nmax; }
   // WARNING (once) when the atoms have too few neighbours for the kernel sums
   void check_neighbours();
 
@@ -48,6 +49,7 @@ class ComputeSSPHGradient : public Compute {
 
  private:
   class FixSSPH *fix;
+  class PairSSPH *pair;    // its neighbour list and cutoffs
   const SSPHModel *model;
   class NeighList *list;
   int nmax;
@@ -56,8 +58,10 @@ class ComputeSSPHGradient : public Compute {
   SSPHThreads::Copies thread_sums, thread_moments, thread_neighbours;
   std::vector<SSPHPairs> pairs;    // two per thread (the second: angular's force configuration)
   bool warned;
-  template <int NEWTON> void pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn);
-  template <int NEWTON, int SUMS> void pass(int iifrom, int iito, double **acc, double **accm, double **accn);
+  template <int NEWTON>
+  void pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn);
+  template <int NEWTON, int SUMS>
+  void pass(int iifrom, int iito, double **acc, double **accm, double **accn);
 };
 
 }    // namespace LAMMPS_NS

@@ -29,9 +29,10 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gradient(nullptr), dtv(0.0), dtf(0.0), strain_rate_max(0.0), strain_rate_tag(0),
-    pair(nullptr), plastic(nullptr), plastic_fix(nullptr), history_carried(true), warned_plastic(false),
-    warned_skin(false), warned_rebuild(false), rebuilds_in_row(0)
+    Fix(lmp, narg, arg), gradient(nullptr), dtv(0.0), dtf(0.0), strain_rate_max(0.0),
+    strain_rate_tag(0), pair(nullptr), plastic(nullptr), plastic_fix(nullptr),
+    history_carried(true), warned_plastic(false), warned_skin(false), warned_rebuild(false),
+    rebuilds_in_row(0)
 {
   if (narg > 3) error->all(FLERR, 3, "Illegal fix ssph command: unknown keyword {}", arg[3]);
 
@@ -110,6 +111,11 @@ void FixSSPH::init()
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph requires pair style ssph");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph does not support run_style respa");
+  if (update->whichflag == 2)
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph does not support minimize (it integrates a dynamic run)");
+  gradient = dynamic_cast<ComputeSSPHGradient *>(modify->get_compute_by_id(gradient_id));
+  if (!gradient)
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph {}: its compute {} was deleted", id, gradient_id);
   pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
   const SSPHModel &m = *model();
   bool history = false;
@@ -124,8 +130,8 @@ void FixSSPH::init()
     auto *p = dynamic_cast<SSPHPlasticity *>(ifix);
     if (!p) continue;
     if (plastic)
-      error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: only one plasticity fix may be defined (found {})",
-                 ifix->id);
+      error->all(FLERR, Error::NOLASTLINE,
+                 "Pair style ssph: only one plasticity fix may be defined (found {})", ifix->id);
     plastic = p;
     plastic_fix = ifix;
   }
@@ -137,8 +143,10 @@ const SSPHModel *FixSSPH::model() const
 {
   auto *p = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
   if (!p || !p->model())
-    error->all(FLERR, Error::NOLASTLINE, "Fix ssph energies are used before a run set up pair style ssph "
-               "(fix {})", id);
+    error->all(FLERR, Error::NOLASTLINE,
+               "Fix ssph energies or state are used before a run set up pair style ssph "
+               "(fix {})",
+               id);
   return p->model();
 }
 
@@ -151,9 +159,12 @@ void FixSSPH::warn_scene()
   for (int t = 1; t <= atom->ntypes; t++)
     if (m.type2mat[t] >= 0 && (hmin == 0.0 || m.h[t] < hmin)) hmin = m.h[t];
   if (!warned_skin && comm->me == 0 && neighbor->skin < 0.1 * hmin) {
-    error->warning(FLERR, "Pair style ssph: the neighbor skin {} is tiny against the smoothing length h = {} "
-                   "(kernel support {}): the lists are rebuilt nearly every step; a skin of about 0.2 h is "
-                   "typical", neighbor->skin, hmin, 2.0 * hmin);
+    error->warning(
+        FLERR,
+        "Pair style ssph: the neighbor skin {} is tiny against the smoothing length h = {} "
+        "(kernel support {}): the lists are rebuilt nearly every step; a skin of about 0.2 h is "
+        "typical",
+        neighbor->skin, hmin, 2.0 * hmin);
     warned_skin = true;
   }
   if (warned_plastic) return;
@@ -175,16 +186,19 @@ void FixSSPH::warn_scene()
   for (int k = 0; k < nm; k++)
     if (all[k] > 0) {
       if (comm->me == 0)
-        error->warning(FLERR, "Pair style ssph: material {} has a yield strength, but {} of its atoms are in "
-                       "no plasticity fix (fix ssph/vonmises): they stay elastic at any stress",
-                       m.materials[k].name, all[k]);
+        error->warning(
+            FLERR,
+            "Pair style ssph: material {} has a yield strength, but {} of its atoms are in "
+            "no plasticity fix (fix ssph/vonmises): they stay elastic at any stress",
+            m.materials[k].name, all[k]);
       warned_plastic = true;
     }
   if (all[nm] > 0 && all[nm + 1] == 0) {
     if (comm->me == 0)
-      error->warning(FLERR, "Fix {} {}: no atom of group {} has a material with a yield strength "
-                     "(yield_strength or eos sirono): the fix does nothing", plastic_fix->id,
-                     plastic_fix->style, group->names[plastic_fix->igroup]);
+      error->warning(FLERR,
+                     "Fix {} {}: no atom of group {} has a material with a yield strength "
+                     "(yield_strength or eos sirono): the fix does nothing",
+                     plastic_fix->id, plastic_fix->style, group->names[plastic_fix->igroup]);
     warned_plastic = true;
   }
 }
@@ -222,8 +236,11 @@ void FixSSPH::step(double dt)
   rebuilds_in_row = neighbor->ago == 0 ? rebuilds_in_row + 1 : 0;
   if (rebuilds_in_row == 100 && !warned_rebuild) {
     if (comm->me == 0)
-      error->warning(FLERR, "Pair style ssph: the neighbor lists were rebuilt on each of the last 100 steps; "
-                     "the skin {} is small for the distance the particles move per step", neighbor->skin);
+      error->warning(
+          FLERR,
+          "Pair style ssph: the neighbor lists were rebuilt on each of the last 100 steps; "
+          "the skin {} is small for the distance the particles move per step",
+          neighbor->skin);
     warned_rebuild = true;
   }
   // atoms new to the fix start at the rest state of their material
@@ -248,7 +265,8 @@ void FixSSPH::step(double dt)
     update_atoms(from, to, dt, tally[t]);
   }
   for (int t = 1; t < nthreads; t++) tally[0].add(tally[t]);
-  if (tally[0].invalid >= 0) stop_invalid(tally[0].invalid, tally[0].invalid_what, tally[0].invalid_value);
+  if (tally[0].invalid >= 0)
+    stop_invalid(tally[0].invalid, tally[0].invalid_what, tally[0].invalid_value);
   strain_rate_max = tally[0].srmax;
   strain_rate_tag = tally[0].srtag;
   for (int k = 0; k < NENERGY; k++) energy_local[k] += tally[0].energy[k];
@@ -287,8 +305,8 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     ssph::PlasticityModel *ret = (plastic && (mask[i] & plastic_fix->groupbit)) ? plastic : nullptr;
     ssph::AtomUpdate u;
     const double *moments = gradient->moments ? gradient->moments[i] : nullptr;
-    ssph::update_atom(m.scheme, m.plan, m.dim, dt,
-                      {mat, mi, gradient->sums[i], moments, rho[i], pressure[i], S[i], eos[i], ret, i}, u);
+    m.update(m.scheme, m.plan, m.dim, dt,
+             {mat, mi, gradient->sums[i], moments, rho[i], pressure[i], S[i], eos[i], ret, i}, u);
     if (u.invalid) {    // (the run stops at this step: nothing of it is kept)
       if (tally.invalid < 0) {
         tally.invalid = i;
@@ -335,8 +353,8 @@ void FixSSPH::setup(int)
   double **v = atom->v;
   double **f = atom->f;
   for (int i = 0; i < atom->nlocal; i++) {
-    const bool keep = saved[i] && v[i][0] == vsave[i][0] && v[i][1] == vsave[i][1] &&
-        v[i][2] == vsave[i][2];
+    const bool keep =
+        saved[i] && v[i][0] == vsave[i][0] && v[i][1] == vsave[i][1] && v[i][2] == vsave[i][2];
     if (keep)
       for (int k = 0; k < 3; k++) f[i][k] = fsave[i][k];
     for (int k = 0; k < 3; k++) xprev[i][k] = x[i][k];
@@ -365,7 +383,8 @@ void FixSSPH::initial_integrate(int)
 void FixSSPH::stop_invalid(int i, const char *quantity, double value)
 {
   error->one(FLERR, Error::NOLASTLINE, "Fix ssph: atom {} has a {} {} {} at step {}", atom->tag[i],
-             std::isfinite(value) ? "non-positive" : "non-finite", quantity, value, update->ntimestep);
+             std::isfinite(value) ? "non-positive" : "non-finite", quantity, value,
+             update->ntimestep);
 }
 
 // After every fix has moved its atoms: the displacement of the step.  The
@@ -387,10 +406,11 @@ void FixSSPH::post_integrate()
       d2 += d * d;
     }
     if (d2 > skin2)
-      error->one(FLERR, Error::NOLASTLINE, "Fix ssph: atom {} moved {:.6g} in step {}, more than the neighbor "
+      error->one(FLERR, Error::NOLASTLINE,
+                 "Fix ssph: atom {} moved {:.6g} in step {}, more than the neighbor "
                  "skin {:.6g} (the pair's midpoint pass would miss pairs): reduce the time step "
-                 "(fix ssph/adjust_dt) or enlarge the skin", atom->tag[i], std::sqrt(d2), update->ntimestep,
-                 neighbor->skin);
+                 "(fix ssph/adjust_dt) or enlarge the skin",
+                 atom->tag[i], std::sqrt(d2), update->ntimestep, neighbor->skin);
   }
 }
 
@@ -449,9 +469,10 @@ void FixSSPH::set_arrays(int i)
   for (int k = 0; k < 3; k++) xprev[i][k] = atom->x[i][k];
 }
 
-// At init, from the materials: whether an EOS of the scene keeps history.  Without, the history leaves the exchange and restart
-// records; when it comes back, the owned atoms start at their material's
-// initial history (what they carried meanwhile is not kept).
+// At init, from the materials: whether an EOS of the scene keeps history.
+// Without, the history leaves the exchange and restart records; when it comes
+// back, the owned atoms start at their material's initial history (what they
+// carried meanwhile is not kept).
 void FixSSPH::carry_history(bool on)
 {
   if (on && !history_carried)
@@ -493,8 +514,10 @@ void FixSSPH::unpack_restart(int nlocal, int nth)
   const int omitted = history ? 0 : SSPHPerAtom::HISTORY;
   const int expect = 2 + peratom.size(SSPHPerAtom::RESTART, omitted);
   if (count != expect || !(rec[1] == 0.0 || rec[1] == 1.0))
-    error->one(FLERR, "Fix ssph: the restart file holds {} values per atom, this version expects {} "
-               "(a restart file of another version of the plugin)", count, expect);
+    error->one(FLERR,
+               "Fix ssph: the restart file holds {} values per atom, this version expects {} "
+               "(a restart file of another version of the plugin)",
+               count, expect);
   peratom.set(nlocal);
   peratom.unpack(SSPHPerAtom::RESTART, nlocal, rec + 2, omitted);
   if (!history) history_carried = false;    // the next carry_history(true) starts it
@@ -532,8 +555,8 @@ double FixSSPH::compute_vector(int n)
     double all[NENERGY + 3];
     state_energies(all + NENERGY);
     MPI_Allreduce(energy_local, all, NENERGY, MPI_DOUBLE, MPI_SUM, world);
-    return all[HEAT] - all[ART] + all[COMPACTION] + all[TENSILE] - all[STRESS_RATE] + all[KINETIC] + all[BULK] +
-        all[SHEAR] + w;
+    return all[HEAT] - all[ART] + all[COMPACTION] + all[TENSILE] - all[STRESS_RATE] + all[KINETIC] +
+        all[BULK] + all[SHEAR] + w;
   }
   double e[3];
   state_energies(e);
@@ -580,6 +603,7 @@ void FixSSPH::restart(char *buf)
 {
   const auto *all = reinterpret_cast<double *>(buf);
   if (all[0] != NENERGY)
-    error->all(FLERR, "Fix ssph: the restart file's energy record is of another version of the plugin");
+    error->all(FLERR,
+               "Fix ssph: the restart file's energy record is of another version of the plugin");
   for (int k = 0; k < NENERGY; k++) energy_local[k] = comm->me == 0 ? all[1 + k] : 0.0;
 }

@@ -112,30 +112,32 @@ class FixSSPH : public Fix {
   tagint strain_rate_tag;
 
   // persistent state (exchanged, written to restart files)
-  double *rho;       // density (continuity equation)
-  double **S;        // deviatoric stress: xx yy zz xy xz yz
-  double **eos;      // history of the equation of state (Sirono: rho0', branch)
-  double **fsave;    // force of the last step, restored at setup for exact continuation
-  double **vsave;    // velocity when fsave was taken; restore only if unchanged
-  int *saved;        // 1 if fsave/vsave hold valid data
+  double *rho;         // density (continuity equation)
+  double **S;          // deviatoric stress: xx yy zz xy xz yz
+  double **eos;        // history of the equation of state (Sirono: rho0', branch)
+  double **fsave;      // force of the last step, restored at setup for exact continuation
+  double **vsave;      // velocity when fsave was taken; restore only if unchanged
+  int *saved;          // 1 if fsave/vsave hold valid data
   double *wcompact;    // compaction work of the atom (porous EOS), energy
   double *wtensile;    // tensile-yield work of the atom
   // per step (exchanged: they live from post_integrate to the force evaluation)
-  double **w;        // velocity of the gradient pass: (x(n+1) - x(n))/dt, v at setup
-  double **hd;       // half the displacement of the step, (x(n+1) - x(n))/2
+  double **w;     // velocity of the gradient pass: (x(n+1) - x(n))/dt, v at setup
+  double **hd;    // half the displacement of the step, (x(n+1) - x(n))/2
   // owned only, set at the end of a step
   double **xprev;
   // the state update's results for the owned atoms (the force pass reads them)
   double **fstress;    // force stress (Q S R - p I)/rho^2, row-major 3x3 (physics/correction.h)
-  double *pressure;    // p (travels with the atom while an EOS keeps history: the next step's work reads it)
-  double *cs;          // bulk sound speed
-  double *cl;          // longitudinal (P-wave) speed, for the time step
-  double *drho;        // d rho/dt and dS/dt of the last update (output)
+  // p (travels with the atom while an EOS keeps history: the next step's work reads it)
+  double *pressure;
+  double *cs;      // bulk sound speed
+  double *cl;      // longitudinal (P-wave) speed, for the time step
+  double *drho;    // d rho/dt and dS/dt of the last update (output)
   double **dS;
-  double *crank;     // tr Q of the correction (physics/correction.h): dim = fully corrected, 0 = none
-  double *power;     // stress power V sigma:L of the last update (energy/time)
-  double **R;        // artificial stress (xx yy zz xy xz yz), only with it (else nullptr)
-  double **Rf;       // its force form, row-major 3x3
+  // tr Q of the correction (physics/correction.h): dim = fully corrected, 0 = none
+  double *crank;
+  double *power;    // stress power V sigma:L of the last update (energy/time)
+  double **R;       // artificial stress (xx yy zz xy xz yz), only with it (else nullptr)
+  double **Rf;      // its force form, row-major 3x3
 
  private:
   class PairSSPH *pair;
@@ -150,7 +152,7 @@ class FixSSPH : public Fix {
     double energy[NENERGY] = {};
     double srmax = 0.0;    // largest strain rate, and its atom
     tagint srtag = 0;
-    int invalid = -1;      // the first atom whose state is not valid
+    int invalid = -1;    // the first atom whose state is not valid
     const char *invalid_what = "";
     double invalid_value = 0.0;
     void add(const Tally &o);

@@ -31,28 +31,40 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSSPHAdjustDt::FixSSPHAdjustDt(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.3), force_factor(0.25), strain_increment(0.0), dtmax(0.0), growth(1.1),
-    dtmin(0.0), skin_factor(0.5), limits{0, 0, 0, 0, 0}, have_dt(false)
+    Fix(lmp, narg, arg), cfl(0.3), force_factor(0.25), strain_increment(0.0), dtmax(0.0),
+    growth(1.1), dtmin(0.0), skin_factor(0.5), limits{0, 0, 0, 0, 0}, have_dt(false)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix ssph/adjust_dt", error);
   cfl = utils::numeric(FLERR, arg[3], false, lmp);
-  if (!(cfl > 0.0 && cfl <= 1.0)) error->all(FLERR, 3, "Fix ssph/adjust_dt Courant factor must be in (0,1]");
+  if (!(cfl > 0.0 && cfl <= 1.0))
+    error->all(FLERR, 3, "Fix ssph/adjust_dt Courant factor must be in (0,1]");
   int iarg = 4;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix ssph/adjust_dt " + key, error);
     const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (key == "force") force_factor = v;
-    else if (key == "strain") strain_increment = v;
-    else if (key == "max") dtmax = v;
-    else if (key == "growth") growth = v;
-    else if (key == "min") dtmin = v;
-    else if (key == "skin") skin_factor = v;
-    else error->all(FLERR, iarg, "Unknown fix ssph/adjust_dt keyword {}", key);
-    if (!(v >= 0.0) || !std::isfinite(v)) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt {} must be >= 0", key);
-    if (key == "growth" && !(v > 1.0)) error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt growth must be > 1");
+    if (key == "force")
+      force_factor = v;
+    else if (key == "strain")
+      strain_increment = v;
+    else if (key == "max")
+      dtmax = v;
+    else if (key == "growth")
+      growth = v;
+    else if (key == "min")
+      dtmin = v;
+    else if (key == "skin")
+      skin_factor = v;
+    else
+      error->all(FLERR, iarg, "Unknown fix ssph/adjust_dt keyword {}", key);
+    if (!(v >= 0.0) || !std::isfinite(v))
+      error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt {} must be >= 0", key);
+    if (key == "growth" && !(v > 1.0))
+      error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt growth must be > 1");
     if (key == "skin" && v > 1.0)
-      error->all(FLERR, iarg + 1, "Fix ssph/adjust_dt skin must be <= 1 (a step may move an atom by at most the skin)");
+      error->all(
+          FLERR, iarg + 1,
+          "Fix ssph/adjust_dt skin must be <= 1 (a step may move an atom by at most the skin)");
     iarg += 2;
   }
   scalar_flag = 1;
@@ -103,7 +115,8 @@ void FixSSPHAdjustDt::adjust()
   const double *htype = (double *) force->pair->extract("ssph/h", dim);
 
   // per limit: this rank's value and the atom that sets it
-  double local[4] = {*dtc, big, -*srmax, big};    // (the strain limit as -max, so that all are minima)
+  double local[4] = {*dtc, big, -*srmax,
+                     big};    // (the strain limit as -max, so that all are minima)
   tagint tag[4] = {*dtc_tag, 0, *srmax_tag, 0};
   double **f = atom->f;
   double *rmass = atom->rmass;
@@ -147,7 +160,8 @@ void FixSSPHAdjustDt::adjust()
   const int slot[4] = {0, 1, 2, 4};
   limits[0] = cfl * out[0].value;
   limits[1] = force_factor > 0.0 ? force_factor * out[1].value : big;
-  limits[2] = (strain_increment > 0.0 && out[2].value < 0.0) ? strain_increment / (-out[2].value) : big;
+  limits[2] = (strain_increment > 0.0 && out[2].value < 0.0) ? strain_increment / (-out[2].value)
+                                                             : big;
   limits[4] = (skin_factor > 0.0 && out[3].value < big) ? skin_factor * out[3].value : big;
   int which = 0;
   for (int k = 1; k < 4; k++)
@@ -156,12 +170,15 @@ void FixSSPHAdjustDt::adjust()
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (have_dt) dt = std::min(dt, growth * update->dt);    // grow gradually after a drop
   if (!(dt > 0.0) || !std::isfinite(dt) || dt < dtmin) {
-    static const char *names[4] = {"Courant (signal speed)", "force", "strain", "displacement (skin)"};
+    static const char *names[4] = {"Courant (signal speed)", "force", "strain",
+                                   "displacement (skin)"};
     tagint who = tag[which];
     MPI_Bcast(&who, 1, MPI_LMP_TAGINT, out[which].rank, world);
     error->all(FLERR, Error::NOLASTLINE,
-               "Fix ssph/adjust_dt: time step {} at step {} is below the floor {} or invalid; the {} limit "
-               "of atom {} sets it", dt, update->ntimestep, dtmin, names[which], who);
+               "Fix ssph/adjust_dt: time step {} at step {} is below the floor {} or invalid; the "
+               "{} limit "
+               "of atom {} sets it",
+               dt, update->ntimestep, dtmin, names[which], who);
   }
   limits[3] = dt;
   have_dt = true;

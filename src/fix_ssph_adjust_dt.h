@@ -29,11 +29,11 @@ class FixSSPHAdjustDt : public Fix {
 
  private:
   double cfl, force_factor, strain_increment, dtmax;
-  double growth;    // largest factor by which the step may grow per step
-  double dtmin;     // floor: a smaller step stops the run with an ERROR (0: none)
+  double growth;         // largest factor by which the step may grow per step
+  double dtmin;          // floor: a smaller step stops the run with an ERROR (0: none)
   double skin_factor;    // a step moves no atom by more than this fraction of the skin (0: off)
-  double limits[5];    // last dt from: cfl, force, strain, chosen, displacement
-  bool have_dt;        // dt already set by this fix (continue without re-evaluation)
+  double limits[5];      // last dt from: cfl, force, strain, chosen, displacement
+  bool have_dt;          // dt already set by this fix (continue without re-evaluation)
   void adjust();
 };
 

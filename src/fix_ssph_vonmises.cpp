@@ -26,9 +26,12 @@ FixSSPHVonMises::FixSSPHVonMises(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix ssph/vonmises " + key, error);
     if (key == "form") {
       const std::string f = arg[iarg + 1];
-      if (f == "benz") form = ssph::VonMisesForm::BENZ;
-      else if (f == "radial") form = ssph::VonMisesForm::RADIAL;
-      else error->all(FLERR, iarg + 1, "Unknown fix ssph/vonmises form {} (benz, radial)", f);
+      if (f == "benz")
+        form = ssph::VonMisesForm::BENZ;
+      else if (f == "radial")
+        form = ssph::VonMisesForm::RADIAL;
+      else
+        error->all(FLERR, iarg + 1, "Unknown fix ssph/vonmises form {} (benz, radial)", f);
     } else {
       error->all(FLERR, iarg, "Unknown fix ssph/vonmises keyword {}", key);
     }
@@ -62,9 +65,11 @@ void FixSSPHVonMises::init()
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph/vonmises requires pair style ssph");
 }
 
-double FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old, const ssph::StressPoint &at)
+double FixSSPHVonMises::plastic_return(int i, double *S, const double *S_old,
+                                       const ssph::StressPoint &at)
 {
-  const auto ret = ssph::von_mises_return(form, S_old, S, at.mat->yield_strength(at.rho), at.mu, at.rho);
+  const auto ret =
+      ssph::von_mises_return(form, S_old, S, at.mat->yield_strength(at.rho), at.mu, at.rho);
   factor[i] = ret.factor;
   if (ret.factor >= 1.0) return 0.0;
   for (int k = 0; k < 6; k++) S[k] *= ret.factor;

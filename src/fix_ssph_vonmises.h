@@ -28,7 +28,8 @@ class FixSSPHVonMises : public Fix, public SSPHPlasticity {
   int setmask() override { return 0; }
   void init() override;
   double compute_scalar() override;
-  double plastic_return(int i, double *S, const double *S_old, const ssph::StressPoint &at) override;
+  double plastic_return(int i, double *S, const double *S_old,
+                        const ssph::StressPoint &at) override;
   double plastic_work() override { return compute_scalar(); }
 
   void grow_arrays(int) override;

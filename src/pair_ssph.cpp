@@ -31,18 +31,18 @@
 using namespace LAMMPS_NS;
 
 namespace {
-// values per force record: x m w rho cs cl, F, the artificial stress; padded to whole cache lines
-constexpr int record_stride(int nf, bool art)
+// values per force record: x m w rho cs cl and F, padded to whole or half cache lines
+constexpr int record_stride(int nf)
 {
-  return art ? 28 : (nf == 1 ? 12 : (nf == 6 ? 16 : 20));
+  return nf == 1 ? 12 : (nf == 6 ? 16 : 20);
 }
 }    // namespace
 
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), heat_power(0.0), art_power(0.0), model_ready(false), hij(nullptr), inv_hij(nullptr),
-    alpha_ij(nullptr), beta_ij(nullptr), fix(nullptr), warned_courant(false), dt_cfl(0.0), dt_cfl_tag(0), nmax(0),
-    frec(nullptr), stride(20), fart(19), comm_first(FRHO), comm_last(19), thread_f(lmp->memory, "pair:thread_f"),
-    thread_vatom(lmp->memory, "pair:thread_vatom")
+    alpha_ij(nullptr), beta_ij(nullptr), fix(nullptr), warned_courant(false), dt_cfl(0.0),
+    dt_cfl_tag(0), nmax(0), frec(nullptr), frec_art(nullptr), stride(20), comm_first(FRHO), comm_last(19),
+    thread_f(lmp->memory, "pair:thread_f"), thread_vatom(lmp->memory, "pair:thread_vatom")
 {
   single_enable = 0;
   restartinfo = 0;
@@ -55,6 +55,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
 PairSSPH::~PairSSPH()
 {
   memory->destroy(frec);
+  memory->destroy(frec_art);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -95,22 +96,30 @@ void PairSSPH::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style ssph " + key, error);
     if (key == "correction") {
       const std::string mode = arg[iarg + 1];
-      if (mode == "off") sc.correction = ssph::Correction::OFF;
-      else if (mode == "rates") sc.correction = ssph::Correction::RATES;
-      else if (mode == "consistent") sc.correction = ssph::Correction::CONSISTENT;
-      else if (mode == "angular") sc.correction = ssph::Correction::ANGULAR;
+      if (mode == "off")
+        sc.correction = ssph::Correction::OFF;
+      else if (mode == "rates")
+        sc.correction = ssph::Correction::RATES;
+      else if (mode == "consistent")
+        sc.correction = ssph::Correction::CONSISTENT;
+      else if (mode == "angular")
+        sc.correction = ssph::Correction::ANGULAR;
       else
         error->all(FLERR, iarg + 1,
-                   "Unknown pair style ssph correction mode {} (off, rates, consistent, angular)", mode);
+                   "Unknown pair style ssph correction mode {} (off, rates, consistent, angular)",
+                   mode);
     } else if (key == "correction_limit") {
       sc.correction_limit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(sc.correction_limit > 1.0))
         error->all(FLERR, iarg + 1, "Pair style ssph correction_limit must be > 1");
     } else if (key == "viscosity") {
       const std::string mode = arg[iarg + 1];
-      if (mode == "switched") sc.viscosity = ssph::ViscosityMode::SWITCHED;
-      else if (mode == "standard") sc.viscosity = ssph::ViscosityMode::STANDARD;
-      else if (mode == "off") sc.viscosity = ssph::ViscosityMode::OFF;
+      if (mode == "switched")
+        sc.viscosity = ssph::ViscosityMode::SWITCHED;
+      else if (mode == "standard")
+        sc.viscosity = ssph::ViscosityMode::STANDARD;
+      else if (mode == "off")
+        sc.viscosity = ssph::ViscosityMode::OFF;
       else
         error->all(FLERR, iarg + 1,
                    "Unknown pair style ssph viscosity mode {} (switched, standard, off)", mode);
@@ -118,14 +127,17 @@ void PairSSPH::settings(int narg, char **arg)
       if (strcmp(arg[iarg + 1], "off") == 0) {
         sc.as_eps = 0.0;
       } else {
-        if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "pair_style ssph artificial_stress", error);
+        if (iarg + 4 > narg)
+          utils::missing_cmd_args(FLERR, "pair_style ssph artificial_stress", error);
         sc.as_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
         sc.as_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
         sc.as_dp = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
         if (!(sc.as_eps > 0.0))
-          error->all(FLERR, iarg + 1, "Pair style ssph artificial_stress eps must be > 0 (or use off)");
+          error->all(FLERR, iarg + 1,
+                     "Pair style ssph artificial_stress eps must be > 0 (or use off)");
         if (sc.as_n < 1 || sc.as_n > 16)
-          error->all(FLERR, iarg + 2, "Pair style ssph artificial_stress exponent n must be in 1..16");
+          error->all(FLERR, iarg + 2,
+                     "Pair style ssph artificial_stress exponent n must be in 1..16");
         if (!(sc.as_dp > 0.0))
           error->all(FLERR, iarg + 3, "Pair style ssph artificial_stress spacing dp must be > 0");
         iarg += 2;
@@ -146,8 +158,10 @@ void PairSSPH::coeff(int narg, char **arg)
   const int ntypes = atom->ntypes;
   if (!allocated) allocate();
   if (narg < 3 + ntypes + 2)
-    error->all(FLERR, "Incorrect args for pair coefficients: expected "
-               "'pair_coeff * * <file> <material per type ({})> h <h per type or one h>'", ntypes);
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: expected "
+               "'pair_coeff * * <file> <material per type ({})> h <h per type or one h>'",
+               ntypes);
   // "* *" is enforced by LAMMPS for one_coeff styles
 
   // read the material file on rank 0 and broadcast its text; LAMMPS's
@@ -156,7 +170,8 @@ void PairSSPH::coeff(int narg, char **arg)
   std::string text;
   if (comm->me == 0) {
     FILE *fp = utils::open_potential(matfile, lmp, nullptr);
-    if (!fp) error->one(FLERR, "Cannot open SSPH material file {}: {}", matfile, utils::getsyserror());
+    if (!fp)
+      error->one(FLERR, "Cannot open SSPH material file {}: {}", matfile, utils::getsyserror());
     char buf[4096];
     size_t nread;
     while ((nread = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, nread);
@@ -216,7 +231,8 @@ void PairSSPH::coeff(int narg, char **arg)
   }
 
   for (int i = 1; i <= ntypes; i++)
-    for (int j = i; j <= ntypes; j++) setflag[i][j] = (type2mat[i] >= 0 && type2mat[j] >= 0) ? 1 : 0;
+    for (int j = i; j <= ntypes; j++)
+      setflag[i][j] = (type2mat[i] >= 0 && type2mat[j] >= 0) ? 1 : 0;
 }
 
 void PairSSPH::init_style()
@@ -236,6 +252,7 @@ void PairSSPH::init_style()
   for (int t = 1; t <= atom->ntypes; t++)
     if (m.material(t) && m.material(t)->has_strength()) strength = true;
   m.plan = ssph::make_plan(m.scheme, strength);
+  m.update = ssph::update_for(m.scheme, m.plan);
   m.dim = domain->dimension;
   m.ntp1 = atom->ntypes + 1;
   m.kernel.assign(m.ntp1 * m.ntp1, ssph::CubicSpline(m.dim, 1.0));
@@ -248,12 +265,12 @@ void PairSSPH::init_style()
 
   // the force record and what its forward communication sends of it
   const ssph::Plan &plan = m.plan;
-  stride = record_stride(plan.force_components, plan.artificial);
-  fart = FF + plan.force_components;
+  stride = record_stride(plan.force_components);
   comm_first = plan.viscosity ? FRHO : FCL;
-  comm_last = fart + (plan.artificial ? 9 : 0);
-  comm_forward = comm_last - comm_first;
+  comm_last = FF + plan.force_components;
+  comm_forward = comm_last - comm_first + (plan.artificial ? 9 : 0);
   memory->destroy(frec);
+  memory->destroy(frec_art);
   nmax = 0;
 
   // each thread sums its share of the lists: a team smaller than the threads
@@ -261,8 +278,10 @@ void PairSSPH::init_style()
   const int nthreads = std::max(1, comm->nthreads);
   const int team = SSPHThreads::team(nthreads);
   if (team < nthreads)
-    error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: {} OpenMP threads were asked (package omp) but the "
-               "OpenMP runtime gives {} (OMP_THREAD_LIMIT?)", nthreads, team);
+    error->all(FLERR, Error::NOLASTLINE,
+               "Pair style ssph: {} OpenMP threads were asked (package omp) but the "
+               "OpenMP runtime gives {} (OMP_THREAD_LIMIT?)",
+               nthreads, team);
   neighbor->add_request(this);
 }
 
@@ -283,7 +302,8 @@ double PairSSPH::init_one(int i, int j)
     if (!(wdp > 0.0))
       error->all(FLERR, Error::NOLASTLINE,
                  "Pair style ssph artificial_stress spacing {} lies outside the kernel support {} "
-                 "of types {} {}", m.scheme.as_dp, 2.0 * hij[i][j], i, j);
+                 "of types {} {}",
+                 m.scheme.as_dp, 2.0 * hij[i][j], i, j);
     m.inv_wdp[i * n + j] = m.inv_wdp[j * n + i] = 1.0 / wdp;
   }
   return 2.0 * hij[i][j];
@@ -302,6 +322,8 @@ void PairSSPH::compute(int eflag, int vflag)
     nmax = atom->nmax;
     memory->destroy(frec);
     memory->create(frec, (bigint) nmax * stride, "pair:frec");
+    memory->destroy(frec_art);
+    if (model_.plan.artificial) memory->create(frec_art, (bigint) nmax * 9, "pair:frec_art");
   }
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -350,8 +372,10 @@ void PairSSPH::compute(int eflag, int vflag)
     }
     int from, to;
     SSPHThreads::share(inum, nthreads, tid, from, to);
-    if (force->newton_pair) force_pass_of_plan<1>(from, to, f, va, tally[tid]);
-    else force_pass_of_plan<0>(from, to, f, va, tally[tid]);
+    if (force->newton_pair)
+      force_pass_of_plan<1>(from, to, f, va, tally[tid]);
+    else
+      force_pass_of_plan<0>(from, to, f, va, tally[tid]);
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif
@@ -389,9 +413,12 @@ void PairSSPH::check_courant()
   tagint atom_id = dt_cfl_tag;
   MPI_Bcast(&atom_id, 1, MPI_LMP_TAGINT, out.rank, world);
   if (comm->me == 0)
-    error->warning(FLERR, "Pair style ssph: the time step {} exceeds the signal-time limit {} of atom {} at step {} "
-                   "(Courant factor {:.3g}): the integration is unstable; use fix ssph/adjust_dt or a smaller "
-                   "timestep", update->dt, out.value, atom_id, update->ntimestep, update->dt / out.value);
+    error->warning(
+        FLERR,
+        "Pair style ssph: the time step {} exceeds the signal-time limit {} of atom {} at step {} "
+        "(Courant factor {:.3g}): the integration is unstable; use fix ssph/adjust_dt or a smaller "
+        "timestep",
+        update->dt, out.value, atom_id, update->ntimestep, update->dt / out.value);
   warned_courant = true;
 }
 
@@ -399,25 +426,45 @@ void PairSSPH::check_courant()
 template <int NEWTON>
 void PairSSPH::force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &tally)
 {
+  switch (model_.scheme.viscosity) {
+    case ssph::ViscosityMode::OFF: force_pass_of_stress<NEWTON, 0>(iifrom, iito, f, va, tally); break;
+    case ssph::ViscosityMode::STANDARD: force_pass_of_stress<NEWTON, 1>(iifrom, iito, f, va, tally); break;
+    default: force_pass_of_stress<NEWTON, 2>(iifrom, iito, f, va, tally);
+  }
+}
+
+// the force pass compiled for the viscosity (AV: 0 off, 1 standard, 2 switched),
+// the force stress's components and the artificial stress
+template <int NEWTON, int AV>
+void PairSSPH::force_pass_of_stress(int iifrom, int iito, double **f, double **va, Tally &tally)
+{
   const ssph::Plan &plan = model_.plan;
-  if (plan.artificial) force_pass<NEWTON, 1, 9>(iifrom, iito, f, va, tally);
-  else if (plan.force_components == 1) force_pass<NEWTON, 0, 1>(iifrom, iito, f, va, tally);
-  else if (plan.force_components == 6) force_pass<NEWTON, 0, 6>(iifrom, iito, f, va, tally);
-  else force_pass<NEWTON, 0, 9>(iifrom, iito, f, va, tally);
+  if (plan.artificial)
+    force_pass<NEWTON, AV, 1, 9>(iifrom, iito, f, va, tally);
+  else if (plan.force_components == 1)
+    force_pass<NEWTON, AV, 0, 1>(iifrom, iito, f, va, tally);
+  else if (plan.force_components == 6)
+    force_pass<NEWTON, AV, 0, 6>(iifrom, iito, f, va, tally);
+  else
+    force_pass<NEWTON, AV, 0, 9>(iifrom, iito, f, va, tally);
 }
 
 // NF components of the force stress F per atom in the records: 1 (F = f I,
 // no strength), 6 (symmetric: correction off or rates), 9 (row-major)
-template <int NEWTON, int ART, int NF>
-void PairSSPH::force_pass(int iifrom, int iito, double **f, double **va, Tally &tally)
+// (out of line: inlined into the threads' region it is slower)
+template <int NEWTON, int AV, int ART, int NF>
+__attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double **f, double **va,
+                                                    Tally &tally)
 {
   int *type = atom->type;
   const int nlocal = atom->nlocal;
-  constexpr int stride = record_stride(NF, ART);
+  constexpr int stride = record_stride(NF);
+  const double *art = frec_art;
   const double *rec = frec;
   const SSPHModel &m = model_;
   const int as_n = m.scheme.as_n;
-  const ssph::ViscosityMode av_mode = m.scheme.viscosity;
+  constexpr ssph::ViscosityMode av_mode = AV == 0 ? ssph::ViscosityMode::OFF
+      : (AV == 1 ? ssph::ViscosityMode::STANDARD : ssph::ViscosityMode::SWITCHED);
   double *vg = tally.virial;
   double *f0 = f[0];    // f as 3 per atom (LAMMPS's arrays are contiguous)
   double dtmin = tally.dtmin;
@@ -446,7 +493,8 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, double **va, Tally &
     // the largest signal speed over h of i's pairs: one division per atom, not per pair
     double rate_max = 0.0;
 
-    const int n = p.gather<stride>(list, i, type, cutsq[itype], m.uniform_kernel, reci + FX, rec + FX);
+    const int n =
+        p.gather<stride>(list, i, type, cutsq[itype], m.uniform_kernel, reci + FX, rec + FX);
     p.kernel_gradients(m, itype, n);
     for (int k = 0; k < n; k++) {
       const int j = p.j[k];
@@ -495,12 +543,13 @@ void PairSSPH::force_pass(int iifrom, int iito, double **f, double **va, Tally &
         if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
           const double fn = ssph::artificial_stress_factor(m.kernel_of(itype, jtype).w(p.r[k]),
                                                            m.inv_wdp_of(itype, jtype), as_n);
-          const double *Ri = reci + FF + NF, *Rj = recj + FF + NF;
+          const double *Ri = art + 9 * i, *Rj = art + 9 * j;
           double a[9];
           for (int c = 0; c < 9; c++) a[c] = fn * (Ri[c] + Rj[c]);
           for (int c = 0; c < 9; c++) t[c] += a[c];
           wart += weight * mm *
-              (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) + dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
+              (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) +
+               dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
                dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
         }
         fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
@@ -590,7 +639,7 @@ void PairSSPH::pack_records(int from, int to, bool owned)
       for (int k = 0; k < 9; k++) r[FF + k] = F[k];
     }
     if (model_.plan.artificial)
-      for (int k = 0; k < 9; k++) r[fart + k] = fix->Rf[i][k];
+      for (int k = 0; k < 9; k++) frec_art[9 * i + k] = fix->Rf[i][k];
   }
 }
 
@@ -604,6 +653,8 @@ int PairSSPH::pack_forward_comm(int n, int *slist, double *buf, int, int *)
   for (int ii = 0; ii < n; ii++) {
     const double *r = frec + stride * slist[ii];
     for (int k = comm_first; k < comm_last; k++) buf[m++] = r[k];
+    if (frec_art)
+      for (int k = 0; k < 9; k++) buf[m++] = frec_art[9 * slist[ii] + k];
   }
   return m;
 }
@@ -614,6 +665,8 @@ void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; i++) {
     double *r = frec + stride * i;
     for (int k = comm_first; k < comm_last; k++) r[k] = buf[m++];
+    if (frec_art)
+      for (int k = 0; k < 9; k++) frec_art[9 * i + k] = buf[m++];
   }
 }
 
@@ -631,5 +684,5 @@ void *PairSSPH::extract(const char *str, int &dim)
 
 double PairSSPH::memory_usage()
 {
-  return (double) nmax * stride * sizeof(double);
+  return (double) nmax * (stride + (frec_art ? 9 : 0)) * sizeof(double);
 }

@@ -61,14 +61,15 @@ class PairSSPH : public Pair {
   tagint dt_cfl_tag;
 
   // per-atom records of the force pass (owned + ghost), so that what the pass
-  // reads of a neighbour lies together: x, m, w, rho, cs, cl, the force stress
-  // F (force_components values) and the artificial stress's force form
+  // reads of a neighbour lies together: x, m, w, rho, cs, cl and the force
+  // stress F (force_components values); the artificial stress's force form
+  // (9 values, read only in its own branch) in a record of its own
   enum { FX = 0, FM = 3, FW = 4, FRHO = 7, FCS = 8, FCL = 9, FF = 10 };
   int nmax;
-  double *frec;
+  double *frec, *frec_art;
   int stride;    // values per record
-  int fart;      // offset of the artificial stress (FF + force components)
-  // the columns the forward communication sends: [comm_first, fart (+ 9 with the artificial stress))
+  // the columns the forward communication sends: [comm_first, comm_last), from rho
+  // (cl without viscosity) to the end of F, then the artificial stress's record
   int comm_first, comm_last;
   void pack_records(int from, int to, bool owned);
 
@@ -83,8 +84,12 @@ class PairSSPH : public Pair {
 
   void allocate();
   void check_courant();
-  template <int NEWTON> void force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &);
-  template <int NEWTON, int ART, int NF> void force_pass(int iifrom, int iito, double **f, double **va, Tally &);
+  template <int NEWTON>
+  void force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &);
+  template <int NEWTON, int AV>
+  void force_pass_of_stress(int iifrom, int iito, double **f, double **va, Tally &);
+  template <int NEWTON, int AV, int ART, int NF>
+  void force_pass(int iifrom, int iito, double **f, double **va, Tally &);
 };
 
 }    // namespace LAMMPS_NS

@@ -12,6 +12,7 @@
 #include "physics/kernel.h"
 #include "physics/material.h"
 #include "physics/scheme.h"
+#include "physics/state_update.h"
 
 #include <vector>
 
@@ -20,6 +21,7 @@ namespace LAMMPS_NS {
 struct SSPHModel {
   ssph::Scheme scheme;
   ssph::Plan plan;
+  ssph::AtomUpdater update = nullptr;    // one atom's state update, compiled for the scheme
   int dim = 3;
   std::vector<ssph::Material> materials;
   std::vector<int> type2mat;    // per atom type: index in materials, -1 = NULL
@@ -36,7 +38,10 @@ struct SSPHModel {
   {
     return type2mat[type] < 0 ? nullptr : &materials[type2mat[type]];
   }
-  const ssph::CubicSpline &kernel_of(int itype, int jtype) const { return kernel[itype * ntp1 + jtype]; }
+  const ssph::CubicSpline &kernel_of(int itype, int jtype) const
+  {
+    return kernel[itype * ntp1 + jtype];
+  }
   double inv_wdp_of(int itype, int jtype) const { return inv_wdp[itype * ntp1 + jtype]; }
 };
 

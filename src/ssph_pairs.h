@@ -45,8 +45,8 @@ struct SSPHPairs {
   // neighbour is written and kept only when inside, so that the loop has no
   // branch to mispredict.
   template <int STRIDE>
-  int gather(const NeighList *list, int i, const int *type, const double *cut, bool uniform, const double *xi,
-             const double *pos)
+  int gather(const NeighList *list, int i, const int *type, const double *cut, bool uniform,
+             const double *xi, const double *pos)
   {
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
@@ -94,9 +94,9 @@ struct SSPHPairs {
 // The same at two configurations in one walk of the list (correction angular:
 // the midpoint for the gradient and the end x(n+1) for the moment matrix).
 template <int S1, int S2>
-void gather_pairs_twice(const NeighList *list, int i, const int *type, const double *cut, bool uniform,
-                        const double *xi1, const double *pos1, SSPHPairs &p1, int &n1, const double *xi2,
-                        const double *pos2, SSPHPairs &p2, int &n2)
+void gather_pairs_twice(const NeighList *list, int i, const int *type, const double *cut,
+                        bool uniform, const double *xi1, const double *pos1, SSPHPairs &p1, int &n1,
+                        const double *xi2, const double *pos2, SSPHPairs &p2, int &n2)
 {
   const int *jlist = list->firstneigh[i];
   const int jnum = list->numneigh[i];

@@ -19,15 +19,24 @@ namespace LAMMPS_NS {
 class SSPHPerAtom {
  public:
   enum : int {
-    KEEP = 1,                  // belongs to the atom: copied on sort/delete, reset for a new atom
-    EXCHANGE = 2 | KEEP,       // migrates with the atom to another rank
-    RESTART = 4,               // in the restart record (restart arrays must also be EXCHANGE)
-    HISTORY = 8                // history of a porous EOS: leaves the records that pass omit = HISTORY
+    KEEP = 1,               // belongs to the atom: copied on sort/delete, reset for a new atom
+    EXCHANGE = 2 | KEEP,    // migrates with the atom to another rank
+    RESTART = 4,            // in the restart record (restart arrays must also be EXCHANGE)
+    HISTORY = 8             // history of a porous EOS: leaves the records that pass omit = HISTORY
   };
 
-  void add(double *&v, const std::string &name, int flags, double init = 0.0) { push(&v, nullptr, nullptr, 1, name, flags, init); }
-  void add(double **&a, int cols, const std::string &name, int flags, double init = 0.0) { push(nullptr, &a, nullptr, cols, name, flags, init); }
-  void add(int *&v, const std::string &name, int flags, int init = 0) { push(nullptr, nullptr, &v, 1, name, flags, init); }
+  void add(double *&v, const std::string &name, int flags, double init = 0.0)
+  {
+    push(&v, nullptr, nullptr, 1, name, flags, init);
+  }
+  void add(double **&a, int cols, const std::string &name, int flags, double init = 0.0)
+  {
+    push(nullptr, &a, nullptr, cols, name, flags, init);
+  }
+  void add(int *&v, const std::string &name, int flags, int init = 0)
+  {
+    push(nullptr, nullptr, &v, 1, name, flags, init);
+  }
 
   // An array only some scenes use (the artificial stress) is switched off at
   // init when the scene has no use for it: it holds no memory and is skipped.
@@ -36,8 +45,10 @@ class SSPHPerAtom {
     for (auto &f : fields)
       if (f.name == name && f.on != on) {
         f.on = on;
-        if (!on) destroy(memory, f);
-        else grow(memory, f, 0, nsize);
+        if (!on)
+          destroy(memory, f);
+        else
+          grow(memory, f, 0, nsize);
       }
   }
 
@@ -55,10 +66,12 @@ class SSPHPerAtom {
   {
     for (const auto &f : fields)
       if (f.on && (f.flags & KEEP)) {
-        if (f.dvec) (*f.dvec)[j] = (*f.dvec)[i];
+        if (f.dvec)
+          (*f.dvec)[j] = (*f.dvec)[i];
         else if (f.darr)
           for (int k = 0; k < f.cols; k++) (*f.darr)[j][k] = (*f.darr)[i][k];
-        else (*f.ivec)[j] = (*f.ivec)[i];
+        else
+          (*f.ivec)[j] = (*f.ivec)[i];
       }
   }
   // a new atom: what belongs to it takes its initial value
@@ -81,10 +94,12 @@ class SSPHPerAtom {
     int m = 0;
     for (const auto &f : fields)
       if (in(f, flag, omit)) {
-        if (f.dvec) buf[m++] = (*f.dvec)[i];
+        if (f.dvec)
+          buf[m++] = (*f.dvec)[i];
         else if (f.darr)
           for (int k = 0; k < f.cols; k++) buf[m++] = (*f.darr)[i][k];
-        else buf[m++] = (*f.ivec)[i];
+        else
+          buf[m++] = (*f.ivec)[i];
       }
     return m;
   }
@@ -93,10 +108,12 @@ class SSPHPerAtom {
     int m = 0;
     for (const auto &f : fields)
       if (in(f, flag, omit)) {
-        if (f.dvec) (*f.dvec)[i] = buf[m++];
+        if (f.dvec)
+          (*f.dvec)[i] = buf[m++];
         else if (f.darr)
           for (int k = 0; k < f.cols; k++) (*f.darr)[i][k] = buf[m++];
-        else (*f.ivec)[i] = static_cast<int>(buf[m++]);
+        else
+          (*f.ivec)[i] = static_cast<int>(buf[m++]);
       }
     return m;
   }
@@ -122,7 +139,8 @@ class SSPHPerAtom {
   std::vector<Field> fields;
   int nsize = 0;
 
-  void push(double **dv, double ***da, int **iv, int cols, const std::string &name, int flags, double init)
+  void push(double **dv, double ***da, int **iv, int cols, const std::string &name, int flags,
+            double init)
   {
     if (dv) *dv = nullptr;
     if (da) *da = nullptr;
@@ -137,23 +155,31 @@ class SSPHPerAtom {
   static void grow(Memory *memory, Field &f, int from, int nmax)
   {
     if (!f.on || nmax <= 0) return;
-    if (f.dvec) memory->grow(*f.dvec, nmax, f.name.c_str());
-    else if (f.darr) memory->grow(*f.darr, nmax, f.cols, f.name.c_str());
-    else memory->grow(*f.ivec, nmax, f.name.c_str());
+    if (f.dvec)
+      memory->grow(*f.dvec, nmax, f.name.c_str());
+    else if (f.darr)
+      memory->grow(*f.darr, nmax, f.cols, f.name.c_str());
+    else
+      memory->grow(*f.ivec, nmax, f.name.c_str());
     for (int i = from; i < nmax; i++) reset(f, i);
   }
   static void destroy(Memory *memory, Field &f)
   {
-    if (f.dvec) memory->destroy(*f.dvec);
-    else if (f.darr) memory->destroy(*f.darr);
-    else memory->destroy(*f.ivec);
+    if (f.dvec)
+      memory->destroy(*f.dvec);
+    else if (f.darr)
+      memory->destroy(*f.darr);
+    else
+      memory->destroy(*f.ivec);
   }
   static void reset(const Field &f, int i)
   {
-    if (f.dvec) (*f.dvec)[i] = f.init;
+    if (f.dvec)
+      (*f.dvec)[i] = f.init;
     else if (f.darr)
       for (int k = 0; k < f.cols; k++) (*f.darr)[i][k] = f.init;
-    else (*f.ivec)[i] = static_cast<int>(f.init);
+    else
+      (*f.ivec)[i] = static_cast<int>(f.init);
   }
 };
 

@@ -27,6 +27,7 @@ add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
+  SSPH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   SSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples" SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SSPH_DOC_DIR="${CMAKE_SOURCE_DIR}/doc")
 target_link_libraries(test_lammps PRIVATE ssph_lammps_test_main "${LAMMPS_BUILD_DIR}/liblammps.so" Eigen3::Eigen)
@@ -45,6 +46,7 @@ add_executable(test_mpi mpi/test_mpi.cpp golden/test_golden.cpp)
 target_include_directories(test_mpi PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_mpi PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
+  SSPH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   SSPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(test_mpi PRIVATE ssph_lammps_test_main Eigen3::Eigen "${LAMMPS_BUILD_DIR}/liblammps.so")
 set_target_properties(test_mpi PROPERTIES BUILD_RPATH "${LAMMPS_BUILD_DIR}")

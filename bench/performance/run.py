@@ -87,6 +87,10 @@ def parse(text):
         for m in re.finditer(rf"^{key}\s*\|\s*([0-9.eE+-]+)", text, re.M):
             pass
         out[key.lower()] = float(m.group(1)) if m else None
+    # the pair style's work of a step: pair ssph computes the forces, fix ssph (its pre_force,
+    # LAMMPS's "Modify") the gradient pass and the state update; SMD's integration fixes likewise
+    if out["pair"] is not None and out["modify"] is not None:
+        out["pair"] += out["modify"]
     m = re.findall(r"Total # of neighbors = (\d+)", text)
     out["neighbors"] = int(m[-1]) if m else None
     m = re.findall(r"Neighbor list builds = (\d+)", text)
@@ -228,7 +232,9 @@ def write_doc(path, res, variants, info):
              "two spheres of radius 1 m on an fcc lattice, head-on at 2 x 10 m/s, h = 1.3 x the neighbour "
              "distance, skin 0.2 h, fixed step 0.25 h / (100 m/s); the paper's full model is the Sirono ice of "
              "Schaefer, Speith & Kley (2007) with `fix ssph/vonmises form benz`, `viscosity switched` and "
-             f"`correction rates`; {info['steps']} steps (fine: 50). Regenerate with "
+             f"`correction rates`; {info['steps']} steps (fine: 50). *pair s* is the style's work of the steps: "
+             "LAMMPS's Pair and Modify timers (pair ssph's force pass and fix ssph's pre_force with the "
+             "gradient pass and the state update; SMD's pair and its integration fix). Regenerate with "
              "`bench/performance/run.py` (about 15 minutes).\n")
     L.append("## Against smd/ulsph, one rank\n")
     L.append("Same particles, support 2h, skin, step and steps. smd/ulsph: `*DENSITY_CONTINUITY "

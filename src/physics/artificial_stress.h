@@ -17,7 +17,8 @@
 
 namespace ssph {
 
-inline Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d &sigma, double rho, double eps, int dim)
+inline Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d &sigma, double rho, double eps,
+                                         int dim)
 {
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
   const double k = -eps / (rho * rho);

@@ -45,8 +45,10 @@ inline CorrectionResult correction_tensor(const Eigen::Matrix3d &B, int dim, dou
   CorrectionResult res{Eigen::Matrix3d::Identity(), false};
   if (!(limit > 1.0)) return res;
   if (!eigenvalues_above(B, 1.0 / limit, dim) || !eigenvalues_below(B, limit, dim)) return res;
-  if (dim == 2) res.C.topLeftCorner<2, 2>() = B.topLeftCorner<2, 2>().inverse();
-  else res.C = B.inverse();    // cofactor inverse: accurate also for degenerate eigenvalues
+  if (dim == 2)
+    res.C.topLeftCorner<2, 2>() = B.topLeftCorner<2, 2>().inverse();
+  else
+    res.C = B.inverse();    // cofactor inverse: accurate also for degenerate eigenvalues
   res.corrected = true;
   return res;
 }
@@ -73,9 +75,10 @@ inline CorrectionResult correction_tensor(const Eigen::Matrix3d &B, int dim, dou
 // Where every eigenvalue is at or above the floor both are the corrected
 // gradient of the paper, Q = I, R = B^-1.
 struct TorqueFreeCorrection {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();    // B^-1 where every eigenvalue is above the floor
+  Eigen::Matrix3d R =
+      Eigen::Matrix3d::Identity();    // B^-1 where every eigenvalue is above the floor
   Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();    // I, or the tapered projection (torque-free)
-  double rank = 0.0;                                  // sum psi_k: dim above the floor, 0 without neighbours
+  double rank = 0.0;    // sum psi_k: dim above the floor, 0 without neighbours
 };
 
 // psi: 0 up to lambda_f/2, 1 from lambda_f = floor on, smoothstep between
@@ -114,14 +117,19 @@ inline TorqueFreeCorrection torque_free_correction(const Eigen::Matrix3d &B, int
 {
   TorqueFreeCorrection r;
   const double floor = 1.0 / limit;
-  if (eigenvalues_above(B, floor, dim)) {    // the interior: the full inverse, no eigenvectors needed
-    if (dim == 2) r.R.topLeftCorner<2, 2>() = B.topLeftCorner<2, 2>().inverse();
-    else r.R = B.inverse();    // cofactor inverse: exact to round-off, also for degenerate eigenvalues
+  if (eigenvalues_above(B, floor,
+                        dim)) {    // the interior: the full inverse, no eigenvectors needed
+    if (dim == 2)
+      r.R.topLeftCorner<2, 2>() = B.topLeftCorner<2, 2>().inverse();
+    else
+      r.R = B.inverse();    // cofactor inverse: exact to round-off, also for degenerate eigenvalues
     r.rank = dim;
     return r;
   }
-  if (dim == 2) tapered_correction<2>(B.topLeftCorner<2, 2>(), floor, torque_free, r);
-  else tapered_correction<3>(B, floor, torque_free, r);
+  if (dim == 2)
+    tapered_correction<2>(B.topLeftCorner<2, 2>(), floor, torque_free, r);
+  else
+    tapered_correction<3>(B, floor, torque_free, r);
   return r;
 }
 

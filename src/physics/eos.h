@@ -36,7 +36,10 @@ class Eos {
   // Per-atom quantities of the model, its history first, by name (for
   // compute ssph/atom), and their values at rho with history `state`.
   virtual std::vector<std::string> output_names() const { return {"rho0p"}; }
-  virtual double output(int k, double /*rho*/, const double * /*state*/) const { return k == 0 ? rho0() : 0.0; }
+  virtual double output(int k, double /*rho*/, const double * /*state*/) const
+  {
+    return k == 0 ? rho0() : 0.0;
+  }
   // reference (stress-free) density of the initial state
   virtual double rho0() const = 0;
   // Irreversible process of the last evaluation (from its history): NONE for
@@ -50,7 +53,10 @@ class Eos {
   // Bulk sound speed for the time step, given the speed c of evaluate(): the
   // fastest waves the particle can carry from this state (a porous EOS on its
   // compaction branch carries unloading waves at the elastic speed).
-  virtual double signal_speed(double /*rho*/, const double * /*state*/, double c) const { return c; }
+  virtual double signal_speed(double /*rho*/, const double * /*state*/, double c) const
+  {
+    return c;
+  }
 };
 
 // Irreversible work per unit mass of a step of the EOS from (rho_o, p_o,
@@ -58,7 +64,8 @@ class Eos {
 // the trapezoid of p/rho^2 over the density change (the pressure forces do
 // this work in the discrete scheme to second order), less the change of the
 // stored energy u(rho, history).
-inline double irreversible_work(double rho_o, double p_o, double u_o, double rho_n, double p_n, double u_n)
+inline double irreversible_work(double rho_o, double p_o, double u_o, double rho_n, double p_n,
+                                double u_n)
 {
   return 0.5 * (p_o / (rho_o * rho_o) + p_n / (rho_n * rho_n)) * (rho_n - rho_o) - (u_n - u_o);
 }
@@ -85,7 +92,10 @@ class LinearEos final : public Eos {
 
 class MurnaghanEos final : public Eos {
  public:
-  MurnaghanEos(double rho0, double K0, double n) : rho0_(rho0), K0_(K0), n_(n), pow_n_(n), pow_n1_(n - 1.0) {}
+  MurnaghanEos(double rho0, double K0, double n) :
+      rho0_(rho0), K0_(K0), n_(n), pow_n_(n), pow_n1_(n - 1.0)
+  {
+  }
   void evaluate(double rho, double *, double &p, double &c) const override
   {
     const double phi = rho / rho0_;

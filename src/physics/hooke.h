@@ -4,8 +4,9 @@
 // Sign: for a rigid rotation v = W x, L = R = W and S(t) = Q S0 Q^T with
 // dQ/dt = W Q, so dS/dt = W S - S W.  The paper's eq. (6) index order reads
 // S R - R S, which would rotate the stress against the body (the
-// rigid-rotation derivation above fixes the sign; unittest Hooke.*).  In 2D (LAMMPS dimension 2) this is plane strain: the
-// trace is taken over all three (zero-rate) axes, so S_zz != 0 in general.
+// rigid-rotation derivation above fixes the sign; unittest Hooke.*).  In 2D
+// (LAMMPS dimension 2) this is plane strain: the trace is taken over all
+// three (zero-rate) axes, so S_zz != 0 in general.
 #pragma once
 
 #include <Eigen/Dense>
@@ -29,7 +30,8 @@ inline Eigen::Matrix3d jaumann_stress_update(const Eigen::Matrix3d &L, const Eig
   return Q * (S + halfH) * Q.transpose() + halfH;
 }
 
-inline Eigen::Matrix3d jaumann_stress_rate(const Eigen::Matrix3d &L, const Eigen::Matrix3d &S, double mu)
+inline Eigen::Matrix3d jaumann_stress_rate(const Eigen::Matrix3d &L, const Eigen::Matrix3d &S,
+                                           double mu)
 {
   const Eigen::Matrix3d eps = 0.5 * (L + L.transpose());
   const Eigen::Matrix3d R = 0.5 * (L - L.transpose());

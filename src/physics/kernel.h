@@ -13,7 +13,9 @@ namespace ssph {
 class CubicSpline {
  public:
   // d = spatial dimension (1, 2 or 3); h = smoothing length (> 0).
-  CubicSpline(int d, double h) : dim_(d), h_(h), inv_h_(1.0 / h), norm_(sigma(d) / std::pow(h, d)) {}
+  CubicSpline(int d, double h) : dim_(d), h_(h), inv_h_(1.0 / h), norm_(sigma(d) / std::pow(h, d))
+  {
+  }
 
   static double sigma(int d)
   {

@@ -34,22 +34,22 @@ namespace ssph {
 
 struct MaterialSpec {
   std::string name;
-  int line = 0;                                  // line of "material <name>"
-  std::map<std::string, std::string> values;     // key -> value text
-  std::map<std::string, int> lines;              // key -> line number
+  int line = 0;                                 // line of "material <name>"
+  std::map<std::string, std::string> values;    // key -> value text
+  std::map<std::string, int> lines;             // key -> line number
 };
 
 struct MaterialFile {
-  std::string units;                             // from the UNITS: tag
+  std::string units;    // from the UNITS: tag
   std::map<std::string, MaterialSpec> materials;
 };
 
 struct Material {
   std::string name;
   double rho0 = 0.0;
-  double mu = 0.0;            // constant shear modulus; 0 = no deviatoric stress
-  double shear_ratio = 0.0;   // or mu = shear_ratio * K(rho)
-  double yield = 0.0;         // constant von Mises yield stress (0 = none)
+  double mu = 0.0;             // constant shear modulus; 0 = no deviatoric stress
+  double shear_ratio = 0.0;    // or mu = shear_ratio * K(rho)
+  double yield = 0.0;          // constant von Mises yield stress (0 = none)
   double av_alpha = 1.0;
   double av_beta = 0.0;
   std::shared_ptr<const Eos> eos;
@@ -81,9 +81,11 @@ struct Material {
 struct ElasticEnergy {
   double bulk, shear;
 };
-inline ElasticEnergy elastic_energy(const Material &mat, double m, double rho, const double *state, const double *S)
+inline ElasticEnergy elastic_energy(const Material &mat, double m, double rho, const double *state,
+                                    const double *S)
 {
-  return {m * mat.eos->specific_energy(rho, state), m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S))};
+  return {m * mat.eos->specific_energy(rho, state),
+          m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S))};
 }
 
 class MaterialError : public std::runtime_error {

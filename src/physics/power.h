@@ -1,7 +1,7 @@
 // x^e for an exponent fixed by a material: by repeated squaring when e is a
 // whole number in 0..32 (the porous ice's 4, 5 and 6, and 3 and 2 in the
-// roots of its EOS), std::pow otherwise.  A few ulp from std::pow, several
-// times faster; the EOS evaluates about ten powers per particle and step.
+// roots of its EOS), std::pow otherwise.  A few ulp from std::pow and cheaper
+// than it: the EOS evaluates about ten powers per particle and step.
 #pragma once
 
 #include <cmath>
@@ -10,7 +10,10 @@ namespace ssph {
 
 class Power {
  public:
-  explicit Power(double e) : e_(e), n_(e >= 0.0 && e <= 32.0 && e == std::floor(e) ? static_cast<int>(e) : -1) {}
+  explicit Power(double e) :
+      e_(e), n_(e >= 0.0 && e <= 32.0 && e == std::floor(e) ? static_cast<int>(e) : -1)
+  {
+  }
   double exponent() const { return e_; }
   double operator()(double x) const
   {

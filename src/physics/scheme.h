@@ -27,19 +27,20 @@ struct Scheme {
 //   G  = sum_j m_j (w_j - w_i) (x) grad_i W_ij      columns 0..8 (row-major)
 //   B  = sum_j m_j (x_j - x_i) (x) grad_i W_ij      9..14 (xx yy zz xy xz yz)
 // and the neighbours within the support in an array of their own (beside the
-// sums' vector stores a count in their row would wait for them); with correction angular, in one row of the moments (a loop of its own
-// over the pairs of the force configuration: an array of its own):
+// sums' vector stores a count in their row would wait for them); with
+// correction angular, in one row of the moments (a loop of its own over the
+// pairs of the force configuration: an array of its own):
 //   Bf = B at the force configuration x(n+1)        0..5
 //   Ba = Bf with the artificial stress's weights    6..11 (with the artificial stress)
 // SUM_DIV sums only tr G (in column 0): a fluid scene needs the divergence alone.
 struct Plan {
   enum Sums { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } sums = SUM_GB;
   enum Column { G = 0, B = 9, WIDTH = 16, BF = 0, BA = 6 };
-  bool strength = true;       // a material of the scene has a shear modulus
-  bool artificial = false;    // artificial stress on
-  bool art_moments = false;   // the artificial stress's own moment matrix Ba (angular)
-  bool viscosity = true;      // the force pass reads the neighbours' rho and cs
-  int force_components = 9;   // force stress per atom: 1 (p I), 6 (symmetric), 9
+  bool strength = true;        // a material of the scene has a shear modulus
+  bool artificial = false;     // artificial stress on
+  bool art_moments = false;    // the artificial stress's own moment matrix Ba (angular)
+  bool viscosity = true;       // the force pass reads the neighbours' rho and cs
+  int force_components = 9;    // force stress per atom: 1 (p I), 6 (symmetric), 9
 
   // values per row of the moments (0: none); of the sums, those the pass sums
   int moments() const { return sums == SUM_GBF ? (art_moments ? 12 : 6) : 0; }
@@ -52,17 +53,24 @@ inline Plan make_plan(const Scheme &s, bool strength)
 {
   Plan p;
   p.strength = strength;
-  if (!strength) p.sums = Plan::SUM_DIV;
-  else if (s.correction == Correction::OFF) p.sums = Plan::SUM_G;
-  else if (s.correction == Correction::ANGULAR) p.sums = Plan::SUM_GBF;
-  else p.sums = Plan::SUM_GB;
+  if (!strength)
+    p.sums = Plan::SUM_DIV;
+  else if (s.correction == Correction::OFF)
+    p.sums = Plan::SUM_G;
+  else if (s.correction == Correction::ANGULAR)
+    p.sums = Plan::SUM_GBF;
+  else
+    p.sums = Plan::SUM_GB;
   p.artificial = s.as_eps > 0.0;
   p.art_moments = p.artificial && p.sums == Plan::SUM_GBF;
   p.viscosity = s.viscosity != ViscosityMode::OFF;
   // the force stress is p I without strength, symmetric unless a correction acts on it
-  if (!strength) p.force_components = 1;
-  else if (s.correction == Correction::OFF || s.correction == Correction::RATES) p.force_components = 6;
-  else p.force_components = 9;
+  if (!strength)
+    p.force_components = 1;
+  else if (s.correction == Correction::OFF || s.correction == Correction::RATES)
+    p.force_components = 6;
+  else
+    p.force_components = 9;
   if (p.artificial) p.force_components = 9;
   return p;
 }

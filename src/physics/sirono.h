@@ -21,8 +21,9 @@
 // Sigma(rho): fully compacted matter follows the solid's elastic line (bulk
 // modulus K(rho_s)), continuous with Sigma where the root reaches rho_s, and
 // is not compressed further at the porous strength.  (The paper's ice never
-// gets there: Sigma(rho_s) = 6e8 Pa; a weak agglomerate, Sigma0 -> 0, does.)  rho_c(rho0') is where p_el meets Sigma; it need not
-// be computed: the branch test p_el > Sigma is the same condition.
+// gets there: Sigma(rho_s) = 6e8 Pa; a weak agglomerate, Sigma0 -> 0, does.)
+// rho_c(rho0') is where p_el meets Sigma; it need not be computed: the
+// branch test p_el > Sigma is the same condition.
 //
 // The roots: with c = K0/rho0^g, K(x)(rho/x - 1) = c x^(g-1) (rho - x).
 //   compaction (x < rho): c x^(g-1)(rho - x) rises from 0 at x = 0 to its
@@ -45,18 +46,18 @@ namespace ssph {
 enum class SironoBranch { ELASTIC = 0, COMPACTING = 1, TENSILE = 2 };
 
 struct SironoParams {
-  double rho0;      // initial (porous) density
-  double K0, g;     // bulk modulus law
-  double Sigma0, a; // compressive strength law
-  double T0, b;     // tensile strength law
-  double rho_s;     // density of the solid matrix (upper bound of rho0')
+  double rho0;         // initial (porous) density
+  double K0, g;        // bulk modulus law
+  double Sigma0, a;    // compressive strength law
+  double T0, b;        // tensile strength law
+  double rho_s;        // density of the solid matrix (upper bound of rho0')
 };
 
 class SironoEos final : public Eos {
  public:
   explicit SironoEos(const SironoParams &q) :
-      q_(q), c_(q.K0 / std::pow(q.rho0, q.g)), pow_g_(q.g), pow_a_(q.a), pow_b_(q.b), pow_g1_(q.g - 1.0),
-      pow_g2_(q.g - 2.0)
+      q_(q), c_(q.K0 / std::pow(q.rho0, q.g)), pow_g_(q.g), pow_a_(q.a), pow_b_(q.b),
+      pow_g1_(q.g - 1.0), pow_g2_(q.g - 2.0)
   {
   }
 
@@ -110,7 +111,10 @@ class SironoEos final : public Eos {
 
   double bulk_modulus(double rho) const override { return K(rho); }
   double rho0() const override { return q_.rho0; }
-  Process process(const double *state) const override { return static_cast<Process>(static_cast<int>(state[1])); }
+  Process process(const double *state) const override
+  {
+    return static_cast<Process>(static_cast<int>(state[1]));
+  }
   bool dissipative() const override { return true; }
   bool has_history() const override { return true; }
   // unloading runs along the elastic line of rho0': sqrt(K(rho0')/rho0')
@@ -119,17 +123,27 @@ class SironoEos final : public Eos {
     return std::max(c, std::sqrt(K(state[0]) / state[0]));
   }
   // the paper's von Mises yield stress of the porous material, Y = sqrt(2 Sigma T / 3)
-  double yield_strength(double rho) const override { return std::sqrt(2.0 * T(rho) * Sigma(rho) / 3.0); }
+  double yield_strength(double rho) const override
+  {
+    return std::sqrt(2.0 * T(rho) * Sigma(rho) / 3.0);
+  }
   // history (rho0', branch: 0 elastic, 1 compacting, 2 tensile yield), then
   // the strengths at rho
-  std::vector<std::string> output_names() const override { return {"rho0p", "branch", "sigma", "tensile"}; }
+  std::vector<std::string> output_names() const override
+  {
+    return {"rho0p", "branch", "sigma", "tensile"};
+  }
   double output(int k, double rho, const double *state) const override
   {
     switch (k) {
-      case 0: return state[0];
-      case 1: return state[1];
-      case 2: return Sigma(rho);
-      case 3: return T(rho);
+      case 0:
+        return state[0];
+      case 1:
+        return state[1];
+      case 2:
+        return Sigma(rho);
+      case 3:
+        return T(rho);
     }
     return 0.0;
   }
@@ -146,7 +160,8 @@ class SironoEos final : public Eos {
  private:
   SironoParams q_;
   double c_;    // K0 / rho0^g
-  Power pow_g_, pow_a_, pow_b_, pow_g1_, pow_g2_;    // phi^g, phi^a, phi^b; x^(g-1), x^(g-2) of the roots
+  Power pow_g_, pow_a_, pow_b_, pow_g1_,
+      pow_g2_;    // phi^g, phi^a, phi^b; x^(g-1), x^(g-2) of the roots
 
   // Root of K(x)(rho/x - 1) = target on [lo, hi], where the left side is
   // monotone and changes sign relative to target.  Newton steps kept inside
@@ -154,7 +169,9 @@ class SironoEos final : public Eos {
   // bracket of 1e-14 (at most 100 steps, typically 4-6).
   double root(double rho, double target, double lo, double hi) const
   {
-    auto f = [&](double x) { return c_ * pow_g1_(x) * (rho - x) - target; };
+    auto f = [&](double x) {
+      return c_ * pow_g1_(x) * (rho - x) - target;
+    };
     double flo = f(lo), fhi = f(hi);
     if (flo == 0.0) return lo;
     if (fhi == 0.0) return hi;

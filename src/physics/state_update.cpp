@@ -11,42 +11,44 @@ namespace ssph {
 
 namespace {
 
-using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
-void invalidate(AtomUpdate &out, const char *what, double value)
-{
-  if (out.invalid) return;
-  out.invalid = what;
-  out.invalid_value = value;
-}
+  void invalidate(AtomUpdate &out, const char *what, double value)
+  {
+    if (out.invalid) return;
+    out.invalid = what;
+    out.invalid_value = value;
+  }
 
-// the artificial stress of sigma and its force form: R itself, or P R P K of
-// the artificial forces' own moment matrix Ma (angular), scaled to a mean
-// eigenvalue of one, which makes those forces torque-free as well
-void artificial(const Scheme &scheme, const Plan &plan, int dim, const Eigen::Matrix3d &sigma, double rho,
-                const double *moments, AtomUpdate &out)
-{
-  const Eigen::Matrix3d Ri = artificial_stress(sigma, rho, scheme.as_eps, dim);
-  sym_to6(Ri, out.R);
-  Eigen::Map<RowMajor3> Rf(out.Rf);
-  if (!plan.art_moments) {    // (in a fluid scene R is isotropic: central forces, no torque)
-    Rf = Ri;
-    return;
+  // the artificial stress of sigma and its force form: R itself, or P R P K of
+  // the artificial forces' own moment matrix Ma (angular), scaled to a mean
+  // eigenvalue of one, which makes those forces torque-free as well
+  void artificial(const Scheme &scheme, const Plan &plan, int dim, const Eigen::Matrix3d &sigma,
+                  double rho, const double *moments, AtomUpdate &out)
+  {
+    const Eigen::Matrix3d Ri = artificial_stress(sigma, rho, scheme.as_eps, dim);
+    sym_to6(Ri, out.R);
+    Eigen::Map<RowMajor3> Rf(out.Rf);
+    if (!plan.art_moments) {    // (in a fluid scene R is isotropic: central forces, no torque)
+      Rf = Ri;
+      return;
+    }
+    const Eigen::Matrix3d Ma = sym_from6(moments + Plan::BA);
+    const double mean = Ma.trace() / dim;
+    if (mean > 0.0) {
+      const auto t = torque_free_correction(Ma / mean, dim, scheme.correction_limit);
+      Rf = t.Q * Ri * t.R;
+    } else {
+      Rf.setZero();    // no neighbour within reach of the artificial forces
+    }
   }
-  const Eigen::Matrix3d Ma = sym_from6(moments + Plan::BA);
-  const double mean = Ma.trace() / dim;
-  if (mean > 0.0) {
-    const auto t = torque_free_correction(Ma / mean, dim, scheme.correction_limit);
-    Rf = t.Q * Ri * t.R;
-  } else {
-    Rf.setZero();    // no neighbour within reach of the artificial forces
-  }
-}
 
 }    // namespace
 
-void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
-                 AtomUpdate &out)
+// the update compiled for the scheme's correction and artificial stress (update_for)
+template <Correction C, bool ART>
+void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
+               AtomUpdate &out)
 {
   const Material &mat = *in.mat;
   const Eos &eos = *mat.eos;
@@ -80,8 +82,8 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
   if (dissipates) {    // irreversible work of the step: compaction or tensile yield
     const auto process = eos.process(in.eos);
     if (process != Eos::NONE) {
-      const double w =
-          in.mass * irreversible_work(r_sum, in.pressure, u_old, r, p, eos.specific_energy(r, in.eos));
+      const double w = in.mass *
+          irreversible_work(r_sum, in.pressure, u_old, r, p, eos.specific_energy(r, in.eos));
       (process == Eos::COMPACTION ? out.w_compaction : out.w_tensile) = w;
     }
   }
@@ -91,21 +93,22 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
   // the deviatoric rates: rates corrects them all or nothing (the paper),
   // consistent and angular with the operator (Q, R) of their force
   const bool strength = mat.has_strength();
-  const bool consistent_force = strength && (scheme.correction == Correction::CONSISTENT ||
-                                             scheme.correction == Correction::ANGULAR);
+  const bool consistent_force = strength &&
+      (C == Correction::CONSISTENT || C == Correction::ANGULAR);
   const Eigen::Matrix3d Sold = sym_from6(in.S);
   TorqueFreeCorrection op;
   out.crank = 0.0;
   Eigen::Matrix3d L = Gm;
-  if (strength && scheme.correction == Correction::RATES) {
-    const auto res = correction_tensor(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit);
+  if (strength && C == Correction::RATES) {
+    const auto res =
+        correction_tensor(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit);
     if (res.corrected) {
       L = Gm * res.C;
       out.crank = dim;
     }
   } else if (consistent_force) {
     op = torque_free_correction(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit,
-                                scheme.correction == Correction::ANGULAR);
+                                C == Correction::ANGULAR);
     L = op.Q * Gm * op.R;
     out.crank = op.rank;
   }
@@ -120,8 +123,9 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
     if (in.plastic) wplastic = in.plastic->plastic_return(in.index, out.S, in.S, {r, p, mu, &mat});
     Snew = sym_from6(out.S);
     const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() * 0.5 * (1.0 / r_sum + 1.0 / r);
-    out.w_stress_rate = in.mass * (mat.specific_shear_energy(r, Snew.squaredNorm()) -
-                                   mat.specific_shear_energy(r_sum, Sold.squaredNorm()) - power * dt) +
+    out.w_stress_rate = in.mass *
+            (mat.specific_shear_energy(r, Snew.squaredNorm()) -
+             mat.specific_shear_energy(r_sum, Sold.squaredNorm()) - power * dt) +
         wplastic;
     dS = (Snew - Sold) / dt;
   } else if (strength) {
@@ -148,8 +152,9 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
   // angular takes (Q, R) of the force configuration (no torque)
   const Eigen::Matrix3d pI = p * Eigen::Matrix3d::Identity();
   Eigen::Map<RowMajor3> F(out.F);
-  if (strength && scheme.correction == Correction::ANGULAR) {
-    const auto t = torque_free_correction(sym_from6(in.moments + Plan::BF) / r_sum, dim, scheme.correction_limit);
+  if (strength && C == Correction::ANGULAR) {
+    const auto t = torque_free_correction(sym_from6(in.moments + Plan::BF) / r_sum, dim,
+                                          scheme.correction_limit);
     F = (t.Q * Snew * t.R - pI) / (r * r);
   } else if (consistent_force) {
     F = (op.Q * Snew * op.R - pI) / (r * r);
@@ -158,7 +163,25 @@ void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, con
   }
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
   out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * div);
-  if (plan.artificial) artificial(scheme, plan, dim, Snew - pI, r, in.moments, out);
+  if (ART) artificial(scheme, plan, dim, Snew - pI, r, in.moments, out);
+}
+
+namespace {
+template <bool ART> AtomUpdater for_correction(Correction c)
+{
+  switch (c) {
+    case Correction::OFF: return &update_as<Correction::OFF, ART>;
+    case Correction::RATES: return &update_as<Correction::RATES, ART>;
+    case Correction::CONSISTENT: return &update_as<Correction::CONSISTENT, ART>;
+    default: return &update_as<Correction::ANGULAR, ART>;
+  }
+}
+}    // namespace
+
+AtomUpdater update_for(const Scheme &scheme, const Plan &plan)
+{
+  return plan.artificial ? for_correction<true>(scheme.correction)
+                         : for_correction<false>(scheme.correction);
 }
 
 }    // namespace ssph

@@ -48,13 +48,13 @@ struct AtomStep {
   const Material *mat;
   double mass;
   const double *sums;
-  const double *moments;    // nullptr unless the plan sums moments
-  double rho;         // density the sums were taken with
-  double pressure;    // pressure of the last step (the trapezoid of the irreversible work)
-  const double *S;    // deviatoric stress, xx yy zz xy xz yz
-  double *eos;        // history of the EOS: updated in place
+  const double *moments;       // nullptr unless the plan sums moments
+  double rho;                  // density the sums were taken with
+  double pressure;             // pressure of the last step (the trapezoid of the irreversible work)
+  const double *S;             // deviatoric stress, xx yy zz xy xz yz
+  double *eos;                 // history of the EOS: updated in place
   PlasticityModel *plastic;    // nullptr: elastic
-  int index;                 // the atom, as the plasticity model knows it
+  int index;                   // the atom, as the plasticity model knows it
 };
 
 // what the update gives; invalid names the first non-finite (or non-positive
@@ -62,15 +62,24 @@ struct AtomStep {
 struct AtomUpdate {
   double rho, drho, p, cs, cl, crank, power, strain_rate;
   double S[6], dS[6];
-  double F[9];             // force stress, row-major
-  double R[6], Rf[9];      // artificial stress (symmetric) and its force form (only with it)
+  double F[9];           // force stress, row-major
+  double R[6], Rf[9];    // artificial stress (symmetric) and its force form (only with it)
   double w_compaction, w_tensile, w_stress_rate;
   const char *invalid;
   double invalid_value;
 };
 
-// dt = 0: the rates of the state as it is (the set-up of a run), nothing advanced
-void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
-                 AtomUpdate &out);
+// The update of one atom over dt (dt = 0: the rates of the state as it is, the
+// set-up of a run; nothing advanced), compiled for a scheme's correction and
+// artificial stress: update_for chooses it once, at init.
+using AtomUpdater = void (*)(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
+                             AtomUpdate &out);
+AtomUpdater update_for(const Scheme &scheme, const Plan &plan);
+
+inline void update_atom(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
+                        AtomUpdate &out)
+{
+  update_for(scheme, plan)(scheme, plan, dim, dt, in, out);
+}
 
 }    // namespace ssph

@@ -14,13 +14,14 @@ namespace ssph {
 enum class ViscosityMode { OFF, STANDARD, SWITCHED };
 
 // vdotx = v_ij . x_ij, r2 = |x_ij|^2.  Returns Pi_ij (>= 0 for approach).
-inline double monaghan_pi(ViscosityMode mode, double vdotx, double r2, double h, double c, double rho,
-                          double alpha, double beta)
+inline double monaghan_pi(ViscosityMode mode, double vdotx, double r2, double h, double c,
+                          double rho, double alpha, double beta)
 {
   if (mode == ViscosityMode::OFF) return 0.0;
   // approach speed > c  <=>  vdotx < 0 and vdotx^2 > c^2 r2: one test, rarely true, so
   // the one branch is predicted (the sign of vdotx alone is not: half the pairs approach)
-  if (mode == ViscosityMode::SWITCHED && !((vdotx < 0.0) & (vdotx * vdotx > c * c * r2))) return 0.0;
+  if (mode == ViscosityMode::SWITCHED && !((vdotx < 0.0) & (vdotx * vdotx > c * c * r2)))
+    return 0.0;
   // a receding pair (STANDARD) gets mu = 0 and Pi = 0 without a branch
   const double mu = h * std::min(vdotx, 0.0) / (r2 + 0.01 * h * h);
   return (-alpha * c * mu + beta * mu * mu) / rho;

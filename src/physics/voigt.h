@@ -14,8 +14,12 @@ inline Eigen::Matrix3d sym_from6(const double *v)
 
 inline void sym_to6(const Eigen::Matrix3d &m, double *v)
 {
-  v[0] = m(0, 0); v[1] = m(1, 1); v[2] = m(2, 2);
-  v[3] = m(0, 1); v[4] = m(0, 2); v[5] = m(1, 2);
+  v[0] = m(0, 0);
+  v[1] = m(1, 1);
+  v[2] = m(2, 2);
+  v[3] = m(0, 1);
+  v[4] = m(0, 2);
+  v[5] = m(1, 2);
 }
 
 // J2 = 1/2 S:S of a symmetric tensor in six values

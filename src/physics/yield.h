@@ -49,15 +49,16 @@ struct PlasticReturn {
 // The von Mises return of the trial stress S_trial of a step that started at
 // S_old: yield stress Y (< 0: no yield limit, the step stays elastic), shear
 // modulus mu and density rho of the particle.
-inline PlasticReturn von_mises_return(VonMisesForm form, const double *S_old, const double *S_trial, double Y,
-                                      double mu, double rho)
+inline PlasticReturn von_mises_return(VonMisesForm form, const double *S_old, const double *S_trial,
+                                      double Y, double mu, double rho)
 {
   PlasticReturn r;
   if (Y < 0.0) return r;
   const double J2 = second_invariant(S_trial);
   r.factor = von_mises_factor(form, J2, Y);
   if (r.factor < 1.0)
-    r.work = (1.0 - r.factor) * (double_dot(S_old, S_trial) + r.factor * 2.0 * J2) / (4.0 * mu * rho);
+    r.work =
+        (1.0 - r.factor) * (double_dot(S_old, S_trial) + r.factor * 2.0 * J2) / (4.0 * mu * rho);
   return r;
 }
 

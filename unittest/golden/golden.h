@@ -1,7 +1,8 @@
 // Golden regression tests, in the manner of LAMMPS's unittest/force-styles:
-// small scenes run for a few tens of steps, their per-atom state (x, v, f,
-// density, stress, EOS history, plastic factor and work) and global tallies
-// compared with reference files in unittest/golden/ at about 1e-12 relative.
+// small scenes, each a file unittest/golden/<name>.scene with its input, what
+// is recorded and the tolerance, run for a few tens of steps; their per-atom
+// state (x, v, f, density, stress, EOS history, plastic factor and work) and
+// global tallies compared with the reference <name>.ref beside it.
 //
 // Each scene runs with newton on and off, straight through and as a
 // write_restart / read_restart in the middle, on the ranks of the calling
@@ -10,7 +11,8 @@
 // Regenerating the references (only on purpose; the commit says why):
 //   bash scripts/regenerate_golden.sh
 // (runs test_lammps with SSPH_GOLDEN_WRITE=1: the 1-rank, newton on, straight
-// run of each scene writes its file).  A new scene alone:
+// run of each scene writes its file).  A new scene: a new .scene file; its
+// reference alone:
 //   SSPH_GOLDEN_WRITE=1 build/unittest/test_lammps \
 //     --gtest_filter='Scenes/Golden.*/<scene>_newton_on'
 
@@ -20,9 +22,11 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,160 +35,22 @@
 
 namespace ssph_golden {
 
+// A scene of unittest/golden/<name>.scene: LAMMPS input in two sections, the
+// atoms (box, atoms, velocities: not repeated after read_restart) and the
+// styles (pair style, fixes: repeated after read_restart), and what the test
+// records and how closely, in header lines:
+//   # steps N          the run's length
+//   # tolerance T      of each column's largest reference value
+//   # columns q ...    compute ssph/atom quantities recorded per atom
+//   # globals e ...    equal-style expressions recorded
+// ${potentials} names the folder of the material files.  Its reference is
+// <name>.ref beside it.
 struct Scene {
   std::string name;
-  std::string atoms;     // box, atoms, velocities (before the styles; not repeated after read_restart)
-  std::string styles;    // pair style, fixes (repeated after read_restart)
-  std::string columns;   // compute ssph/atom quantities recorded per atom
-  std::vector<std::string> globals;    // equal-style expressions recorded
-  int nsteps;
-};
-
-inline std::string fmt(const char *f, double a)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, a);
-  return buf;
-}
-
-// The scenes.  Sizes (300-700 particles) and lengths (30-40 steps) keep the
-// runs under a second each, and short enough that the round-off of a
-// different summation order (newton, ranks, re-sorting on restart) stays far
-// below the tolerance: it grows with the dynamics' amplification, measured
-// in the tests' output.
-inline std::vector<Scene> scenes()
-{
-  std::vector<Scene> s;
-  const std::string elastic = SSPH_POTENTIALS "/elastic.ssph";
-  const std::string ice = SSPH_POTENTIALS "/ice.ssph";
-  const std::string rubber = SSPH_POTENTIALS "/rubber.ssph";
-
-  // two spheres of radius R on an fcc lattice of constant a, one lattice
-  // constant apart along x (in contact), the second offset by `offset` (y z)
-  // and the two moving at +-(vx, vy); `mass` sets rho0 = 100 per site
-  auto touching = [](double a, double R, const std::string &box, const std::string &style,
-                     const std::string &mass, const std::string &offset, double vx, double vy) {
-    return "units si\nboundary s s s\natom_style " + style + "\natom_modify map array\n"
-           "lattice fcc " + fmt("%g", a) + "\nregion box block " + box + " units box\n"
-           "create_box 2 box\n"
-           "region s1 sphere " + fmt("%.17g", -R - 0.5 * a) + " 0 0 " + fmt("%g", R) + " units box\n"
-           "region s2 sphere " + fmt("%.17g", R + 0.5 * a) + " " + offset + " " + fmt("%g", R) + " units box\n"
-           "create_atoms 1 region s1\ncreate_atoms 2 region s2\n" +
-           mass + " " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
-           "group left type 1\ngroup right type 2\n"
-           "velocity left set " + fmt("%g", vx) + " " + fmt("%g", vy) + " 0 units box\n"
-           "velocity right set " + fmt("%g", -vx) + " " + fmt("%g", 0.0 - vy) + " 0 units box\n";
-  };
-
-  // Two elastic spheres already in contact (one lattice spacing apart),
-  // oblique; per-atom masses (atom_style sphere); corrected rates (the
-  // paper's default), no viscosity, adaptive step.
-  {
-    const double a = 0.16, R = 0.4;
-    Scene c;
-    c.name = "elastic_spheres";
-    c.atoms = touching(a, R, "-1.5 1.5 -1 1 -1 1", "sphere", "set group all mass", "0.12 0.05", 15, 1);
-    c.styles = "pair_style ssph correction rates viscosity off\n"
-               "pair_coeff * * " + elastic + " ice_elastic ice_elastic h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
-               "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
-               "fix state all ssph\nfix dt all ssph/adjust_dt 0.3\n";
-    c.columns = "rho pressure cs cl sxx syy szz sxy sxz syz energy corrected";
-    c.globals = {"f_state[1]", "f_state[2]"};
-    c.nsteps = 40;
-    s.push_back(c);
-  }
-
-  // The paper's porous ice (Sirono EOS), two spheres in contact at 2 x 25 m/s,
-  // oblique: compaction and von Mises plasticity from the first steps.  Two
-  // forms of the return, each with its correction and viscosity mode.  (No "energy" column: the compression energy of the
-  // many nearly unstrained particles, ~K eps^2/2, carries the round-off of
-  // eps relative 1/eps larger: 1e-11 where x, v, rho and S agree to 1e-13.)
-  auto porous = [&](const std::string &name, const std::string &form, const std::string &pair) {
-    const double a = 0.2, R = 0.55;
-    Scene c;
-    c.name = name;
-    c.atoms = touching(a, R, "-2 2 -1.5 1.5 -1.5 1.5", "atomic", "mass *", "0.3 0", 25, 0);
-    c.styles = "pair_style ssph " + pair + "\n"
-               "pair_coeff * * " + ice + " ice ice h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
-               "neighbor 0.04 bin\nneigh_modify every 1 delay 0 check yes\n"
-               "fix state all ssph\nfix yield all ssph/vonmises form " + form + "\n"
-               "fix dt all ssph/adjust_dt 0.3\n";
-    c.columns = "rho pressure cs cl sxx syy szz sxy sxz syz rho0p branch vmfactor wplastic";
-    c.globals = {"f_state[1]", "f_state[2]"};
-    c.nsteps = 40;
-    s.push_back(c);
-  };
-  porous("porous_benz", "benz", "correction consistent viscosity switched");
-  porous("porous_radial", "radial", "correction off viscosity standard");
-
-  // A spinning, shearing ball of the non-porous elastic-plastic ice: the
-  // torque-free correction (correction angular) with the radial return, the
-  // switched viscosity and the artificial stress (its torque-free form); the
-  // ball spans the sub-domain boundary at x = 0.
-  {
-    const double a = 0.16, R = 0.45;
-    Scene c;
-    c.name = "plastic_ball_angular";
-    c.atoms = "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-              "lattice fcc " + fmt("%g", a) + "\nregion box block -1 1 -1 1 -1 1 units box\ncreate_box 1 box\n"
-              "region ball sphere 0.013 0.007 0 " + fmt("%g", R) + " units box\n"
-              // each half on one rank of 2 (sub-domains split at x = 0): the same atom IDs as on 1
-              "region left block INF -0.04 INF INF INF INF units box\n"
-              "region right block -0.04 INF INF INF INF INF units box\n"
-              "region b1 intersect 2 ball left\nregion b2 intersect 2 ball right\n"
-              "create_atoms 1 region b1\ncreate_atoms 1 region b2\n"
-              "mass 1 " + fmt("%.17g", 100.0 * a * a * a / 4.0) + "\n"
-              "variable vx atom -10.0*y+8.0*z\nvariable vy atom 10.0*x\nvariable vz atom 4.0*x\n"
-              "velocity all set v_vx v_vy v_vz\n";
-    c.styles = "pair_style ssph correction angular viscosity switched artificial_stress 0.3 4 " +
-               fmt("%.17g", a / std::sqrt(2.0)) + "\n"
-               "pair_coeff * * " + ice + " ice_plastic h " + fmt("%.17g", 1.3 * a / std::sqrt(2.0)) + "\n"
-               "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
-               "fix state all ssph\nfix yield all ssph/vonmises form radial\nfix dt all ssph/adjust_dt 0.3\n";
-    c.columns = "rho pressure cs cl sxx syy szz sxy sxz syz vmfactor wplastic corrected rxx ryy rxy";
-    c.globals = {"f_state[1]", "f_state[2]", "f_yield"};
-    c.nsteps = 40;
-    s.push_back(c);
-  }
-
-  // The 2D rubber rings (Swegle 1992; Gray et al. 2001) at coarse spacing,
-  // touching: artificial stress (Monaghan 2000) with the standard viscosity,
-  // corrected rates, a fixed step.
-  {
-    const double dx = 0.25;
-    Scene c;
-    c.name = "rings_2d";
-    c.atoms = "units lj\ndimension 2\nboundary s s p\natom_style atomic\natom_modify map array\n"
-              "lattice sq " + fmt("%.17g", 1.0 / (dx * dx)) + "\n"
-              "region box block -10 10 -6 6 -0.5 0.5 units box\ncreate_box 2 box\n"
-              "region o1 cylinder z " + fmt("%.17g", -4.0 - 0.5 * dx) + " 0 4 INF INF units box\n"
-              "region i1 cylinder z " + fmt("%.17g", -4.0 - 0.5 * dx) + " 0 3 INF INF units box side out\n"
-              "region r1 intersect 2 o1 i1\n"
-              "region o2 cylinder z " + fmt("%.17g", 4.0 + 0.5 * dx) + " 0.5 4 INF INF units box\n"
-              "region i2 cylinder z " + fmt("%.17g", 4.0 + 0.5 * dx) + " 0.5 3 INF INF units box side out\n"
-              "region r2 intersect 2 o2 i2\n"
-              "create_atoms 1 region r1\ncreate_atoms 2 region r2\n"
-              "mass * " + fmt("%.17g", dx * dx) + "\n"
-              "group left type 1\ngroup right type 2\n"
-              "velocity left set 0.2 0 0 units box\nvelocity right set -0.2 0 0 units box\n";
-    c.styles = "pair_style ssph correction rates viscosity standard artificial_stress 0.3 4 " + fmt("%.17g", dx) + "\n"
-               "pair_coeff * * " + rubber + " rubber rubber h " + fmt("%.17g", 1.3 * dx) + "\n"
-               "neighbor " + fmt("%.17g", 0.3 * dx) + " bin\nneigh_modify every 1 delay 0 check yes\n"
-               "fix state all ssph\nfix 2d all enforce2d\ntimestep 0.05\n";
-    c.columns = "rho pressure sxx syy szz sxy sxz syz energy rxx ryy rxy";
-    c.globals = {"f_state[1]", "f_state[2]"};
-    c.nsteps = 40;
-    s.push_back(c);
-  }
-  return s;
-}
-
-// What a run records: named global values, then per-atom columns by atom ID.
-struct Record {
-  std::vector<std::string> gnames;
-  std::vector<double> global;
-  std::vector<std::string> cnames;
-  std::vector<double> atoms;    // natoms x cnames.size(), row-major, by atom ID
+  std::string atoms, styles, columns;
+  std::vector<std::string> globals;
+  int nsteps = 0;
+  double tolerance = 0.0;
 };
 
 inline std::vector<std::string> words(const std::string &text)
@@ -195,6 +61,55 @@ inline std::vector<std::string> words(const std::string &text)
   while (in >> s) w.push_back(s);
   return w;
 }
+
+inline Scene read_scene(const std::string &path)
+{
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read scene " + path);
+  Scene sc;
+  sc.name = path.substr(path.find_last_of('/') + 1);
+  sc.name = sc.name.substr(0, sc.name.size() - std::string(".scene").size());
+  std::string line, *section = nullptr;
+  while (std::getline(in, line)) {
+    const auto w = words(line);
+    if (w.size() >= 2 && w[0] == "#" && w[1] == "---") {
+      section = w.size() > 2 && w[2] == "atoms" ? &sc.atoms : &sc.styles;
+    } else if (section) {
+      *section += line + "\n";
+    } else if (w.size() >= 3 && w[0] == "#" && w[1] == "steps") {
+      sc.nsteps = std::stoi(w[2]);
+    } else if (w.size() >= 3 && w[0] == "#" && w[1] == "tolerance") {
+      sc.tolerance = std::stod(w[2]);
+    } else if (w.size() >= 2 && w[0] == "#" && w[1] == "columns") {
+      sc.columns = line.substr(line.find("columns") + 8);
+    } else if (w.size() >= 2 && w[0] == "#" && w[1] == "globals") {
+      sc.globals.assign(w.begin() + 2, w.end());
+    }
+  }
+  if (sc.nsteps <= 0 || !(sc.tolerance > 0.0) || sc.atoms.empty() || sc.styles.empty() || sc.columns.empty())
+    throw std::runtime_error("scene " + path + " lacks its steps, tolerance, columns or a section");
+  return sc;
+}
+
+// The scenes: every <name>.scene of unittest/golden, by name.
+inline std::vector<Scene> scenes()
+{
+  std::vector<std::string> files;
+  for (const auto &e : std::filesystem::directory_iterator(SSPH_GOLDEN_DIR))
+    if (e.path().extension() == ".scene") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<Scene> s;
+  for (const auto &f : files) s.push_back(read_scene(f));
+  return s;
+}
+
+// What a run records: named global values, then per-atom columns by atom ID.
+struct Record {
+  std::vector<std::string> gnames;
+  std::vector<double> global;
+  std::vector<std::string> cnames;
+  std::vector<double> atoms;    // natoms x cnames.size(), row-major, by atom ID
+};
 
 inline Record record(ssph_test::Lmp &l, const Scene &sc)
 {
@@ -231,7 +146,8 @@ inline Record run(const Scene &sc, bool newton, bool restart, MPI_Comm comm, int
 {
   const std::string nw = std::string("newton ") + (newton ? "on" : "off") + "\n";
   const std::string styles = sc.styles + "compute golden all ssph/atom " + sc.columns + "\n";
-  const std::string pre = "processors * 1 1\n" + nw + (threads > 1 ? "package omp " + std::to_string(threads) + "\n" : "");
+  const std::string pot = "variable potentials string " SSPH_POTENTIALS "\n";
+  const std::string pre = pot + "processors * 1 1\n" + nw + (threads > 1 ? "package omp " + std::to_string(threads) + "\n" : "");
   if (!restart) {
     ssph_test::Lmp l(comm);
     l.cmd(pre + sc.atoms + styles + "run " + std::to_string(sc.nsteps) + " post no");
@@ -246,7 +162,7 @@ inline Record run(const Scene &sc, bool newton, bool restart, MPI_Comm comm, int
     l.cmd(pre + sc.atoms + styles + "run " + std::to_string(n1) + " post no\nwrite_restart " + file);
   }
   ssph_test::Lmp l(comm);
-  l.cmd("processors * 1 1\nread_restart " + file + "\n" + nw + styles + "run " +
+  l.cmd(pot + "processors * 1 1\nread_restart " + file + "\n" + nw + styles + "run " +
         std::to_string(sc.nsteps - n1) + " post no");
   Record r = record(l, sc);
   int me = 0;

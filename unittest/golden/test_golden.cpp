@@ -2,8 +2,10 @@
 // straight and across a restart, on the ranks of MPI_COMM_WORLD (built into
 // test_lammps for 1 rank and into test_mpi for 2).
 //
-// Tolerance 1e-12 of each column's largest reference value.  What it rests
-// on: the variants differ from the reference only in the order of the
+// Each scene is a file, unittest/golden/<name>.scene (input, what is
+// recorded, tolerance), with its reference <name>.ref; this one driver runs
+// them all.  The tolerance, 1e-12 of each column's largest reference value
+// in every scene, rests on: the variants differ from the reference only in the order of the
 // neighbour sums (newton off sums each pair on both sides, 2 ranks split the
 // sums at the sub-domain boundary, a restart re-sorts the atoms), a
 // round-off of ~1e-16 per operation that 40 steps of contact amplify to
@@ -18,8 +20,6 @@
 #include <tuple>
 
 namespace {
-
-constexpr double TOL = 1e-12;
 
 class Golden : public ::testing::TestWithParam<std::tuple<int, bool, bool>> {};
 
@@ -45,7 +45,7 @@ TEST_P(Golden, MatchesReference)
   if (me == 0)
     std::printf("golden %s, %d rank(s), newton %s%s: worst difference %.3g (%s)\n", sc.name.c_str(), np,
                 newton ? "on" : "off", restart ? ", restart" : "", d, where.c_str());
-  EXPECT_LE(d, TOL) << "at " << where;
+  EXPECT_LE(d, sc.tolerance) << "at " << where;
 }
 
 std::string name(const ::testing::TestParamInfo<Golden::ParamType> &info)
@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
 
 // The same scenes with pair ssph on 2 OpenMP threads (package omp 2): the
 // threads split the neighbour list and sum their shares of the pairs apart,
-// so only the order of the sums differs (round-off, within TOL).
+// so only the order of the sums differs (round-off, within the tolerance).
 class GoldenThreads : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(GoldenThreads, MatchesReference)
@@ -77,7 +77,7 @@ TEST_P(GoldenThreads, MatchesReference)
   if (me == 0)
     std::printf("golden %s, 2 threads, newton %s: worst difference %.3g (%s)\n", sc.name.c_str(),
                 newton ? "on" : "off", d, where.c_str());
-  EXPECT_LE(d, TOL) << "at " << where;
+  EXPECT_LE(d, sc.tolerance) << "at " << where;
 }
 
 std::string thread_name(const ::testing::TestParamInfo<GoldenThreads::ParamType> &info)
@@ -91,3 +91,4 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenThreads,
                          thread_name);
 
 }    // namespace
+

@@ -28,15 +28,8 @@ inline double slab_force(const std::string &mode, const std::string &lattice, in
   const bool fcc = lattice == "fcc";
   const double a = fcc ? 0.2 : 0.1, dx = 0.1, m = rho0 * a * a * a / (fcc ? 4.0 : 1.0);
   Lmp l(comm);
-  char buf[2048];
-  std::snprintf(buf, sizeof(buf),
-                "units si\nboundary p f p\natom_style atomic\natom_modify map array\nlattice %s %g\n"
-                "region box block 0 %g -0.3 %g 0 %g units box\ncreate_box 1 box\n"
-                "region slab block INF INF -0.01 %g INF INF units box\ncreate_atoms 1 region slab\n"
-                "mass 1 %.17g\npair_style ssph correction %s viscosity off\n"
-                "pair_coeff * * %s ice_elastic h 0.13\nneighbor 0.03 bin\nfix state all ssph\n",
-                lattice.c_str(), a, 8 * dx, 0.8, 4 * dx, 0.51, m, mode.c_str(), SSPH_POTENTIALS "/elastic.ssph");
-  l.cmd(buf);
+  l.cmd(scene("slab", {{"lattice", lattice}, {"a", num(a)}, {"mass", num(m)}, {"mode", mode}}));
+  char buf[1024];
   if (jitter > 0.0) {
     std::snprintf(buf, sizeof(buf),
                   "variable jx atom %g*normal(0,1,3)\nvariable jy atom %g*normal(0,1,4)\n"

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -82,26 +83,43 @@ class Lmp {
   LAMMPS_NS::LAMMPS *lmp;
 };
 
+// A number as LAMMPS reads it back exactly
+inline std::string num(double x)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// The input lines of the scene unittest/scenes/<name>.lmp with its variables
+// (LAMMPS substitutes them; ${potentials} is the folder of the material
+// files), which are deleted again at its end.
+inline std::string scene(const std::string &name, const std::vector<std::pair<std::string, std::string>> &vars = {})
+{
+  const std::string path = std::string(SSPH_SCENES) + "/" + name + ".lmp";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("no scene " + path);
+  std::string out = "variable potentials string " SSPH_POTENTIALS "\n", line;
+  for (const auto &kv : vars) out += "variable " + kv.first + " string \"" + kv.second + "\"\n";
+  while (std::getline(in, line)) out += line + "\n";
+  for (const auto &kv : vars) out += "variable " + kv.first + " delete\n";
+  return out + "variable potentials delete\n";
+}
+
 // A box with one atom (type 1 of 2, mass 1): the scene of the error tests.
-inline const char *ONE_ATOM_BOX = "units si\nboundary s s s\natom_style atomic\n"
-                                  "region box block 0 1 0 1 0 1 units box\ncreate_box 2 box\n"
-                                  "create_atoms 1 single 0.5 0.5 0.5 units box\nmass * 1.0\n";
+inline std::string one_atom_box()
+{
+  return scene("one_atom_box");
+}
 
 // Two spheres of radius R on an fcc lattice of constant a (types 1 and 2,
-// groups left and right, mass of rho0 = 100 per site), the right one offset
-// by (dy, dz), moving at +-(vx, vy): the geometry of the collision tests.
-inline std::string two_spheres(double a, double R, double vx, double vy, double dy = 0.0, double dz = 0.0)
+// groups left and right), the right one offset by (dy, dz), moving at
+// +-(vx, vy): the geometry of the collision tests (scenes/two_spheres.lmp).
+inline std::string two_spheres(double a, double R, double vx, double vy, double dy = 0.0, double dz = 0.0,
+                               int ntypes = 2)
 {
-  char buf[1024];
-  std::snprintf(buf, sizeof(buf),
-                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-                "lattice fcc %g\nregion box block -3 3 -2 2 -2 2 units box\ncreate_box 2 box\n"
-                "region s1 sphere %.17g 0 0 %g units box\nregion s2 sphere %.17g %g %g %g units box\n"
-                "create_atoms 1 region s1\ncreate_atoms 2 region s2\nmass * %.17g\n"
-                "group left type 1\ngroup right type 2\n"
-                "velocity left set %g %g 0 units box\nvelocity right set %g %g 0 units box\n",
-                a, -R - 0.6 * a, R, R + 0.6 * a, dy, dz, R, 100.0 * a * a * a / 4.0, vx, vy, -vx, -vy);
-  return buf;
+  return scene("two_spheres", {{"a", num(a)}, {"R", num(R)}, {"vx", num(vx)}, {"vy", num(vy)}, {"dy", num(dy)},
+                               {"dz", num(dz)}, {"ntypes", std::to_string(ntypes)}});
 }
 
 // The WARNING lines that running `lines` in a new instance writes to its log.

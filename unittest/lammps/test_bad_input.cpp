@@ -20,7 +20,7 @@ using ssph_test::Lmp;
 namespace {
 
 const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
-const char *box = ssph_test::ONE_ATOM_BOX;
+const std::string box = ssph_test::one_atom_box();
 const char *VALUES[5] = {"abc", "0", "-1", "inf", "nan"};
 const char *PARSER = "Expected floating point parameter";    // LAMMPS's utils::numeric
 const char *PARSER_INT = "Expected integer parameter";

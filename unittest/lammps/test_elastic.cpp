@@ -24,24 +24,12 @@ namespace {
 
 const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
 
-// A ball of radius R on an fcc lattice of constant a (paper's ice, elastic).
+// A ball of radius R on an fcc lattice of constant a (paper's ice, elastic): scenes/ball.lmp.
 std::string ball(double a, double R, const std::string &pair_style = "ssph",
                  const std::string &material = "ice_elastic")
 {
-  char buf[2048];
-  std::snprintf(buf, sizeof(buf),
-                "units si\nboundary s s s\natom_style atomic\natom_modify map array\n"
-                "lattice fcc %g\n"
-                "region box block %g %g %g %g %g %g units box\ncreate_box 1 box\n"
-                "region ball sphere 0 0 0 %g units box\ncreate_atoms 1 region ball\n"
-                "mass 1 %.17g\n"
-                "pair_style %s\npair_coeff * * %s %s h %.17g\n"
-                "neighbor %g bin\nneigh_modify every 1 delay 0 check yes\n"
-                "fix state all ssph\n",
-                a, -2 * R, 2 * R, -2 * R, 2 * R, -2 * R, 2 * R, R, 100.0 * a * a * a / 4.0,
-                pair_style.c_str(), MAT.c_str(), material.c_str(), 1.3 * a / std::sqrt(2.0),
-                0.2 * a);
-  return buf;
+  using ssph_test::num;
+  return ssph_test::scene("ball", {{"a", num(a)}, {"R", num(R)}, {"pair", pair_style}, {"material", material}});
 }
 
 double mass_of(Lmp &l)
@@ -1043,8 +1031,7 @@ TEST(Elastic, FluidPathsAgreeWithTheFullSums)
   const double a = 0.15, h = 1.3 * a / std::sqrt(2.0);
   auto run = [&](bool with_solid, const char *mode) {
     Lmp l;
-    std::string scene = ssph_test::two_spheres(a, 0.4, 5, 0);
-    scene.replace(scene.find("create_box 2 box"), 16, "create_box 3 box");
+    std::string scene = ssph_test::two_spheres(a, 0.4, 5, 0, 0.0, 0.0, 3);
     scene += "region far block 2.2 2.8 -0.3 0.3 -0.3 0.3 units box\n";
     if (with_solid) scene += "create_atoms 3 region far\n";
     scene += "mass 3 " + std::to_string(100.0 * a * a * a / 4.0) + "\n";

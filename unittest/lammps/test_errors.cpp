@@ -20,7 +20,7 @@ namespace {
 
 const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
 
-const char *box = ssph_test::ONE_ATOM_BOX;
+const std::string box = ssph_test::one_atom_box();
 
 std::string write_file(const std::string &name, const std::string &text)
 {
@@ -105,9 +105,15 @@ TEST(Errors, MissingStateFixAndPair)
   EXPECT_ERROR("fix s all ssph extra", "Illegal fix ssph command: unknown keyword extra");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
                "fix s all ssph\nfix t all ssph\nrun 0", "There must be only one fix ssph");
+  // fix ssph integrates a dynamic run: no minimize; its internal compute (the gradient pass) stays
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
+               "fix s all ssph\nminimize 0 0 10 10", "Fix ssph does not support minimize");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
+               "fix s all ssph\nuncompute s_gradient\nrun 0", "Fix ssph s: its compute s_gradient was deleted");
+  EXPECT_ERROR("compute g all ssph/gradient nofix", "Compute ssph/gradient is internal to fix ssph");
   // the stored energies of the global vector need the pair's materials: known after a run's set-up
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
-               "fix s all ssph\nvariable e equal f_s[6]\nprint \"$e\"", "Fix ssph energies are used before a run");
+               "fix s all ssph\nvariable e equal f_s[6]\nprint \"$e\"", "Fix ssph energies or state are used before a run");
 }
 
 TEST(Errors, AdjustDtAndCompute)

@@ -2,12 +2,12 @@
 """The campaign on a tiny scene: runs, analyses, reports."""
 import json
 import os
-import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
+
+import interrupt
 
 top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(top, "scripts"))
@@ -95,14 +95,7 @@ class Campaign(unittest.TestCase):
             camp = [sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test", "--match",
                     "test_b0$", "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
                     "--lmp", os.environ["SSPH_LMP"], "--restart-every", "10"]
-            p = subprocess.Popen(camp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-            stem = os.path.join(d2, "test_b0", "test_b0.restart.")
-            t0 = time.time()
-            while not (os.path.exists(stem + "1") and os.path.exists(stem + "2")) and time.time() - t0 < 200:
-                time.sleep(0.05)
-            time.sleep(0.3)
-            os.killpg(p.pid, signal.SIGKILL)
-            p.wait()
+            interrupt.kill_after_restarts(camp, os.path.join(d2, "test_b0", "test_b0.restart."))
             self.assertFalse(os.path.exists(os.path.join(d2, "test_b0", "test_b0.json")), "killed before the end")
             # the interruption came while the newest restart file was written: it is cut short
             rs = sorted((os.path.join(d2, "test_b0", f) for f in os.listdir(os.path.join(d2, "test_b0"))

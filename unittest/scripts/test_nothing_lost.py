@@ -4,12 +4,12 @@ to the state of the uninterrupted run; dumps and logs written before an ERROR
 stay readable (doc/robustness.md)."""
 import json
 import os
-import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
+
+import interrupt
 
 top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(top, "scripts"))
@@ -42,15 +42,8 @@ class NothingLost(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             # the same run on 2 ranks, killed (SIGKILL to the campaign, mpirun and LAMMPS)
             # once both restart files exist and the run has gone on past them
-            p = subprocess.Popen(CAMPAIGN + ["--out", killed, "--report", os.path.join(d, "b.md")],
-                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-            rs = os.path.join(killed, "test_b0", "test_b0.restart.")
-            t0 = time.time()
-            while not (os.path.exists(rs + "1") and os.path.exists(rs + "2")) and time.time() - t0 < 300:
-                time.sleep(0.05)
-            time.sleep(0.3)
-            os.killpg(p.pid, signal.SIGKILL)
-            p.wait()
+            interrupt.kill_after_restarts(CAMPAIGN + ["--out", killed, "--report", os.path.join(d, "b.md")],
+                                          os.path.join(killed, "test_b0", "test_b0.restart."))
             self.assertFalse(os.path.exists(os.path.join(killed, "test_b0", "test_b0.json")), "killed before the end")
             r = subprocess.run(CAMPAIGN + ["--out", killed, "--report", os.path.join(d, "b.md")],
                                capture_output=True, text=True)

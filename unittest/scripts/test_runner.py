@@ -94,6 +94,7 @@ class RunRecord(unittest.TestCase):
 
             def run(R, script=scene):
                 lmp_runner.plugin_digest.cache_clear()
+                lmp_runner.lammps_digest.cache_clear()
                 return lmp_runner.execute("ball", script, {"R": R}, os.path.join(d, "ball"), lmp=lmp,
                                           say=lambda *a, **k: said.append(" ".join(map(str, a))))
             first = run(0.5)
