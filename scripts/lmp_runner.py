@@ -258,7 +258,11 @@ def last_thermo(path, columns):
     row = None
     for line in lines[k + 1:]:
         w = line.split()
-        if len(w) == len(cols) and re.match(r"^-?[0-9]", w[0]):
+        if len(w) == len(cols):
+            try:
+                [float(x) for x in w]
+            except ValueError:
+                continue
             row = w
     if not row:
         return None

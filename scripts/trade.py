@@ -112,7 +112,7 @@ def runs_of(quick):
         smd = [(f"tlsph_dx{dx}", os.path.join(EX, "oscillating_plate", "in.oscillating_plate_smd"),
                 dict(dx=dx, vf=0.05, tend=0.6), f"SMD smd/tlsph, H/dx = {0.02 / dx:.0f}") for dx in (0.004, 0.002)]
         R += family("plate", plate, base, axes, lambda v: v["dx"], smd)
-        # H/dx = 20 takes 17 minutes: its run of the validation campaign (doc/validation.md)
+        # H/dx = 20: the run of the validation campaign (doc/validation.md), the grid's longest
         R.append(_run("plate_res_0.001", "plate", plate, dict(base, dx=0.001), "res", 0.001, "H/dx = 20",
                       kind="reused", spacing=0.001, source=("validation", "plate_dx0.001_vf0.05")))
     spin = os.path.join(EX, "rotating_body", "in.rotating_body")

@@ -43,10 +43,11 @@ struct SSPHPairs {
   // the neighbours of i within the support (cut: squared cutoffs of itype's
   // pairs), their positions at pos + STRIDE j; returns their number.  Every
   // neighbour is written and kept only when inside, so that the loop has no
-  // branch to mispredict.
+  // branch to mispredict.  (Out of line, as the kernel loop: one copy each pass calls.)
   template <int STRIDE>
-  int gather(const NeighList *list, int i, const int *type, const double *cut, bool uniform,
-             const double *xi, const double *pos)
+  __attribute__((noinline)) int gather(const NeighList *list, int i, const int *type,
+                                       const double *cut, bool uniform, const double *xi,
+                                       const double *pos)
   {
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];

@@ -19,15 +19,15 @@ COLLISION = os.path.join(top, "examples", "collisions", "in.collision")
 class Campaign(unittest.TestCase):
     def test_tiny_series(self):
         with tempfile.TemporaryDirectory() as d:
-            # the series' two runs at a time, one rank each (a progress line every half second)
+            # the series' two runs at a time, one rank each (a progress line every 0.2 s)
             with open(os.path.join(top, "doc", "results_quick.md"), "rb") as f:
                 committed = f.read()
             r = subprocess.run([sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test",
                                 "--res", "quick", "--np", "1", "--jobs", "2", "--out", d,
                                 "--lmp", os.environ["SSPH_LMP"]],
-                               capture_output=True, text=True, env=dict(os.environ, SSPH_PROGRESS_EVERY="0.5"))
+                               capture_output=True, text=True, env=dict(os.environ, SSPH_PROGRESS_EVERY="0.2"))
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-            self.assertRegex(r.stdout, r"\n +test_b0: Step \d+, Time [0-9.e+-]+, v_Q [0-9.e+-]+ \(\d+ s\)\n")
+            self.assertRegex(r.stdout, r"(?m)^ +test_b0: Step \d+, Time [0-9.e+-]+, v_Q [0-9.e+-]+ \(\d+ s\)$")
             # --out: the report beside the runs; the committed report is left alone
             self.assertTrue(os.path.exists(os.path.join(d, "results_quick.md")))
             with open(os.path.join(top, "doc", "results_quick.md"), "rb") as f:
@@ -94,8 +94,9 @@ class Campaign(unittest.TestCase):
             d2 = os.path.join(d, "interrupted")
             camp = [sys.executable, os.path.join(top, "scripts", "campaign.py"), "--series", "test", "--match",
                     "test_b0$", "--res", "quick", "--np", "1", "--out", d2, "--report", os.path.join(d2, "r.md"),
-                    "--lmp", os.environ["SSPH_LMP"], "--restart-every", "10"]
-            interrupt.kill_after_restarts(camp, os.path.join(d2, "test_b0", "test_b0.restart."))
+                    "--lmp", os.environ["SSPH_LMP"], "--restart-every", "5"]
+            # (the run has about 30 steps: killed at once, from step 10 on)
+            interrupt.kill_after_restarts(camp, os.path.join(d2, "test_b0", "test_b0.restart."), linger=0.0)
             self.assertFalse(os.path.exists(os.path.join(d2, "test_b0", "test_b0.json")), "killed before the end")
             # the interruption came while the newest restart file was written: it is cut short
             rs = sorted((os.path.join(d2, "test_b0", f) for f in os.listdir(os.path.join(d2, "test_b0"))
