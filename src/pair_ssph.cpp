@@ -482,7 +482,12 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
     const double *reci = rec + stride * i;
     const double wxi = reci[FW], wyi = reci[FW + 1], wzi = reci[FW + 2];
     const double mi = reci[FM];
-    const double *Fi = reci + FF;
+    // i's force stress and artificial stress, in registers across its pairs (the stores to the
+    // neighbours' forces could alias them in memory)
+    double Fi[NF], Ri[9];
+    for (int c = 0; c < NF; c++) Fi[c] = reci[FF + c];
+    if (ART)
+      for (int c = 0; c < 9; c++) Ri[c] = art[9 * i + c];
     const double cli = reci[FCL], csi = reci[FCS], rhoi = reci[FRHO];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     // atoms without neighbours still limit the step by their own signal time
@@ -543,7 +548,7 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
         if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
           const double fn = ssph::artificial_stress_factor(m.kernel_of(itype, jtype).w(p.r[k]),
                                                            m.inv_wdp_of(itype, jtype), as_n);
-          const double *Ri = art + 9 * i, *Rj = art + 9 * j;
+          const double *Rj = art + 9 * j;
           double a[9];
           for (int c = 0; c < 9; c++) a[c] = fn * (Ri[c] + Rj[c]);
           for (int c = 0; c < 9; c++) t[c] += a[c];
