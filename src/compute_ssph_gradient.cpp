@@ -89,10 +89,7 @@ void ComputeSSPHGradient::compute_peratom()
 
   const int nthreads = std::max(1, comm->nthreads);
   const int inum = list->inum;
-  int maxneigh = 0;
-  for (int ii = 0; ii < inum; ii++) maxneigh = std::max(maxneigh, list->numneigh[list->ilist[ii]]);
-  pairs.resize(2 * nthreads);
-  for (auto &p : pairs) p.fit(maxneigh);
+  fit_pairs(pairs, 2 * nthreads, list);
   if (nthreads > 1) {
     thread_sums.fit(nthreads, nall, Plan::WIDTH, atom->nmax);
     thread_neighbours.fit(nthreads, nall, 1, atom->nmax);
@@ -109,7 +106,8 @@ void ComputeSSPHGradient::compute_peratom()
     SSPHThreads::share(nall, nthreads, tid, from, to);
     for (int i = from; i < to; i++) {    // x(n+1/2) = x(n+1) - hd, m, w
       double *r = rec + GREC * i;
-      const double *hd = i < nlocal ? fix->hd[i] : carry[i], *w = i < nlocal ? fix->w[i] : carry[i] + 3;
+      const double *hd = i < nlocal ? fix->hd[i] : carry[i],
+                   *w = i < nlocal ? fix->w[i] : carry[i] + 3;
       for (int k = 0; k < 3; k++) r[GX + k] = x[i][k] - hd[k];
       r[GM] = rmass ? (i < nlocal ? rmass[i] : carry[i][6]) : mass[type[i]];
       for (int k = 0; k < 3; k++) r[GW + k] = w[k];

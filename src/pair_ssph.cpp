@@ -41,8 +41,9 @@ constexpr int record_stride(int nf)
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), heat_power(0.0), art_power(0.0), model_ready(false), hij(nullptr), inv_hij(nullptr),
     alpha_ij(nullptr), beta_ij(nullptr), fix(nullptr), warned_courant(false), dt_cfl(0.0),
-    dt_cfl_tag(0), nmax(0), frec(nullptr), frec_art(nullptr), stride(20), comm_first(FRHO), comm_last(19),
-    thread_f(lmp->memory, "pair:thread_f"), thread_vatom(lmp->memory, "pair:thread_vatom")
+    dt_cfl_tag(0), nmax(0), frec(nullptr), frec_art(nullptr), stride(20), comm_first(FRHO),
+    comm_last(19), thread_f(lmp->memory, "pair:thread_f"),
+    thread_vatom(lmp->memory, "pair:thread_vatom")
 {
   single_enable = 0;
   restartinfo = 0;
@@ -329,10 +330,7 @@ void PairSSPH::compute(int eflag, int vflag)
   const int nall = nlocal + atom->nghost;
   const int nthreads = std::max(1, comm->nthreads);
   const int inum = list->inum;
-  int maxneigh = 0;
-  for (int ii = 0; ii < inum; ii++) maxneigh = std::max(maxneigh, list->numneigh[list->ilist[ii]]);
-  pairs.resize(nthreads);
-  for (auto &p : pairs) p.fit(maxneigh);
+  fit_pairs(pairs, nthreads, list);
 
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthreads)
@@ -427,9 +425,14 @@ template <int NEWTON>
 void PairSSPH::force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &tally)
 {
   switch (model_.scheme.viscosity) {
-    case ssph::ViscosityMode::OFF: force_pass_of_stress<NEWTON, 0>(iifrom, iito, f, va, tally); break;
-    case ssph::ViscosityMode::STANDARD: force_pass_of_stress<NEWTON, 1>(iifrom, iito, f, va, tally); break;
-    default: force_pass_of_stress<NEWTON, 2>(iifrom, iito, f, va, tally);
+    case ssph::ViscosityMode::OFF:
+      force_pass_of_stress<NEWTON, 0>(iifrom, iito, f, va, tally);
+      break;
+    case ssph::ViscosityMode::STANDARD:
+      force_pass_of_stress<NEWTON, 1>(iifrom, iito, f, va, tally);
+      break;
+    default:
+      force_pass_of_stress<NEWTON, 2>(iifrom, iito, f, va, tally);
   }
 }
 
@@ -463,7 +466,8 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
   const double *rec = frec;
   const SSPHModel &m = model_;
   const int as_n = m.scheme.as_n;
-  constexpr ssph::ViscosityMode av_mode = AV == 0 ? ssph::ViscosityMode::OFF
+  constexpr ssph::ViscosityMode av_mode = AV == 0
+      ? ssph::ViscosityMode::OFF
       : (AV == 1 ? ssph::ViscosityMode::STANDARD : ssph::ViscosityMode::SWITCHED);
   double *vg = tally.virial;
   double *f0 = f[0];    // f as 3 per atom (LAMMPS's arrays are contiguous)

@@ -14,6 +14,7 @@
 #include "neighbor.h"
 #include "ssph_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -91,6 +92,15 @@ struct SSPHPairs {
     }
   }
 };
+
+// count sets of pairs, each large enough for the atom of the list with the most neighbours
+inline void fit_pairs(std::vector<SSPHPairs> &pairs, int count, const NeighList *list)
+{
+  int most = 0;
+  for (int ii = 0; ii < list->inum; ii++) most = std::max(most, list->numneigh[list->ilist[ii]]);
+  pairs.resize(count);
+  for (auto &p : pairs) p.fit(most);
+}
 
 // The same at two configurations in one walk of the list (correction angular:
 // the midpoint for the gradient and the end x(n+1) for the moment matrix).
