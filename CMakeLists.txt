@@ -96,6 +96,9 @@ set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-
 set(LMP_EXECUTABLE "${LAMMPS_BUILD_DIR}/lmp")
 configure_file(scripts/lmp-ssph.in "${CMAKE_BINARY_DIR}/lmp-ssph" @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+# and the Python wrapper: LAMMPS's Python module, its liblammps.so and the plugin (examples/python)
+configure_file(scripts/python-ssph.in "${CMAKE_BINARY_DIR}/python-ssph" @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 option(SSPH_TESTS "Build the unit tests" ON)
 if(SSPH_TESTS)

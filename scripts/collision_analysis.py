@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Fragment analysis and outcome of one collision run of examples/collisions.
 
-    scripts/collision_analysis.py <prefix> [--vimp 20] [--json out.json]
+    scripts/collision_analysis.py <prefix> [--vimp 20] [--json out.json] [--picture cut.png]
 
 Reads <prefix>.final.dump (per-atom state at the end, with the cluster id of
 LAMMPS compute cluster/atom at the kernel support), <prefix>.q.dat (Q(t),
 momentum, angular momentum) and <prefix>.meta (parameters) and prints a
-summary (JSON with --json).
+summary (JSON with --json); --picture draws the density in the collision
+plane (the particles of the lattice layer through z = 0, where the bodies'
+centres move) with axes in metres and a colour bar in kg/m^3.
 
 Outcome rules (doc/collisions.md):
   remnants   clusters with at least 1 % of the total mass; smaller ones are ejecta
@@ -275,11 +277,50 @@ def analyse(prefix, vimp):
     return out
 
 
+def picture(prefix, png):
+    """The density of the end state in the collision plane z = 0: the particles
+    within a quarter of the fcc lattice constant of it (one lattice layer),
+    drawn as discs of the nearest-neighbour distance."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import EllipseCollection
+    d = read_dump(prefix + ".final.dump")
+    with open(prefix + ".meta") as f:
+        w = f.read().split()
+    meta = dict(zip(w[0::2], w[1::2]))
+    q = read_q(prefix + ".q.dat")
+    nn = float(meta["h"]) / float(meta["hfac"])
+    cut = np.abs(d["z"]) < 0.25 * nn * np.sqrt(2.0)
+    x, y, rho = d["x"][cut], d["y"][cut], d["c_s[1]"][cut]
+    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    discs = EllipseCollection(np.full(x.size, nn), np.full(x.size, nn), np.zeros(x.size), units="xy",
+                              offsets=np.column_stack([x, y]), offset_transform=ax.transData,
+                              cmap="viridis", edgecolors="none")
+    discs.set_array(rho)
+    ax.add_collection(discs)
+    pad = nn
+    ax.set_xlim(x.min() - pad, x.max() + pad)
+    ax.set_ylim(y.min() - pad, y.max() + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m] (the approach)")
+    ax.set_ylabel("y [m]")
+    fig.colorbar(discs, ax=ax, label=r"density $\rho$ [kg/m$^3$]", shrink=0.85)
+    ax.set_title(f"{meta['mat']}: {float(meta['vimp']):g} m/s, b = {float(meta['b']):g} m, correction "
+                 f"{meta['correction']}; cut z = 0\nt = {q[-1, 0]:.3f} s after contact, "
+                 f"Q = {q[-1, 1]:.3f}, {int(cut.sum())} of {d['z'].size} particles", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return int(cut.sum())
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("prefix")
     ap.add_argument("--vimp", type=float, default=20.0)
     ap.add_argument("--json")
+    ap.add_argument("--picture", help="draw the density in the collision plane into this PNG")
     a = ap.parse_args()
     out = analyse(a.prefix, a.vimp)
     text = json.dumps(out, indent=1)
@@ -289,6 +330,8 @@ def main():
     print(f"{a.prefix}: {out['outcome']}, Q = {out['Q_end']:.4g}, {out['n_remnants']} remnants, "
           f"ejecta {out['ejecta_particles']} particles ({100 * out['ejecta_mass_fraction']:.2f} % of the mass), "
           f"remnant density {out['rho_mean_remnants']:.1f} kg/m^3")
+    if a.picture:
+        picture(a.prefix, a.picture)
 
 
 if __name__ == "__main__":

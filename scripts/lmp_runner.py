@@ -36,6 +36,18 @@ def default_lmp():
     return os.environ.get("SSPH_LMP", os.path.join(TOP, "build", "lmp-ssph"))
 
 
+def lammps_source():
+    """the LAMMPS source tree the set-up unpacked (its examples hold SMD's data)"""
+    if os.environ.get("LAMMPS_SOURCE_DIR"):
+        return os.environ["LAMMPS_SOURCE_DIR"]
+    env = os.path.join(os.path.expanduser("~"), ".cache", "ssph", "lammps.env")
+    if os.path.exists(env):
+        for line in open(env):
+            if line.startswith("LAMMPS_SOURCE_DIR="):
+                return line.split("=", 1)[1].strip()
+    return ""
+
+
 def mpirun(np_):
     """the mpirun prefix for np_ ranks (none for one rank)"""
     if np_ <= 1:

@@ -14,6 +14,8 @@
 #   LAMMPS_TARBALL    a LAMMPS source tarball to use instead of Debian's
 #   SSPH_BUILD        plugin build folder (default: <checkout>/build)
 #   SSPH_JOBS         parallel build jobs (default: nproc)
+#   SSPH_TARGETS      what the plugin step builds (default: everything, incl. the
+#                     tests; "ssphplugin": the plugin and its wrappers alone)
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -190,7 +192,8 @@ plugin() {
   cmake -S "$here" -B "$builddir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
         -DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR" -DLAMMPS_BUILD_DIR="$LAMMPS_BUILD_DIR" \
         ${SSPH_ARCH+-DSSPH_ARCH="$SSPH_ARCH"} ${SSPH_SANITIZE+-DSSPH_SANITIZE="$SSPH_SANITIZE"} >/dev/null
-  cmake --build "$builddir" -j "$jobs"
+  # shellcheck disable=SC2086
+  cmake --build "$builddir" -j "$jobs" ${SSPH_TARGETS:+--target $SSPH_TARGETS}
 }
 
 case "$what" in

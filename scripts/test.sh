@@ -5,7 +5,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 start=$(date +%s)
-bash "$here/scripts/setup.sh" all
+SSPH_TARGETS= bash "$here/scripts/setup.sh" all    # (everything, the tests too)
 echo "[test] set-up and build took $(( $(date +%s) - start )) s"
 ctest --test-dir "${SSPH_BUILD:-$here/build}" --output-on-failure -j "${SSPH_TEST_JOBS:-2}"
 echo "[test] total $(( $(date +%s) - start )) s"

@@ -104,7 +104,7 @@ def cases(quick):
                                         dict(kind=kind, corr=corr, n=4), f"{kind} wave, correction {corr}")
         C[f"wave_smd_{kind}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves_smd"),
                                  dict(kind=kind, n=4, corr="SMD smd/tlsph"), f"{kind} wave, SMD smd/tlsph")
-    data = os.path.join(lammps_source(), "examples", "PACKAGES", "machdyn", "rubber_rings_3d",
+    data = os.path.join(lmp_runner.lammps_source(), "examples", "PACKAGES", "machdyn", "rubber_rings_3d",
                         "washer_hex_adjusted.data")
     for corr, av, eps, label in (("rates", "switched", 0, "ssph: rates, switched viscosity (paper)"),
                                  ("consistent", "switched", 0, "ssph: consistent, switched viscosity"),
@@ -133,18 +133,6 @@ def cases(quick):
         C[f"spin_smd_{model}"] = ("spin", os.path.join(EX, "rotating_body", "in.rotating_body_smd"),
                                   dict(model=model), label)
     return C
-
-
-def lammps_source():
-    """the LAMMPS source tree the set-up unpacked (its examples hold SMD's data)"""
-    if os.environ.get("LAMMPS_SOURCE_DIR"):
-        return os.environ["LAMMPS_SOURCE_DIR"]
-    env = os.path.join(os.path.expanduser("~"), ".cache", "ssph", "lammps.env")
-    if os.path.exists(env):
-        for line in open(env):
-            if line.startswith("LAMMPS_SOURCE_DIR="):
-                return line.split("=", 1)[1].strip()
-    return ""
 
 
 def run_case(name, script, var, outdir, lmp):

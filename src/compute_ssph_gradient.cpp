@@ -20,6 +20,8 @@
 #include "pair.h"
 #include "update.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -30,7 +32,8 @@ ComputeSSPHGradient::ComputeSSPHGradient(LAMMPS *lmp, int narg, char **arg) :
     fix(nullptr), pair(nullptr), model(nullptr), list(nullptr), nmax(0), carry(nullptr), ncarry(6),
     thread_sums(lmp->memory, "ssph/gradient:thread_sums"),
     thread_moments(lmp->memory, "ssph/gradient:thread_moments"),
-    thread_neighbours(lmp->memory, "ssph/gradient:thread_neighbours"), warned(false)
+    thread_neighbours(lmp->memory, "ssph/gradient:thread_neighbours"), warned(false),
+    kernel_sum(nullptr), volume(nullptr)
 {
   if (narg != 4)
     error->all(FLERR, "Illegal compute ssph/gradient command: expected the ID of fix ssph");
@@ -57,7 +60,7 @@ void ComputeSSPHGradient::init()
   model = pair->model();
   ncarry = atom->rmass ? 7 : 6;
   comm_forward = ncarry;
-  comm_reverse = model->plan.reverse_values();
+  comm_reverse = std::max(model->plan.reverse_values(), 11);    // (11: check_masses' sums)
   // the moments follow the plan
   memory->destroy(moments);
   nmax = 0;
@@ -163,6 +166,117 @@ void ComputeSSPHGradient::check_neighbours()
         "average (fewer than {:.0f}): the smoothing length is small for the particle spacing "
         "(h of 1.2-1.5 spacings is usual)",
         all[0] / all[1], fewest);
+}
+
+// At the set-up of a run: the masses against the density.  The Shepard sum
+// phi_i = sum_j (m_j / rho_j) W_ij (itself included) of a particle whose
+// support is full is 1 when the volumes m / rho are those of the particles
+// (a lattice: 1 to within 1 % for h of 0.9 .. 2 spacings); a mass that is
+// not rho times the volume per particle (a mistyped mass, atom_style
+// sphere's default rmass, a 3d mass in a 2d scene) scales it.  A support is
+// full where the kernel-weighted neighbours are centred on the particle
+// (|sum_j x_ji W_ij| < 0.1 h sum_j W_ij: a free face gives 0.25 .. 0.35, a
+// disordered packing up to 0.1) and spread alike in every direction
+// (d^d det(M) / tr(M)^d > 0.9 of M = sum_j x_ji (x) x_ji W_ij: a layer or
+// a two-layer plate gives 0 .. 0.88); a body without such particles is not
+// checked.  WARNING once per type whose mean phi over them is outside
+// [2/3, 3/2] (fcc's mass with bcc's volume per site is off by 2): the forces
+// scale with the volumes, so the physics is wrong without a word otherwise.
+void ComputeSSPHGradient::check_masses(const double *rho)
+{
+  enum { PHI = 0, S0 = 1, S1 = 2, S2 = 5, NSUM = 11 };    // S2: xx yy zz xy xz yz
+  const int ntypes = atom->ntypes;
+  warned_mass.resize(ntypes + 1, false);
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int *type = atom->type;
+  double **cutsq = pair->cutsq;
+  // the volumes m / rho of the owned atoms, then of the ghosts
+  std::vector<double> vol(nall, 0.0), sum((std::size_t) nall * NSUM, 0.0);
+  for (int i = 0; i < nlocal; i++)
+    if (model->type2mat[type[i]] >= 0 && rho[i] > 0.0) vol[i] = rec[GREC * i + GM] / rho[i];
+  volume = vol.data();
+  comm->forward_comm(this, 1);
+  volume = nullptr;
+  auto add = [&](double *si, double v, double w, const double d[3]) {
+    si[PHI] += v * w;
+    si[S0] += w;
+    for (int k = 0; k < 3; k++) si[S1 + k] += d[k] * w;
+    const double o[6] = {d[0] * d[0], d[1] * d[1], d[2] * d[2],
+                         d[0] * d[1], d[0] * d[2], d[1] * d[2]};
+    for (int k = 0; k < 6; k++) si[S2 + k] += o[k] * w;
+  };
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = ilist[ii], itype = type[i];
+    if (model->type2mat[itype] < 0) continue;
+    const double *ri = rec + GREC * i;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    add(&sum[(std::size_t) i * NSUM], vol[i], model->kernel_of(itype, itype).w(0.0), zero);
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = firstneigh[i][jj] & NEIGHMASK, jtype = type[j];
+      if (model->type2mat[jtype] < 0) continue;
+      const double *rj = rec + GREC * j;
+      double d[3] = {rj[GX] - ri[GX], rj[GX + 1] - ri[GX + 1], rj[GX + 2] - ri[GX + 2]};
+      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= cutsq[itype][jtype]) continue;
+      const double w = model->kernel_of(itype, jtype).w(std::sqrt(r2));
+      add(&sum[(std::size_t) i * NSUM], vol[j], w, d);
+      if (force->newton_pair || j < nlocal) {
+        for (double &x : d) x = -x;
+        add(&sum[(std::size_t) j * NSUM], vol[i], w, d);
+      }
+    }
+  }
+  if (force->newton_pair) {
+    kernel_sum = sum.data();
+    comm->reverse_comm(this, NSUM);
+    kernel_sum = nullptr;
+  }
+  // per type: the mean phi over the particles with a full support, and their number
+  const int dim = domain->dimension;
+  std::vector<double> local(2 * (ntypes + 1), 0.0), all(2 * (ntypes + 1));
+  for (int i = 0; i < nlocal; i++) {
+    const int t = type[i];
+    if (model->type2mat[t] < 0) continue;
+    const double *si = &sum[(std::size_t) i * NSUM];
+    const double h = model->h[t];
+    const double c2 = si[S1] * si[S1] + si[S1 + 1] * si[S1 + 1] + si[S1 + 2] * si[S1 + 2];
+    const double *m = si + S2;
+    double iso;
+    if (dim == 3) {
+      const double tr = m[0] + m[1] + m[2];
+      const double det = m[0] * (m[1] * m[2] - m[5] * m[5]) - m[3] * (m[3] * m[2] - m[5] * m[4]) +
+          m[4] * (m[3] * m[5] - m[1] * m[4]);
+      iso = tr > 0.0 ? 27.0 * det / (tr * tr * tr) : 0.0;
+    } else {
+      const double tr = m[0] + m[1];
+      iso = tr > 0.0 ? 4.0 * (m[0] * m[1] - m[3] * m[3]) / (tr * tr) : 0.0;
+    }
+    if (c2 >= 0.01 * h * h * si[S0] * si[S0] || iso <= 0.9) continue;
+    local[2 * t] += si[PHI];
+    local[2 * t + 1] += 1.0;
+  }
+  MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_SUM, world);
+  for (int t = 1; t <= ntypes; t++) {
+    if (all[2 * t + 1] == 0.0 || warned_mass[t]) continue;
+    const double phi = all[2 * t] / all[2 * t + 1];
+    if (phi >= 2.0 / 3.0 && phi <= 1.5) continue;
+    warned_mass[t] = true;
+    const ssph::Material &mat = model->materials[model->type2mat[t]];
+    if (comm->me == 0)
+      error->warning(
+          FLERR,
+          "Pair style ssph: the masses of type {} (material {}) do not fit its density: the "
+          "volumes m/rho of its interior particles sum to {:.3g} times their kernel's support "
+          "(sum_j m_j/rho_j W_ij, 1 for the particles' own volumes; rho0 = {:.6g}). Set mass = "
+          "rho0 x volume per particle (fcc a^3/4, bcc a^3/2, sc a^3; in 2d rho0 x area per "
+          "particle, a mass per unit length in z){}",
+          t, mat.name, phi, mat.rho0,
+          atom->rmass_flag ? "; per-atom masses (atom_style sphere: from diameter and density 1 "
+                             "unless set) with 'set type N mass'"
+                           : "");
+  }
 }
 
 // the pass compiled for what the scene sums
@@ -300,6 +414,10 @@ __attribute__((noinline)) void ComputeSSPHGradient::pass(int iifrom, int iito, d
 // send list, of a multi-hop exchange, sends what it received)
 int ComputeSSPHGradient::pack_forward_comm(int n, int *slist, double *buf, int, int *)
 {
+  if (volume) {    // check_masses' volumes (a ghost in the list sends what it received)
+    for (int ii = 0; ii < n; ii++) buf[ii] = volume[slist[ii]];
+    return n;
+  }
   const int nlocal = atom->nlocal;
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
@@ -317,6 +435,10 @@ int ComputeSSPHGradient::pack_forward_comm(int n, int *slist, double *buf, int, 
 
 void ComputeSSPHGradient::unpack_forward_comm(int n, int first, double *buf)
 {
+  if (volume) {
+    for (int i = first; i < first + n; i++) volume[i] = buf[i - first];
+    return;
+  }
   int m = 0;
   for (int i = first; i < first + n; i++)
     for (int k = 0; k < ncarry; k++) carry[i][k] = buf[m++];
@@ -325,6 +447,12 @@ void ComputeSSPHGradient::unpack_forward_comm(int n, int first, double *buf)
 // reverse: the sums of the plan (what the pass summed, the neighbours, Bf and Ba)
 int ComputeSSPHGradient::pack_reverse_comm(int n, int first, double *buf)
 {
+  if (kernel_sum) {    // check_masses' sums
+    int m = 0;
+    for (int i = first; i < first + n; i++)
+      for (int k = 0; k < 11; k++) buf[m++] = kernel_sum[(std::size_t) i * 11 + k];
+    return m;
+  }
   const Plan &plan = model->plan;
   const int nsum = plan.summed(), nmom = plan.moments();
   int m = 0;
@@ -338,6 +466,12 @@ int ComputeSSPHGradient::pack_reverse_comm(int n, int first, double *buf)
 
 void ComputeSSPHGradient::unpack_reverse_comm(int n, int *slist, double *buf)
 {
+  if (kernel_sum) {
+    int m = 0;
+    for (int ii = 0; ii < n; ii++)
+      for (int k = 0; k < 11; k++) kernel_sum[(std::size_t) slist[ii] * 11 + k] += buf[m++];
+    return;
+  }
   const Plan &plan = model->plan;
   const int nsum = plan.summed(), nmom = plan.moments();
   int m = 0;

@@ -37,6 +37,8 @@ class ComputeSSPHGradient : public Compute {
   int rows() const { return nmax; }
   // WARNING (once) when the atoms have too few neighbours for the kernel sums
   void check_neighbours();
+  // WARNING (once per type) when the masses do not fit the density rho (owned atoms)
+  void check_masses(const double *rho);
 
   // the sums and moments of the last pass, one row per atom (Plan's columns),
   // owned atoms (moments: nullptr unless the plan sums them), and the neighbours
@@ -58,6 +60,9 @@ class ComputeSSPHGradient : public Compute {
   SSPHThreads::Copies thread_sums, thread_moments, thread_neighbours;
   std::vector<SSPHPairs> pairs;    // two per thread (the second: angular's force configuration)
   bool warned;
+  std::vector<bool> warned_mass;    // per type
+  // check_masses' sums (11 per atom) and volumes m / rho (owned + ghost) while it communicates them
+  double *kernel_sum, *volume;
   template <int NEWTON>
   void pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn);
   template <int NEWTON, int SUMS>

@@ -112,10 +112,12 @@ void FixSSPH::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix ssph does not support run_style respa");
   if (update->whichflag == 2)
-    error->all(FLERR, Error::NOLASTLINE, "Fix ssph does not support minimize (it integrates a dynamic run)");
+    error->all(FLERR, Error::NOLASTLINE,
+               "Fix ssph does not support minimize (it integrates a dynamic run)");
   gradient = dynamic_cast<ComputeSSPHGradient *>(modify->get_compute_by_id(gradient_id));
   if (!gradient)
-    error->all(FLERR, Error::NOLASTLINE, "Fix ssph {}: its compute {} was deleted", id, gradient_id);
+    error->all(FLERR, Error::NOLASTLINE, "Fix ssph {}: its compute {} was deleted", id,
+               gradient_id);
   pair = dynamic_cast<PairSSPH *>(force->pair_match("^ssph", 0));
   const SSPHModel &m = *model();
   bool history = false;
@@ -221,6 +223,7 @@ void FixSSPH::setup_pre_force(int)
     }
   step(0.0);
   gradient->check_neighbours();
+  gradient->check_masses(rho);
 }
 
 void FixSSPH::pre_force(int)

@@ -40,9 +40,9 @@ constexpr int record_stride(int nf)
 
 PairSSPH::PairSSPH(LAMMPS *lmp) :
     Pair(lmp), heat_power(0.0), art_power(0.0), model_ready(false), hij(nullptr), inv_hij(nullptr),
-    alpha_ij(nullptr), beta_ij(nullptr), fix(nullptr), warned_courant(false), dt_cfl(0.0),
-    dt_cfl_tag(0), nmax(0), frec(nullptr), frec_art(nullptr), stride(20), comm_first(FRHO),
-    comm_last(19), thread_f(lmp->memory, "pair:thread_f"),
+    alpha_ij(nullptr), beta_ij(nullptr), fix(nullptr), warned_courant(false), warned_slow(false),
+    announced(false), dt_cfl(0.0), dt_cfl_tag(0), nmax(0), frec(nullptr), frec_art(nullptr),
+    stride(20), comm_first(FRHO), comm_last(19), thread_f(lmp->memory, "pair:thread_f"),
     thread_vatom(lmp->memory, "pair:thread_vatom")
 {
   single_enable = 0;
@@ -90,7 +90,8 @@ void PairSSPH::allocate()
 void PairSSPH::settings(int narg, char **arg)
 {
   ssph::Scheme &sc = model_.scheme;
-  sc = ssph::Scheme();    // the defaults decided in doc/pair_ssph.rst
+  sc = ssph::Scheme();    // the defaults decided in doc/schemes.md
+  announced = false;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -244,6 +245,12 @@ void PairSSPH::init_style()
                "Pair style ssph requires fix ssph (it holds the per-atom SPH state)");
   fix = dynamic_cast<FixSSPH *>(fixes.front());
   if (!fix) error->all(FLERR, Error::NOLASTLINE, "Pair style ssph: fix ssph has the wrong type");
+  // the sound speeds sqrt(K / rho) and the forces take force = mass x distance / time^2
+  if (force->ftm2v != 1.0)
+    error->all(FLERR, Error::NOLASTLINE,
+               "Pair style ssph requires units in which force = mass x distance / time^2 (si, cgs, "
+               "lj, micro, nano), not units {}",
+               update->unit_style);
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, Error::NOLASTLINE, "Pair style ssph in 2d requires a periodic z dimension");
 
@@ -263,6 +270,21 @@ void PairSSPH::init_style()
     for (int u = 1; u <= atom->ntypes; u++)
       if (m.type2mat[t] >= 0 && m.type2mat[u] >= 0 && m.h[t] != m.h[u]) m.uniform_kernel = false;
   model_ready = true;
+  if (!announced && comm->me == 0) {
+    const ssph::Scheme d;
+    const std::string art = m.plan.artificial
+        ? fmt::format("eps {} n {} dp {}", m.scheme.as_eps, m.scheme.as_n, m.scheme.as_dp)
+        : "off";
+    const bool defaults = m.scheme.correction == d.correction &&
+        m.scheme.viscosity == d.viscosity && !m.plan.artificial;
+    utils::logmesg(lmp, "SSPH scheme: correction {}, viscosity {}, artificial stress {} ({})\n",
+                   ssph::name(m.scheme.correction), ssph::name(m.scheme.viscosity), art,
+                   defaults ? "the defaults"
+                            : fmt::format("defaults: correction {}, viscosity {}, artificial "
+                                          "stress off",
+                                          ssph::name(d.correction), ssph::name(d.viscosity)));
+  }
+  announced = true;
 
   // the force record and what its forward communication sends of it
   const ssph::Plan &plan = m.plan;
@@ -395,6 +417,7 @@ void PairSSPH::compute(int eflag, int vflag)
       for (int k = 0; k < 6; k++) virial[k] += t.virial[k];
   }
   if (!warned_courant && !update->setupflag) check_courant();
+  if (!warned_slow && update->ntimestep == update->firststep + 1) check_slow_step();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -418,6 +441,36 @@ void PairSSPH::check_courant()
         "timestep",
         update->dt, out.value, atom_id, update->ntimestep, update->dt / out.value);
   warned_courant = true;
+}
+
+// A fixed step far below the signal-time limit (a forgotten timestep: units
+// si's default is 1e-8 s) advances nothing visible: WARNING once, at the first
+// step of a run, unless fix ssph/adjust_dt chooses the step.
+void PairSSPH::check_slow_step()
+{
+  if (!modify->get_fix_by_style("^ssph/adjust_dt").empty() ||
+      !modify->get_fix_by_style("^dt/reset").empty())
+    return;
+  double limit;
+  MPI_Allreduce(&dt_cfl, &limit, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (limit == std::numeric_limits<double>::max() || update->dt >= 1e-3 * limit) return;
+  warned_slow = true;
+  // (LAMMPS's defaults of the unit styles pair ssph accepts; a restart keeps dt_default set)
+  const std::string units = update->unit_style;
+  const double unit_dt = units == "lj" ? 0.005
+      : units == "micro"               ? 2.0
+      : units == "nano"                ? 0.00045
+                                       : 1e-8;    // si, cgs
+  const bool lammps_default = update->dt_default && update->dt == unit_dt;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style ssph: the time step {} is {:.2g} of the signal-time limit {:.4g} "
+                   "(Courant factor 1) at this step: 1000 steps advance {:.3g}, {:.3g} signal "
+                   "times{}; set timestep to about 0.3 of the limit (less if the scene will "
+                   "speed up) or use fix ssph/adjust_dt",
+                   update->dt, update->dt / limit, limit, 1000.0 * update->dt,
+                   1000.0 * update->dt / limit,
+                   lammps_default ? " (the default timestep of these units)" : "");
 }
 
 // the force pass compiled for the force stress's components and the artificial stress

@@ -54,7 +54,8 @@ class PairSSPH : public Pair {
   double **hij, **inv_hij, **alpha_ij, **beta_ij;    // per type pair, for the force pass
 
   class FixSSPH *fix;
-  bool warned_courant;
+  bool warned_courant, warned_slow;
+  bool announced;    // the scheme's line is printed at the first init after pair_style
   // time-step limit of the last force pass (this rank): the smallest
   // h / (c_L + approach speed) over pairs and atoms, and its atom (ID)
   double dt_cfl;
@@ -84,6 +85,7 @@ class PairSSPH : public Pair {
 
   void allocate();
   void check_courant();
+  void check_slow_step();
   template <int NEWTON>
   void force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &);
   template <int NEWTON, int AV>

@@ -106,3 +106,12 @@ set_tests_properties(scripts.Validation PROPERTIES LABELS scripts TIMEOUT 300
 add_test(NAME scripts.CompactionFront COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compaction_front.py)
 set_tests_properties(scripts.CompactionFront PROPERTIES LABELS scripts TIMEOUT 600
   ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
+
+# the plugin driven from Python through LAMMPS's module (examples/python, build/python-ssph)
+add_test(NAME scripts.PythonExample COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_python_example.py)
+set_tests_properties(scripts.PythonExample PROPERTIES LABELS scripts TIMEOUT 300
+  ENVIRONMENT "SSPH_PYTHON_SSPH=${CMAKE_BINARY_DIR}/python-ssph;OMP_NUM_THREADS=1")
+
+# nothing an example writes is a tracked file (its outputs, scanned from the inputs)
+add_test(NAME scripts.ExampleOutputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_examples.py)
+set_tests_properties(scripts.ExampleOutputs PROPERTIES LABELS scripts TIMEOUT 60)

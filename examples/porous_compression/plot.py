@@ -1,5 +1,12 @@
 #!/usr/bin/python3
-"""p(rho) of the porous block against Sigma(rho): doc/porous_compression.png."""
+"""p(rho) of the porous block of in.porous_compression against Sigma(rho).
+
+    plot.py [compression.dat] [-o porous_compression.png]
+
+reads the run's compression.dat (default: in the current folder, where the
+run wrote it) and writes the picture into the current folder (or -o).
+"""
+import argparse
 import os
 import sys
 import numpy as np
@@ -10,7 +17,13 @@ import matplotlib.pyplot as plt
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "scripts"))
 import ssph_materials  # noqa: E402
-d = np.loadtxt(os.path.join(here, "compression.dat"))
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("data", nargs="?", default="compression.dat")
+ap.add_argument("-o", "--out", default="porous_compression.png")
+args = ap.parse_args()
+if not os.path.exists(args.data):
+    sys.exit(f"plot.py: no {args.data}: run in.porous_compression in this folder first (or name its output)")
+d = np.loadtxt(args.data)
 t, rho, rhogeo, p, sig, rho0p, phase = d.T
 load, unload = phase == 1, phase == 2
 
@@ -33,6 +46,5 @@ ax.set_ylabel("pressure $p$ [Pa]")
 ax.set_title("Quasi-static uniaxial compression of the paper's porous ice")
 ax.legend(fontsize=8, loc="upper left")
 fig.tight_layout()
-out = os.path.join(here, "..", "..", "doc", "porous_compression.png")
-fig.savefig(out, dpi=120)
-print("wrote", os.path.normpath(out))
+fig.savefig(args.out, dpi=120)
+print("wrote", args.out)

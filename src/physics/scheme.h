@@ -14,6 +14,12 @@ namespace ssph {
 // force with the torque-free operator of the force configuration
 enum class Correction { OFF, RATES, CONSISTENT, ANGULAR };
 
+inline const char *name(Correction c)
+{
+  static const char *names[] = {"off", "rates", "consistent", "angular"};
+  return names[static_cast<int>(c)];
+}
+
 struct Scheme {
   Correction correction = Correction::ANGULAR;
   double correction_limit = 5.0;    // the floor 1/limit of B's eigenvalues

@@ -13,6 +13,12 @@ namespace ssph {
 
 enum class ViscosityMode { OFF, STANDARD, SWITCHED };
 
+inline const char *name(ViscosityMode v)
+{
+  static const char *names[] = {"off", "standard", "switched"};
+  return names[static_cast<int>(v)];
+}
+
 // vdotx = v_ij . x_ij, r2 = |x_ij|^2.  Returns Pi_ij (>= 0 for approach).
 inline double monaghan_pi(ViscosityMode mode, double vdotx, double r2, double h, double c,
                           double rho, double alpha, double beta)

@@ -123,7 +123,8 @@ inline std::string two_spheres(double a, double R, double vx, double vy, double 
 }
 
 // The WARNING lines that running `lines` in a new instance writes to its log.
-inline std::string warnings_of(const std::string &lines)
+// the lines of the log of these input lines that hold marker
+inline std::string log_of(const std::string &lines, const std::string &marker)
 {
   const std::string file = "ssph_test_warnings.log";
   {
@@ -133,9 +134,15 @@ inline std::string warnings_of(const std::string &lines)
   std::ifstream in(file);
   std::string line, w;
   while (std::getline(in, line))
-    if (line.find("WARNING") != std::string::npos) w += line + "\n";
+    if (line.find(marker) != std::string::npos) w += line + "\n";
   std::remove(file.c_str());
   return w;
+}
+
+// the WARNING lines of the log of these input lines
+inline std::string warnings_of(const std::string &lines)
+{
+  return log_of(lines, "WARNING");
 }
 
 // max |a - b| / max |a|

@@ -36,8 +36,8 @@ TEST(Collision, ReducedHeadOn)
     img[1] = l.variable("img_mid");
     img[2] = l.variable("img_hi");
   }
-  // the picture's colour range: 0.9 rho0, rho0 of the material (ice.ssph:
-  // 100 kg/m^3 = 0.1 g/cm^3) and the largest density of the end state
+  // the picture's colour range [kg/m^3]: 0.9 rho0, rho0 of the material
+  // (ice.ssph: 100 kg/m^3) and the largest density of the end state
   double rho_max = 0.0;
   {
     std::ifstream dump(name + ".final.dump");
@@ -55,11 +55,11 @@ TEST(Collision, ReducedHeadOn)
       rho_max = std::max(rho_max, v[9]);    // id type mass x y z vx vy vz rho
     }
   }
-  std::printf("picture colours: %.6g %.6g %.6g g/cm^3, largest density %.6g kg/m^3\n", img[0], img[1], img[2], rho_max);
-  EXPECT_NEAR(img[1], 0.1, 1e-12);
-  EXPECT_NEAR(img[0], 0.09, 1e-12);
+  std::printf("picture colours: %.6g %.6g %.6g kg/m^3, largest density %.6g kg/m^3\n", img[0], img[1], img[2], rho_max);
+  EXPECT_NEAR(img[1], 100.0, 1e-10);
+  EXPECT_NEAR(img[0], 90.0, 1e-10);
   EXPECT_GT(rho_max, 110.0);    // compacted beyond 1.1 rho0: the top colour is the data's
-  EXPECT_NEAR(img[2], 1e-3 * rho_max, 1e-5 * img[2]);    // the dump prints 6 digits
+  EXPECT_NEAR(img[2], rho_max, 1e-5 * img[2]);    // the dump prints 6 digits
   std::ifstream in(name + ".q.dat");
   ASSERT_TRUE(in.good());
   std::string line;

@@ -210,7 +210,7 @@ TEST(Elastic, SpinningSphereAngularMomentum)
 // viscosity only) has central pair forces, so a spinning, shearing fluid ball
 // keeps L to round-off; the same ball with a shear modulus has non-central pair
 // forces (S_i + S_j is anisotropic), and L changes by far more than round-off
-// (doc/pair_ssph.rst; the oblique collisions drift 1e-3..1e-2).  The default,
+// (doc/schemes.md, "Angular momentum"; the oblique collisions drift 1e-3..1e-2).  The default,
 // correction angular, is exact in both (AngularModeKeepsAngularMomentum).
 TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
 {
@@ -784,7 +784,7 @@ TEST(Elastic, StressRateWorkAgainstItsIntegral)
 // bound 1e-10).  consistent and angular correct S but not p: they pass the two
 // states without pressure (1e-15), but under the uniaxial stress, where S and
 // p must cancel at the face, they leave 0.167 (sc) and 0.347 (fcc) of s dx^2
-// (doc/pair_ssph.rst: the whole-stress form that passes was unstable at
+// (doc/schemes.md, "Free surfaces and the pressure": the whole-stress form that passes was unstable at
 // separating contacts; this line of the test is the one to tighten).  On a
 // jittered lattice no momentum-conserving pair form built from a particle's
 // own neighbourhood passes: the residual sigma sum_j V_j (R_i + R_j) grad W_ij
@@ -819,8 +819,8 @@ TEST(Elastic, UniformStressAtFreeFaces)
 // error of Elastic.UniformStressAtFreeFaces; with the edges 0.248).  Bounds:
 // rates within 0.05 of zero, the issue's criterion (consistent, whose
 // force corrects S alone, fails it); off 0.1; consistent and angular record
-// the known defect under 0.2 (the line to tighten; doc/pair_ssph.rst, "Free
-// surfaces": the whole-stress form that meets 0.05 loses the energy of
+// the known defect under 0.2 (the line to tighten; doc/schemes.md, "Free
+// surfaces and the pressure": the whole-stress form that meets 0.05 loses the energy of
 // separating contacts).
 TEST(Elastic, StretchedBlockFreeFaces)
 {

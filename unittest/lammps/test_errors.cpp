@@ -125,6 +125,19 @@ TEST(Errors, AdjustDtAndCompute)
                "Fix ssph/adjust_dt requires pair style ssph");
   EXPECT_ERROR("compute c all ssph/atom temperature", "Unknown compute ssph/atom quantity temperature");
   EXPECT_ERROR("compute c all ssph/atom", "Illegal compute ssph/atom command: missing argument");
+  // units whose force is not mass x distance / time^2 (metal: eV/A with g/mol, A, ps)
+  {
+    Lmp l;
+    const std::string msg = error_message(l, "units metal\nregion box block 0 1 0 1 0 1 units box\n"
+                                          "create_box 1 box\ncreate_atoms 1 single 0.5 0.5 0.5 units box\n"
+                                          "mass 1 1\npair_style ssph\npair_coeff * * " +
+                                          write_file("ssph_test_metal.ssph",
+                                                     "# UNITS: metal\nmaterial m\n density 2.7\n eos linear\n"
+                                                     " bulk_modulus 7e5\nend\n") +
+                                          " m h 0.1\nfix s all ssph\nrun 0");
+    EXPECT_NE(msg.find("Pair style ssph requires units in which force = mass x distance / time^2 (si, cgs, "
+                       "lj, micro, nano), not units metal"), std::string::npos) << msg;
+  }
 }
 
 // A scene that misses what its materials need, or whose neighbour skin
@@ -249,6 +262,113 @@ TEST(Warnings, TimeStepAboveTheCourantLimit)
                    "(Courant factor 4)"), std::string::npos) << w;
   w = warnings_of(scene + "timestep 0.0009\nrun 3 post no");
   EXPECT_EQ(w.find("exceeds the signal-time limit"), std::string::npos) << w;
+}
+
+// A forgotten time step (units si's default 1e-8 s against the limit h/c_L =
+// 1e-3 s of one elastic-ice particle: 1e-5 of it) gets one WARNING at the
+// first step, naming the ratio and LAMMPS's default; 5e-7 s (5e-4) gets it
+// without the default's hint; 2e-6 s (2e-3 of the limit), 1e-4 s (0.1) and a
+// step chosen by fix ssph/adjust_dt get none.
+TEST(Warnings, TimeStepFarBelowTheSignalTime)
+{
+  using ssph_test::warnings_of;
+  const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
+                            " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
+  auto w = warnings_of(scene + "run 3 post no\nrun 3 post no");
+  EXPECT_NE(w.find("Pair style ssph: the time step 1e-08 is 1e-05 of the signal-time limit 0.001 "
+                   "(Courant factor 1) at this step: 1000 steps advance 1e-05, 0.01 signal times (the "
+                   "default timestep of these units)"), std::string::npos) << w;
+  EXPECT_EQ(w.find("signal-time limit", w.find("signal-time limit") + 1), std::string::npos) << "once: " << w;
+  w = warnings_of(scene + "timestep 5e-7\nrun 3 post no");
+  EXPECT_NE(w.find("the time step 5e-07 is 0.0005"), std::string::npos) << w;    // (set, not the default)
+  EXPECT_EQ(w.find("default timestep"), std::string::npos) << w;
+  EXPECT_EQ(warnings_of(scene + "timestep 2e-6\nrun 3 post no"), "");    // 2e-3 of the limit: none
+  EXPECT_EQ(warnings_of(scene + "timestep 1e-4\nrun 3 post no"), "");
+  EXPECT_EQ(warnings_of(scene + "fix d all ssph/adjust_dt 0.3\nrun 3 post no"), "");
+}
+
+// Masses that do not fit the density get one WARNING per type at the set-up,
+// naming the type, its material and the mean Shepard sum sum_j m_j/rho_j W_ij
+// of its interior particles (1 with the particles' own volumes; a lattice's
+// is 1 to within 1 %).  A cube of 8^3 sc sites (spacing 0.1, h = 0.13): the
+// right mass 100 x 0.1^3 = 0.1 gets none; 1.2 (12 x) gets 12; atom_style
+// sphere without a mass has LAMMPS's rmass pi/6 (diameter 1, density 1:
+// 5.2 x) and the hint for per-atom masses; in a cube of two halves only the
+// wrong half's type is named (its interior particles near the other half see
+// its right volumes too: 3.79 rather than 4).  A periodic cube (its
+// neighbours are ghosts: the volumes' forward and the sums' reverse
+// communication) with 2 x the mass: 2, with newton on and off.  A 2d square
+// lattice with the 3d mass rho0 dx^3 (the area per site is dx^2: 0.1 x) is
+// too light.  No false alarm for right masses where the sums fall short of 1
+// without an interior: a two-layer plate (h = 2 dx: 0.59 at every particle),
+// a one-layer sheet, and a cube of two types mixed 80/20 (each type's own
+// sum alone would give 0.2 for the minority).
+TEST(Warnings, MassesThatDoNotFitTheDensity)
+{
+  using ssph_test::warnings_of;
+  auto cube = [](const std::string &style, const std::string &masses, const std::string &split = "",
+                 const char *boundary = "s s s", const char *newton = "on", const char *h = "0.13",
+                 const char *z = "8") {
+    return std::string("units si\nnewton ") + newton + "\nboundary " + boundary + "\natom_style " + style +
+           "\natom_modify map array\nlattice sc 0.1\nregion box block 0 8 0 8 0 " + z +
+           "\ncreate_box 2 box\ncreate_atoms 1 box\n" + split + masses + "pair_style ssph\npair_coeff * * " +
+           MAT + " ice_elastic ice_elastic h " + h + "\nneighbor 0.04 nsq\nfix s all ssph\nrun 0 post no";
+  };
+  const std::string said = "Pair style ssph: the masses of type ";
+  auto ratio = [&](const std::string &w, int type) {
+    const std::string head = said + std::to_string(type) + " (material ice_elastic) do not fit its density: the "
+                             "volumes m/rho of its interior particles sum to ";
+    const auto k = w.find(head);
+    return k == std::string::npos ? -1.0 : std::stod(w.substr(k + head.size()));
+  };
+  EXPECT_EQ(warnings_of(cube("atomic", "mass * 0.1\n")), "");
+  auto w = warnings_of(cube("atomic", "mass * 1.2\n"));
+  EXPECT_NEAR(ratio(w, 1), 12.0, 0.12) << w;
+  EXPECT_EQ(w.find(said + "2"), std::string::npos) << w;
+  w = warnings_of(cube("sphere", ""));
+  EXPECT_NEAR(ratio(w, 1), 10.0 * M_PI / 6.0, 0.06) << w;
+  EXPECT_NE(w.find("atom_style sphere: from diameter and density 1 unless set"), std::string::npos) << w;
+  EXPECT_EQ(warnings_of(cube("sphere", "set type 1 mass 0.1\n")), "");
+  const std::string halves = "region half block 0 8 0 8 0 4\nset region half type 2\n";
+  w = warnings_of(cube("atomic", "mass 1 0.1\nmass 2 0.4\n", halves));
+  EXPECT_GT(ratio(w, 2), 3.5) << w;
+  EXPECT_LT(ratio(w, 2), 4.04) << w;
+  EXPECT_EQ(w.find(said + "1"), std::string::npos) << w;
+  for (const char *newton : {"on", "off"}) {
+    w = warnings_of(cube("atomic", "mass * 0.2\n", "", "p p p", newton));
+    EXPECT_NEAR(ratio(w, 1), 2.0, 0.02) << newton << ": " << w;
+    EXPECT_EQ(warnings_of(cube("atomic", "mass * 0.1\n", "", "p p p", newton)), "") << newton;
+  }
+  // thin bodies and mixtures with the right masses
+  EXPECT_EQ(warnings_of(cube("atomic", "mass * 0.1\n", "", "s s s", "on", "0.2", "1.5")), "");    // 2 layers
+  EXPECT_EQ(warnings_of(cube("atomic", "mass * 0.1\n", "", "s s s", "on", "0.2", "0.5")), "");    // 1 layer
+  EXPECT_EQ(warnings_of(cube("atomic", "mass * 0.1\n", "set type 1 type/fraction 2 0.2 4321\n")), "");
+  // 2d: 16 x 16 sites of a square lattice, h = 0.13
+  auto square = [](const char *mass) {
+    return "units si\ndimension 2\nboundary s s p\natom_style atomic\natom_modify map array\nlattice sq 0.1\n"
+           "region box block 0 16 0 16 -0.5 0.5\ncreate_box 1 box\ncreate_atoms 1 box\nmass 1 " +
+           std::string(mass) + "\npair_style ssph\npair_coeff * * " + MAT +
+           " ice_elastic h 0.13\nneighbor 0.02 bin\nfix s all ssph\nrun 0 post no";
+  };
+  w = warnings_of(square("0.1"));
+  EXPECT_NEAR(ratio(w, 1), 0.1, 0.001) << w;
+  EXPECT_NE(w.find("in 2d rho0 x area per particle, a mass per unit length in z"), std::string::npos) << w;
+  EXPECT_EQ(warnings_of(square("1.0")), "");
+}
+
+// The scheme of a run is stated once at its set-up, with the defaults when
+// they differ; a new pair_style states it again.
+TEST(Warnings, SchemeStatedOnce)
+{
+  const std::string scene = std::string(box) + "pair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1\n"
+                            "neighbor 0.02 nsq\nfix s all ssph\ntimestep 1e-4\n";
+  auto said = ssph_test::log_of(std::string(box) + "pair_style ssph correction rates\n" + scene.substr(box.size()) +
+                                    "run 1 post no\nrun 1 post no\npair_style ssph\npair_coeff * * " + MAT +
+                                    " ice_elastic ice_elastic h 0.1\nrun 1 post no",
+                                "SSPH scheme");
+  EXPECT_EQ(said, "SSPH scheme: correction rates, viscosity switched, artificial stress off (defaults: correction "
+                  "angular, viscosity switched, artificial stress off)\n"
+                  "SSPH scheme: correction angular, viscosity switched, artificial stress off (the defaults)\n");
 }
 
 // An atom that moves more than the neighbor skin in one step stops the run

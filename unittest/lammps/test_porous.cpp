@@ -338,7 +338,7 @@ TEST(Porous, CompactingParticlesStepWithTheElasticSpeed)
 // compaction work is about 30 % of the impact energy (without its tally the
 // budget would miss that), so the bound separates.  The paper's rates
 // gains about 30 % (its strain rate does work the forces do not: the energy
-// error of doc/pair_ssph.rst), recorded as > 5 %.
+// error of doc/schemes.md, "What each mode conserves"), recorded as > 5 %.
 TEST(Porous, EnergyBudgetCloses)
 {
   const char *modes[4] = {"off", "consistent", "angular", "rates"};

@@ -337,7 +337,7 @@ std::pair<double, double> loop_divergence(bool corrected, int n)
 // the same at 200 and 400 steps to 6 digits: a property of the path, not of
 // the steps; bound 1e-5).  Every cycle of an oscillation ratchets the density
 // so, and a one-way compaction moves it from the particle spacing (a front:
-// 0.9 %, doc/pair_ssph.rst); the bulk energy becomes path-dependent.
+// 0.9 %, doc/schemes.md, "Free surfaces and the pressure"); the bulk energy becomes path-dependent.
 TEST(Correction, CorrectedDivergenceIsNotIntegrable)
 {
   const auto s200 = loop_divergence(false, 200), s400 = loop_divergence(false, 400);

@@ -144,15 +144,16 @@ class RunRecord(unittest.TestCase):
 
 
 class ReadmeScript(unittest.TestCase):
-    def test_minimal_script(self):
-        """the README's minimal input script runs as it stands: no WARNING, no dangerous builds,
-        the neighbour lists kept for many steps"""
+    def readme_block(self):
         with open(os.path.join(top, "README.md")) as f:
             text = f.read()
-        block = text.split("A minimal input script", 1)[1].split("```", 2)[1]
+        return text.split("A minimal input script", 1)[1].split("```", 2)[1]
+
+    def run_block(self, block):
+        """runs an input as a user does (lmp-ssph, the material by name), in a scratch folder"""
         with tempfile.TemporaryDirectory() as d:
             with open(os.path.join(d, "in.minimal"), "w") as f:
-                f.write(block.replace("plugin          load ssphplugin.so", ""))
+                f.write(block)
             env_pot = os.environ.get("LAMMPS_POTENTIALS")
             os.environ["LAMMPS_POTENTIALS"] = os.path.join(top, "potentials")
             try:
@@ -162,11 +163,44 @@ class ReadmeScript(unittest.TestCase):
                     del os.environ["LAMMPS_POTENTIALS"]
                 else:
                     os.environ["LAMMPS_POTENTIALS"] = env_pot
-            self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr)
-            self.assertNotIn("WARNING", r.stdout)
-            self.assertIn("Dangerous builds = 0", r.stdout)
-            builds = int(r.stdout.split("Neighbor list builds = ")[1].split()[0])
-            self.assertLess(builds, 500)    # of 1000 steps (measured 208; the SI default skin: 1000)
+        self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr)
+        return r.stdout
+
+    def test_minimal_script(self):
+        """the README's minimal input script runs as it stands: no false alarm (the plugin is
+        loaded once, no 'failed'), no WARNING, its scheme stated, no dangerous builds, the
+        neighbour lists kept for many steps"""
+        out = self.run_block(self.readme_block())
+        self.assertNotIn("WARNING", out)
+        self.assertNotIn("failed", out)
+        self.assertIn("Loaded 1 plugins from", out)
+        self.assertIn("SSPH scheme: correction angular, viscosity switched, artificial stress off (the defaults)", out)
+        self.assertIn("Dangerous builds = 0", out)
+        builds = int(out.split("Neighbor list builds = ")[1].split()[0])
+        self.assertLess(builds, 500)    # of 1000 steps (measured 208; the SI default skin: 1000)
+
+    def test_mistakes_named(self):
+        """the README's script with a newcomer's mistakes: a mass 12 x rho0 V (mass * 1.0) and a
+        forgotten time step (units si's 1e-8 s: no fix ssph/adjust_dt) each get a WARNING that
+        names the cause; 20 steps are enough for both"""
+        block = self.readme_block().replace("run             1000", "run             20")
+        mass = "mass            * $(100.0*0.15^3/4)"
+        self.assertIn(mass, block)
+        out = self.run_block(block.replace(mass, "mass            * 1.0"))
+        # the mass is 1.0 / (100 x 0.15^3 / 4) = 11.85 times the particles' own; the interior
+        # particles' Shepard sums are within a few % of 1 (a lattice's: 1 %; the layer under the
+        # face counts as interior at h = 1.3 spacings and sums a little less)
+        for t in (1, 2):
+            m = re.search(rf"the masses of type {t} \(material ice_elastic\) do not fit its density: the volumes "
+                          r"m/rho of its interior particles sum to ([0-9.]+) times", out)
+            self.assertIsNotNone(m, out)
+            self.assertAlmostEqual(float(m.group(1)) / 11.85, 1.0, delta=0.04)
+        dt = "fix             dt all ssph/adjust_dt 0.3"
+        self.assertIn(dt, block)
+        out = self.run_block(block.replace(dt, ""))
+        self.assertIn("Pair style ssph: the time step 1e-08 is", out)
+        self.assertIn("(the default timestep of these units)", out)
+        self.assertNotIn("masses of type", out)
 
 
 if __name__ == "__main__":
