@@ -37,6 +37,7 @@ import sys
 import numpy as np
 
 import lmp_runner
+import ssph_materials
 
 SCRIPT = os.path.join(lmp_runner.TOP, "examples", "collisions", "in.collision")
 # the variables of in.collision a case may set; restart_every only says how often
@@ -293,10 +294,13 @@ def picture(prefix, png):
     nn = float(meta["h"]) / float(meta["hfac"])
     cut = np.abs(d["z"]) < 0.25 * nn * np.sqrt(2.0)
     x, y, rho = d["x"][cut], d["y"][cut], d["c_s[1]"][cut]
+    # the colours of in.collision's own picture: from 0.9 rho0 of the material to the largest density
+    rho0 = ssph_materials.material("ice.ssph", meta["mat"])["density"]
     fig, ax = plt.subplots(figsize=(7.5, 5.2))
     discs = EllipseCollection(np.full(x.size, nn), np.full(x.size, nn), np.zeros(x.size), units="xy",
                               offsets=np.column_stack([x, y]), offset_transform=ax.transData,
                               cmap="viridis", edgecolors="none")
+    discs.set_clim(0.9 * rho0, max(float(d["c_s[1]"].max()), 1.1 * rho0))
     discs.set_array(rho)
     ax.add_collection(discs)
     pad = nn

@@ -164,7 +164,7 @@ void ComputeSSPHGradient::check_neighbours()
         FLERR,
         "Pair style ssph: the atoms have {:.1f} neighbours within the kernel support 2h on "
         "average (fewer than {:.0f}): the smoothing length is small for the particle spacing "
-        "(h of 1.2-1.5 spacings is usual)",
+        "(h of 1.2-1.5 nearest-neighbour distances is usual)",
         all[0] / all[1], fewest);
 }
 
@@ -268,11 +268,11 @@ void ComputeSSPHGradient::check_masses(const double *rho)
       error->warning(
           FLERR,
           "Pair style ssph: the masses of type {} (material {}) do not fit its density: the "
-          "volumes m/rho of its interior particles sum to {:.3g} times their kernel's support "
-          "(sum_j m_j/rho_j W_ij, 1 for the particles' own volumes; rho0 = {:.6g}). Set mass = "
+          "Shepard sum sum_j m_j/rho_j W_ij of its interior particles is {:.3g}, not 1 (the "
+          "masses are about {:.3g} times rho x the particles' volume; rho0 = {:.6g}). Set mass = "
           "rho0 x volume per particle (fcc a^3/4, bcc a^3/2, sc a^3; in 2d rho0 x area per "
           "particle, a mass per unit length in z){}",
-          t, mat.name, phi, mat.rho0,
+          t, mat.name, phi, phi, mat.rho0,
           atom->rmass_flag ? "; per-atom masses (atom_style sphere: from diameter and density 1 "
                              "unless set) with 'set type N mass'"
                            : "");

@@ -203,8 +203,12 @@ void PairSSPH::coeff(int narg, char **arg)
     while (m < (int) names.size() && names[m] != name) m++;
     if (m == (int) names.size()) {
       auto it = file.materials.find(name);
-      if (it == file.materials.end())
-        error->all(FLERR, 2 + i, "Material {} not found in SSPH material file {}", name, matfile);
+      if (it == file.materials.end()) {
+        std::string known;
+        for (const auto &kv : file.materials) known += (known.empty() ? "" : ", ") + kv.first;
+        error->all(FLERR, 2 + i, "Material {} not found in SSPH material file {} (it has: {})", name,
+                   matfile, known);
+      }
       try {
         materials.push_back(ssph::make_material(it->second));
       } catch (ssph::MaterialError &e) {
@@ -464,13 +468,12 @@ void PairSSPH::check_slow_step()
   const bool lammps_default = update->dt_default && update->dt == unit_dt;
   if (comm->me == 0)
     error->warning(FLERR,
-                   "Pair style ssph: the time step {} is {:.2g} of the signal-time limit {:.4g} "
+                   "Pair style ssph: the time step {}{} is {:.2g} of the signal-time limit {:.4g} "
                    "(Courant factor 1) at this step: 1000 steps advance {:.3g}, {:.3g} signal "
-                   "times{}; set timestep to about 0.3 of the limit (less if the scene will "
-                   "speed up) or use fix ssph/adjust_dt",
-                   update->dt, update->dt / limit, limit, 1000.0 * update->dt,
-                   1000.0 * update->dt / limit,
-                   lammps_default ? " (the default timestep of these units)" : "");
+                   "times; set timestep to about 0.3 of the limit (less if the scene will speed "
+                   "up) or use fix ssph/adjust_dt",
+                   update->dt, lammps_default ? " (the default timestep of these units)" : "",
+                   update->dt / limit, limit, 1000.0 * update->dt, 1000.0 * update->dt / limit);
 }
 
 // the force pass compiled for the force stress's components and the artificial stress

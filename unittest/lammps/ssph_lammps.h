@@ -9,6 +9,7 @@
 #include "update.h"
 
 #include <mpi.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -126,7 +127,8 @@ inline std::string two_spheres(double a, double R, double vx, double vy, double 
 // the lines of the log of these input lines that hold marker
 inline std::string log_of(const std::string &lines, const std::string &marker)
 {
-  const std::string file = "ssph_test_warnings.log";
+  // (one file per process: ctest runs the tests side by side in one folder)
+  const std::string file = "ssph_test_warnings." + std::to_string(getpid()) + ".log";
   {
     Lmp l(MPI_COMM_WORLD, false, file);
     l.cmd(lines);

@@ -66,6 +66,7 @@ TEST(Errors, PairCoeff)
                "Cannot open SSPH material file no_such_file.ssph");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic granite h 0.1",
                "Material granite not found in SSPH material file");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic granite h 0.1", "(it has: gray_plate, ice_elastic, ice_fluid, ice_solid)");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1 0.2 0.3",
                "Keyword h needs 1 or 2 smoothing lengths, got 3");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h -0.1",
@@ -275,9 +276,9 @@ TEST(Warnings, TimeStepFarBelowTheSignalTime)
   const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
                             " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
   auto w = warnings_of(scene + "run 3 post no\nrun 3 post no");
-  EXPECT_NE(w.find("Pair style ssph: the time step 1e-08 is 1e-05 of the signal-time limit 0.001 "
-                   "(Courant factor 1) at this step: 1000 steps advance 1e-05, 0.01 signal times (the "
-                   "default timestep of these units)"), std::string::npos) << w;
+  EXPECT_NE(w.find("Pair style ssph: the time step 1e-08 (the default timestep of these units) is 1e-05 of the "
+                   "signal-time limit 0.001 (Courant factor 1) at this step: 1000 steps advance 1e-05, 0.01 "
+                   "signal times"), std::string::npos) << w;
   EXPECT_EQ(w.find("signal-time limit", w.find("signal-time limit") + 1), std::string::npos) << "once: " << w;
   w = warnings_of(scene + "timestep 5e-7\nrun 3 post no");
   EXPECT_NE(w.find("the time step 5e-07 is 0.0005"), std::string::npos) << w;    // (set, not the default)
@@ -317,7 +318,7 @@ TEST(Warnings, MassesThatDoNotFitTheDensity)
   const std::string said = "Pair style ssph: the masses of type ";
   auto ratio = [&](const std::string &w, int type) {
     const std::string head = said + std::to_string(type) + " (material ice_elastic) do not fit its density: the "
-                             "volumes m/rho of its interior particles sum to ";
+                             "Shepard sum sum_j m_j/rho_j W_ij of its interior particles is ";
     const auto k = w.find(head);
     return k == std::string::npos ? -1.0 : std::stod(w.substr(k + head.size()));
   };

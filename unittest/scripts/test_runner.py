@@ -191,15 +191,14 @@ class ReadmeScript(unittest.TestCase):
         # particles' Shepard sums are within a few % of 1 (a lattice's: 1 %; the layer under the
         # face counts as interior at h = 1.3 spacings and sums a little less)
         for t in (1, 2):
-            m = re.search(rf"the masses of type {t} \(material ice_elastic\) do not fit its density: the volumes "
-                          r"m/rho of its interior particles sum to ([0-9.]+) times", out)
+            m = re.search(rf"the masses of type {t} \(material ice_elastic\) do not fit its density: the Shepard "
+                          r"sum sum_j m_j/rho_j W_ij of its interior particles is ([0-9.]+), not 1", out)
             self.assertIsNotNone(m, out)
             self.assertAlmostEqual(float(m.group(1)) / 11.85, 1.0, delta=0.04)
         dt = "fix             dt all ssph/adjust_dt 0.3"
         self.assertIn(dt, block)
         out = self.run_block(block.replace(dt, ""))
-        self.assertIn("Pair style ssph: the time step 1e-08 is", out)
-        self.assertIn("(the default timestep of these units)", out)
+        self.assertIn("Pair style ssph: the time step 1e-08 (the default timestep of these units) is", out)
         self.assertNotIn("masses of type", out)
 
 
