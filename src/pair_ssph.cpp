@@ -206,8 +206,8 @@ void PairSSPH::coeff(int narg, char **arg)
       if (it == file.materials.end()) {
         std::string known;
         for (const auto &kv : file.materials) known += (known.empty() ? "" : ", ") + kv.first;
-        error->all(FLERR, 2 + i, "Material {} not found in SSPH material file {} (it has: {})", name,
-                   matfile, known);
+        error->all(FLERR, 2 + i, "Material {} not found in SSPH material file {} (it has: {})",
+                   name, matfile, known);
       }
       try {
         materials.push_back(ssph::make_material(it->second));
