@@ -179,8 +179,16 @@ def run(case, res, outdir, np_=1, lmp=None, tend_scale=1.0, restart_every=0, thr
     return s, rec
 
 
-def analyse(prefix, vimp):
+def read_run(prefix):
+    """a run's end state (<prefix>.final.dump), parameters (.meta) and time series (.q.dat)"""
     d = read_dump(prefix + ".final.dump")
+    with open(prefix + ".meta") as f:
+        w = f.read().split()
+    return d, dict(zip(w[0::2], w[1::2])), read_q(prefix + ".q.dat")
+
+
+def analyse(prefix, vimp, run=None):
+    d, meta, q = run or read_run(prefix)
     m, t = d["mass"], d["type"].astype(int)
     x = np.stack([d["x"], d["y"], d["z"]], 1)
     v = np.stack([d["vx"], d["vy"], d["vz"]], 1)
@@ -252,10 +260,6 @@ def analyse(prefix, vimp):
     out["outcome"] = label
 
     # Q and conservation from the time series
-    q = read_q(prefix + ".q.dat")
-    with open(prefix + ".meta") as f:
-        w = f.read().split()
-    meta = dict(zip(w[0::2], w[1::2]))
     p0 = float(meta["p0"])
     out["meta"] = meta
     tq, Q = q[:, 0], q[:, 1]
@@ -278,7 +282,7 @@ def analyse(prefix, vimp):
     return out
 
 
-def picture(prefix, png):
+def picture(prefix, png, run=None):
     """The density of the end state in the collision plane z = 0: the particles
     within a quarter of the fcc lattice constant of it (one lattice layer),
     drawn as discs of the nearest-neighbour distance."""
@@ -286,11 +290,7 @@ def picture(prefix, png):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.collections import EllipseCollection
-    d = read_dump(prefix + ".final.dump")
-    with open(prefix + ".meta") as f:
-        w = f.read().split()
-    meta = dict(zip(w[0::2], w[1::2]))
-    q = read_q(prefix + ".q.dat")
+    d, meta, q = run or read_run(prefix)
     nn = float(meta["h"]) / float(meta["hfac"])
     cut = np.abs(d["z"]) < 0.25 * nn * np.sqrt(2.0)
     x, y, rho = d["x"][cut], d["y"][cut], d["c_s[1]"][cut]
@@ -326,7 +326,8 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("--picture", help="draw the density in the collision plane into this PNG")
     a = ap.parse_args()
-    out = analyse(a.prefix, a.vimp)
+    run = read_run(a.prefix)
+    out = analyse(a.prefix, a.vimp, run)
     text = json.dumps(out, indent=1)
     if a.json:
         with open(a.json, "w") as f:
@@ -335,7 +336,7 @@ def main():
           f"ejecta {out['ejecta_particles']} particles ({100 * out['ejecta_mass_fraction']:.2f} % of the mass), "
           f"remnant density {out['rho_mean_remnants']:.1f} kg/m^3")
     if a.picture:
-        picture(a.prefix, a.picture)
+        picture(a.prefix, a.picture, run)
 
 
 if __name__ == "__main__":

@@ -24,11 +24,6 @@ TOP = lmp_runner.TOP
 EX = os.path.join(TOP, "examples")
 
 
-def washers_data():
-    return os.path.join(lmp_runner.lammps_source(), "examples", "PACKAGES", "machdyn", "rubber_rings_3d",
-                        "washer_hex_adjusted.data")
-
-
 # input -> (variables, pictures: committed name -> the run's file (glob; its last match))
 EXAMPLES = {
     "elastic_collision/in.elastic_collision": ({}, {
@@ -49,8 +44,8 @@ EXAMPLES = {
     "plastic_spheres/in.plastic_spheres_smd": ({}, {"plastic_spheres_smd.png": "spheres_smd.final.png"}),
     "rubber_rings_2d/in.rubber_rings_2d": ({}, {"rubber_rings_2d.png": "rings.*.png"}),
     "rubber_rings_2d/in.rubber_rings_2d_smd": ({}, {"rubber_rings_2d_smd.png": "rings_smd.*.png"}),
-    "rubber_rings_3d/in.rubber_rings_3d": ({"data": washers_data}, {"rubber_rings_3d.png": "washers.final.png"}),
-    "rubber_rings_3d/in.rubber_rings_3d_smd": ({"data": washers_data},
+    "rubber_rings_3d/in.rubber_rings_3d": ({"data": lmp_runner.washers_data}, {"rubber_rings_3d.png": "washers.final.png"}),
+    "rubber_rings_3d/in.rubber_rings_3d_smd": ({"data": lmp_runner.washers_data},
                                                {"rubber_rings_3d_smd.png": "washers_smd.final.png"}),
 }
 

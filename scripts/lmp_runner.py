@@ -48,6 +48,12 @@ def lammps_source():
     return ""
 
 
+def washers_data():
+    """MACHDYN's rubber_rings_3d data file in that LAMMPS source tree"""
+    return os.path.join(lammps_source(), "examples", "PACKAGES", "machdyn", "rubber_rings_3d",
+                        "washer_hex_adjusted.data")
+
+
 def mpirun(np_):
     """the mpirun prefix for np_ ranks (none for one rank)"""
     if np_ <= 1:

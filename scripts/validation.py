@@ -104,8 +104,7 @@ def cases(quick):
                                         dict(kind=kind, corr=corr, n=4), f"{kind} wave, correction {corr}")
         C[f"wave_smd_{kind}"] = ("waves", os.path.join(EX, "elastic_waves", "in.elastic_waves_smd"),
                                  dict(kind=kind, n=4, corr="SMD smd/tlsph"), f"{kind} wave, SMD smd/tlsph")
-    data = os.path.join(lmp_runner.lammps_source(), "examples", "PACKAGES", "machdyn", "rubber_rings_3d",
-                        "washer_hex_adjusted.data")
+    data = lmp_runner.washers_data()
     for corr, av, eps, label in (("rates", "switched", 0, "ssph: rates, switched viscosity (paper)"),
                                  ("consistent", "switched", 0, "ssph: consistent, switched viscosity"),
                                  ("off", "standard", 0.3, "ssph: off, standard viscosity, artificial stress"),

@@ -60,7 +60,7 @@ void ComputeSSPHGradient::init()
   model = pair->model();
   ncarry = atom->rmass ? 7 : 6;
   comm_forward = ncarry;
-  comm_reverse = std::max(model->plan.reverse_values(), 11);    // (11: check_masses' sums)
+  comm_reverse = std::max<int>(model->plan.reverse_values(), MASS_SUMS);
   // the moments follow the plan
   memory->destroy(moments);
   nmax = 0;
@@ -184,7 +184,7 @@ void ComputeSSPHGradient::check_neighbours()
 // scale with the volumes, so the physics is wrong without a word otherwise.
 void ComputeSSPHGradient::check_masses(const double *rho)
 {
-  enum { PHI = 0, S0 = 1, S1 = 2, S2 = 5, NSUM = 11 };    // S2: xx yy zz xy xz yz
+  enum { PHI = 0, S0 = 1, S1 = 2, S2 = 5, NSUM = MASS_SUMS };    // S2: xx yy zz xy xz yz
   const int ntypes = atom->ntypes;
   warned_mass.resize(ntypes + 1, false);
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -450,7 +450,7 @@ int ComputeSSPHGradient::pack_reverse_comm(int n, int first, double *buf)
   if (kernel_sum) {    // check_masses' sums
     int m = 0;
     for (int i = first; i < first + n; i++)
-      for (int k = 0; k < 11; k++) buf[m++] = kernel_sum[(std::size_t) i * 11 + k];
+      for (int k = 0; k < MASS_SUMS; k++) buf[m++] = kernel_sum[(std::size_t) i * MASS_SUMS + k];
     return m;
   }
   const Plan &plan = model->plan;
@@ -469,7 +469,8 @@ void ComputeSSPHGradient::unpack_reverse_comm(int n, int *slist, double *buf)
   if (kernel_sum) {
     int m = 0;
     for (int ii = 0; ii < n; ii++)
-      for (int k = 0; k < 11; k++) kernel_sum[(std::size_t) slist[ii] * 11 + k] += buf[m++];
+      for (int k = 0; k < MASS_SUMS; k++)
+        kernel_sum[(std::size_t) slist[ii] * MASS_SUMS + k] += buf[m++];
     return;
   }
   const Plan &plan = model->plan;

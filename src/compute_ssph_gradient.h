@@ -61,7 +61,9 @@ class ComputeSSPHGradient : public Compute {
   std::vector<SSPHPairs> pairs;    // two per thread (the second: angular's force configuration)
   bool warned;
   std::vector<bool> warned_mass;    // per type
-  // check_masses' sums (11 per atom) and volumes m / rho (owned + ghost) while it communicates them
+  // check_masses' sums (MASS_SUMS per atom) and volumes m / rho (owned + ghost) while it
+  // communicates them
+  enum { MASS_SUMS = 11 };
   double *kernel_sum, *volume;
   template <int NEWTON>
   void pass_of_plan(int iifrom, int iito, double **acc, double **accm, double **accn);

@@ -97,34 +97,19 @@ void PairSSPH::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style ssph " + key, error);
     if (key == "correction") {
-      const std::string mode = arg[iarg + 1];
-      if (mode == "off")
-        sc.correction = ssph::Correction::OFF;
-      else if (mode == "rates")
-        sc.correction = ssph::Correction::RATES;
-      else if (mode == "consistent")
-        sc.correction = ssph::Correction::CONSISTENT;
-      else if (mode == "angular")
-        sc.correction = ssph::Correction::ANGULAR;
-      else
+      if (!ssph::parse(arg[iarg + 1], sc.correction))
         error->all(FLERR, iarg + 1,
                    "Unknown pair style ssph correction mode {} (off, rates, consistent, angular)",
-                   mode);
+                   arg[iarg + 1]);
     } else if (key == "correction_limit") {
       sc.correction_limit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(sc.correction_limit > 1.0))
         error->all(FLERR, iarg + 1, "Pair style ssph correction_limit must be > 1");
     } else if (key == "viscosity") {
-      const std::string mode = arg[iarg + 1];
-      if (mode == "switched")
-        sc.viscosity = ssph::ViscosityMode::SWITCHED;
-      else if (mode == "standard")
-        sc.viscosity = ssph::ViscosityMode::STANDARD;
-      else if (mode == "off")
-        sc.viscosity = ssph::ViscosityMode::OFF;
-      else
+      if (!ssph::parse(arg[iarg + 1], sc.viscosity))
         error->all(FLERR, iarg + 1,
-                   "Unknown pair style ssph viscosity mode {} (switched, standard, off)", mode);
+                   "Unknown pair style ssph viscosity mode {} (switched, standard, off)",
+                   arg[iarg + 1]);
     } else if (key == "artificial_stress") {
       if (strcmp(arg[iarg + 1], "off") == 0) {
         sc.as_eps = 0.0;

@@ -5,6 +5,8 @@
 
 #include "viscosity.h"
 
+#include <string>
+
 namespace ssph {
 
 // correction of the gradient (doc/pair_ssph.rst): OFF the standard SPH
@@ -14,10 +16,20 @@ namespace ssph {
 // force with the torque-free operator of the force configuration
 enum class Correction { OFF, RATES, CONSISTENT, ANGULAR };
 
+inline const char *const correction_names[] = {"off", "rates", "consistent", "angular"};
 inline const char *name(Correction c)
 {
-  static const char *names[] = {"off", "rates", "consistent", "angular"};
-  return names[static_cast<int>(c)];
+  return correction_names[static_cast<int>(c)];
+}
+// the mode of a keyword's value; false if none has that name
+inline bool parse(const std::string &word, Correction &c)
+{
+  for (int k = 0; k < 4; k++)
+    if (word == correction_names[k]) {
+      c = static_cast<Correction>(k);
+      return true;
+    }
+  return false;
 }
 
 struct Scheme {

@@ -8,15 +8,26 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 
 namespace ssph {
 
 enum class ViscosityMode { OFF, STANDARD, SWITCHED };
 
+inline const char *const viscosity_names[] = {"off", "standard", "switched"};
 inline const char *name(ViscosityMode v)
 {
-  static const char *names[] = {"off", "standard", "switched"};
-  return names[static_cast<int>(v)];
+  return viscosity_names[static_cast<int>(v)];
+}
+// the mode of a keyword's value; false if none has that name
+inline bool parse(const std::string &word, ViscosityMode &v)
+{
+  for (int k = 0; k < 3; k++)
+    if (word == viscosity_names[k]) {
+      v = static_cast<ViscosityMode>(k);
+      return true;
+    }
+  return false;
 }
 
 // vdotx = v_ij . x_ij, r2 = |x_ij|^2.  Returns Pi_ij (>= 0 for approach).

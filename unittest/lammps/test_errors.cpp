@@ -22,6 +22,13 @@ const std::string MAT = SSPH_POTENTIALS "/elastic.ssph";
 
 const std::string box = ssph_test::one_atom_box();
 
+// the one-atom box with pair ssph (elastic ice, h = 0.1 m: signal-time limit h/c_L = 1e-3 s) and fix ssph
+std::string one_particle()
+{
+  return box + "pair_style ssph\npair_coeff * * " + MAT +
+      " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
+}
+
 std::string write_file(const std::string &name, const std::string &text)
 {
   std::ofstream(name) << text;
@@ -256,8 +263,7 @@ TEST(Errors, GuardNamesEachQuantity)
 TEST(Warnings, TimeStepAboveTheCourantLimit)
 {
   using ssph_test::warnings_of;
-  const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
-                            " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
+  const std::string scene = one_particle();
   auto w = warnings_of(scene + "timestep 0.004\nrun 3 post no");
   EXPECT_NE(w.find("Pair style ssph: the time step 0.004 exceeds the signal-time limit 0.001 of atom 1 at step 1 "
                    "(Courant factor 4)"), std::string::npos) << w;
@@ -273,8 +279,7 @@ TEST(Warnings, TimeStepAboveTheCourantLimit)
 TEST(Warnings, TimeStepFarBelowTheSignalTime)
 {
   using ssph_test::warnings_of;
-  const std::string scene = std::string(box) + "pair_style ssph\npair_coeff * * " + MAT +
-                            " ice_elastic ice_elastic h 0.1\nneighbor 0.02 nsq\nfix s all ssph\n";
+  const std::string scene = one_particle();
   auto w = warnings_of(scene + "run 3 post no\nrun 3 post no");
   EXPECT_NE(w.find("Pair style ssph: the time step 1e-08 (the default timestep of these units) is 1e-05 of the "
                    "signal-time limit 0.001 (Courant factor 1) at this step: 1000 steps advance 1e-05, 0.01 "
