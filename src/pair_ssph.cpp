@@ -563,38 +563,51 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
     const int n =
         p.gather<stride>(list, i, type, cutsq[itype], m.uniform_kernel, reci + FX, rec + FX);
     p.kernel_gradients(m, itype, n);
+    // the pairs' forces, heat and signal rates: a loop without stores to shared arrays, which
+    // the compiler vectorises (the neighbours' records by gathers); then their sums in the
+    // pairs' order, as one loop would add them
+    const int *__restrict pj = p.j.data();
+    const int *__restrict pjt = p.jtype.data();
+    const double *__restrict pdx = p.dx.data(), *__restrict pdy = p.dy.data(),
+                             *__restrict pdz = p.dz.data(), *__restrict prsq = p.rsq.data(),
+                             *__restrict pdwr = p.dwr.data(), *__restrict prinv = p.rinv.data(),
+                             *__restrict pr = p.r.data();
+    double *__restrict ofx = p.fx.data(), *__restrict ofy = p.fy.data(),
+                       *__restrict ofz = p.fz.data(), *__restrict oheat = p.heat.data(),
+                       *__restrict orate = p.rate.data(), *__restrict owart = p.wart.data();
+    const double *__restrict rvec = rec;
+    const double *__restrict hrow = hij[itype], *__restrict ihrow = inv_hij[itype],
+                             *__restrict arow = alpha_ij[itype], *__restrict brow = beta_ij[itype];
+#pragma GCC ivdep
     for (int k = 0; k < n; k++) {
-      const int j = p.j[k];
-      const int jtype = p.jtype[k];
-      const double *recj = rec + stride * j;
-      const double delx = p.dx[k], dely = p.dy[k], delz = p.dz[k];
-      const double rsq = p.rsq[k];
-      const double h = hij[itype][jtype];
-      const double dwr = p.dwr[k];
+      const int j = pj[k];
+      const int jtype = pjt[k];
+      const int rj = stride * j;    // (an index, not a pointer: the loads become gathers)
+      const double delx = pdx[k], dely = pdy[k], delz = pdz[k];
+      const double dwr = pdwr[k];
       const double gx = dwr * delx, gy = dwr * dely, gz = dwr * delz;    // grad_i W_ij
 
       // v_ij . x_ij with the step's velocities
-      const double dvx = wxi - recj[FW], dvy = wyi - recj[FW + 1], dvz = wzi - recj[FW + 2];
+      const double dvx = wxi - rvec[rj + FW], dvy = wyi - rvec[rj + FW + 1], dvz = wzi - rvec[rj + FW + 2];
       const double vdotx = dvx * delx + dvy * dely + dvz * delz;
-      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, rsq, h, 0.5 * (csi + recj[FCS]),
-                                             0.5 * (rhoi + recj[FRHO]), alpha_ij[itype][jtype],
-                                             beta_ij[itype][jtype]);
+      const double pi_ij = ssph::monaghan_pi(av_mode, vdotx, prsq[k], hrow[jtype],
+                                             0.5 * (csi + rvec[rj + FCS]), 0.5 * (rhoi + rvec[rj + FRHO]),
+                                             arow[jtype], brow[jtype]);
 
       // dv_i/dt = sum_j m_j (F_i + F_j - Pi_ij I) grad_i W_ij, F = (Q S R - p I)/rho^2
-      const double *Fj = recj + FF;
-      const double mm = mi * recj[FM];
+      const double mm = mi * rvec[rj + FM];
       // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
       const double weight = (NEWTON || j < nlocal) ? 1.0 : 0.5;
-      heat += weight * mm * pi_ij * dwr * vdotx;
+      oheat[k] = weight * mm * pi_ij * dwr * vdotx;
       double fx, fy, fz;
       if (NF == 1) {
-        const double t = Fi[0] + Fj[0] - pi_ij;
+        const double t = Fi[0] + rvec[rj + FF] - pi_ij;
         fx = mm * t * gx;
         fy = mm * t * gy;
         fz = mm * t * gz;
       } else if (NF == 6) {    // xx yy zz xy xz yz
         double t[6];
-        for (int c = 0; c < 6; c++) t[c] = Fi[c] + Fj[c];
+        for (int c = 0; c < 6; c++) t[c] = Fi[c] + rvec[rj + FF + c];
         t[0] -= pi_ij;
         t[1] -= pi_ij;
         t[2] -= pi_ij;
@@ -603,18 +616,18 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
         fz = mm * (t[4] * gx + t[5] * gy + t[2] * gz);
       } else {
         double t[9];
-        for (int c = 0; c < 9; c++) t[c] = Fi[c] + Fj[c];
+        for (int c = 0; c < 9; c++) t[c] = Fi[c] + rvec[rj + FF + c];
         t[0] -= pi_ij;
         t[4] -= pi_ij;
         t[8] -= pi_ij;
         if (ART) {    // + (R_i + R_j) f_ij^n, f = W(r)/W(dp), R in its force form
-          const double fn = ssph::artificial_stress_factor(m.kernel_of(itype, jtype).w(p.r[k]),
+          const double fn = ssph::artificial_stress_factor(m.kernel_of(itype, jtype).w(pr[k]),
                                                            m.inv_wdp_of(itype, jtype), as_n);
           const double *Rj = art + 9 * j;
           double a[9];
           for (int c = 0; c < 9; c++) a[c] = fn * (Ri[c] + Rj[c]);
           for (int c = 0; c < 9; c++) t[c] += a[c];
-          wart += weight * mm *
+          owart[k] = weight * mm *
               (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) +
                dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
                dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
@@ -623,6 +636,18 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
         fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
         fz = mm * (t[6] * gx + t[7] * gy + t[8] * gz);
       }
+      ofx[k] = fx;
+      ofy[k] = fy;
+      ofz[k] = fz;
+      // time step: signal speed of the pair over its h
+      const double approach = vdotx < 0.0 ? -vdotx * prinv[k] : 0.0;
+      orate[k] = (0.5 * (cli + rvec[rj + FCL]) + approach) * ihrow[jtype];
+    }
+    for (int k = 0; k < n; k++) {
+      const int j = pj[k];
+      const double fx = ofx[k], fy = ofy[k], fz = ofz[k];
+      heat += oheat[k];
+      if (ART) wart += owart[k];
       fxi += fx;
       fyi += fy;
       fzi += fz;
@@ -635,6 +660,7 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
       // virial of the pair force (global with newton off, per atom: compute stress/atom),
       // as Pair::ev_tally_xyz, into the thread's own sums
       if (vflag_either) {
+        const double delx = pdx[k], dely = pdy[k], delz = pdz[k];
         const double v[6] = {delx * fx, dely * fy, delz * fz, delx * fy, delx * fz, dely * fz};
         if (vflag_global) {
           const double share_v = NEWTON ? 1.0 : 0.5 * ((i < nlocal) + (j < nlocal));
@@ -646,10 +672,7 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
             for (int c = 0; c < 6; c++) va[j][c] += 0.5 * v[c];
         }
       }
-
-      // time step: signal speed of the pair over its h
-      const double approach = vdotx < 0.0 ? -vdotx * p.rinv[k] : 0.0;
-      rate_max = std::max(rate_max, (0.5 * (cli + recj[FCL]) + approach) * inv_hij[itype][jtype]);
+      rate_max = std::max(rate_max, orate[k]);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;

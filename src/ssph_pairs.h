@@ -18,17 +18,33 @@
 #include <cmath>
 #include <vector>
 
+// With AVX-512 the gathers take 8 list entries at a time: the neighbours'
+// positions by vector gathers, the pairs inside the support packed by a
+// register compress (its store to memory is slow on AMD's cores) and stored
+// whole; the arrays hold PAD entries beyond the most an atom has for the
+// lanes stored past the count.  The same operations in the same order as the
+// scalar loop: the same pairs and bits.
+#if defined(__AVX512F__) && defined(__AVX512VL__) && !defined(SSPH_SCALAR_GATHER)
+#include <immintrin.h>
+#define SSPH_GATHER_AVX512 1
+#endif
+
 namespace LAMMPS_NS {
 
 struct SSPHPairs {
   std::vector<int> j, jtype;
   std::vector<double> dx, dy, dz, rsq, r, dwr, rinv;
+  // a pass's results per pair, before their sums
+  std::vector<double> fx, fy, fz, heat, rate, wart;
 
+  static constexpr int PAD = 8;
   void fit(int n)
   {
+    n += PAD;
     if ((int) j.size() >= n) return;
     for (auto *v : {&j, &jtype}) v->resize(n);
-    for (auto *v : {&dx, &dy, &dz, &rsq, &r, &dwr, &rinv}) v->resize(n);
+    for (auto *v : {&dx, &dy, &dz, &rsq, &r, &dwr, &rinv, &fx, &fy, &fz, &heat, &rate, &wart})
+      v->resize(n);
   }
   // entry m: neighbour jn of type jt at x_i - x_j = (ddx, ddy, ddz), |x_i - x_j|^2 = rr
   void put(int m, int jn, int jt, double ddx, double ddy, double ddz, double rr)
@@ -40,6 +56,45 @@ struct SSPHPairs {
     dz[m] = ddz;
     rsq[m] = rr;
   }
+
+#ifdef SSPH_GATHER_AVX512
+  // entries n.. of the live lanes of one block of 8: neighbours vj of types vt
+  // at pos + STRIDE vj, from xi = (x0, y0, z0); returns the new count
+  template <int STRIDE>
+  int put8(int n, __m256i vj, __m256i vt, __mmask8 live, const double *pos, __m512d x0,
+           __m512d y0, __m512d z0, __m512d cutv)
+  {
+    const __m256i idx = _mm256_mullo_epi32(vj, _mm256_set1_epi32(STRIDE));
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d ddx = _mm512_sub_pd(x0, _mm512_mask_i32gather_pd(zero, live, idx, pos, 8));
+    const __m512d ddy = _mm512_sub_pd(y0, _mm512_mask_i32gather_pd(zero, live, idx, pos + 1, 8));
+    const __m512d ddz = _mm512_sub_pd(z0, _mm512_mask_i32gather_pd(zero, live, idx, pos + 2, 8));
+    const __m512d rr = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ddx, ddx), _mm512_mul_pd(ddy, ddy)),
+                                     _mm512_mul_pd(ddz, ddz));
+    const __mmask8 in = _mm512_mask_cmp_pd_mask(live, rr, cutv, _CMP_LT_OQ);
+    _mm256_storeu_si256((__m256i *) (j.data() + n), _mm256_maskz_compress_epi32(in, vj));
+    _mm256_storeu_si256((__m256i *) (jtype.data() + n), _mm256_maskz_compress_epi32(in, vt));
+    _mm512_storeu_pd(dx.data() + n, _mm512_maskz_compress_pd(in, ddx));
+    _mm512_storeu_pd(dy.data() + n, _mm512_maskz_compress_pd(in, ddy));
+    _mm512_storeu_pd(dz.data() + n, _mm512_maskz_compress_pd(in, ddz));
+    _mm512_storeu_pd(rsq.data() + n, _mm512_maskz_compress_pd(in, rr));
+    return n + __builtin_popcount((unsigned) in);
+  }
+  // list entries jj.. (up to 8) of jlist: the live lanes, the neighbours and their types
+  static __mmask8 load8(const int *jlist, int jj, int jnum, const int *type, __m256i &vj,
+                        __m256i &vt)
+  {
+    const int left = jnum - jj;
+    const __mmask8 live = left >= 8 ? (__mmask8) 0xff : (__mmask8) ((1u << left) - 1u);
+    vj = _mm256_and_si256(_mm256_maskz_loadu_epi32(live, jlist + jj), _mm256_set1_epi32(NEIGHMASK));
+    vt = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), live, vj, type, 4);
+    return live;
+  }
+  static __m512d cut8(bool uniform, __m512d cut0, const double *cut, __m256i vt, __mmask8 live)
+  {
+    return uniform ? cut0 : _mm512_mask_i32gather_pd(_mm512_setzero_pd(), live, vt, cut, 8);
+  }
+#endif
 
   // the neighbours of i within the support (cut: squared cutoffs of itype's
   // pairs), their positions at pos + STRIDE j; returns their number.  Every
@@ -55,6 +110,15 @@ struct SSPHPairs {
     const double cut0 = cut[type[i]];
     const double x0 = xi[0], y0 = xi[1], z0 = xi[2];
     int n = 0;
+#ifdef SSPH_GATHER_AVX512
+    const __m512d vx = _mm512_set1_pd(x0), vy = _mm512_set1_pd(y0), vz = _mm512_set1_pd(z0);
+    const __m512d vcut = _mm512_set1_pd(cut0);
+    for (int jj = 0; jj < jnum; jj += 8) {
+      __m256i vj, vt;
+      const __mmask8 live = load8(jlist, jj, jnum, type, vj, vt);
+      n = put8<STRIDE>(n, vj, vt, live, pos, vx, vy, vz, cut8(uniform, vcut, cut, vt, live));
+    }
+#else
     for (int jj = 0; jj < jnum; jj++) {
       const int jn = jlist[jj] & NEIGHMASK;
       const double *xj = pos + STRIDE * jn;
@@ -64,6 +128,7 @@ struct SSPHPairs {
       put(n, jn, jt, ddx, ddy, ddz, rr);
       n += rr < (uniform ? cut0 : cut[jt]);
     }
+#endif
     return n;
   }
 
@@ -134,6 +199,18 @@ void gather_pairs_twice(const NeighList *list, int i, const int *type, const dou
   const double cut0 = cut[type[i]];
   const double x1 = xi1[0], y1 = xi1[1], z1 = xi1[2], x2 = xi2[0], y2 = xi2[1], z2 = xi2[2];
   int m1 = 0, m2 = 0;
+#ifdef SSPH_GATHER_AVX512
+  const __m512d vx1 = _mm512_set1_pd(x1), vy1 = _mm512_set1_pd(y1), vz1 = _mm512_set1_pd(z1);
+  const __m512d vx2 = _mm512_set1_pd(x2), vy2 = _mm512_set1_pd(y2), vz2 = _mm512_set1_pd(z2);
+  const __m512d vcut = _mm512_set1_pd(cut0);
+  for (int jj = 0; jj < jnum; jj += 8) {
+    __m256i vj, vt;
+    const __mmask8 live = SSPHPairs::load8(jlist, jj, jnum, type, vj, vt);
+    const __m512d c = SSPHPairs::cut8(uniform, vcut, cut, vt, live);
+    m1 = p1.put8<S1>(m1, vj, vt, live, pos1, vx1, vy1, vz1, c);
+    m2 = p2.put8<S2>(m2, vj, vt, live, pos2, vx2, vy2, vz2, c);
+  }
+#else
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     const int jtype = type[j];
@@ -147,6 +224,7 @@ void gather_pairs_twice(const NeighList *list, int i, const int *type, const dou
     p2.put(m2, j, jtype, dx2, dy2, dz2, r2);
     m2 += r2 < c;
   }
+#endif
   n1 = m1;
   n2 = m2;
 }

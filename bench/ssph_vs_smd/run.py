@@ -15,8 +15,8 @@ both codes):
 The variants (the default correction angular, the paper's rates, the other
 modes, angular on 2 OpenMP threads or 2 MPI ranks, smd/ulsph with and without
 its gradient correction) run alternately (ABAB...), so that the machine's
-drifts hit all alike; --against OLD_LMP runs the ssph variants of another
-build beside them.  Reported: the median particle-steps per second of each, its ratio to
+drifts hit all alike; --against OLD_LMP (given once or more) runs the ssph
+variants of other builds beside them.  Reported: the median particle-steps per second of each, its ratio to
 smd/ulsph *GRADIENT_CORRECTION of the same scene (the ratio's median over the
 rounds, each round's own pair, with its range), and the mean number of
 neighbours within the support (ssph's compute ssph/atom nneigh at the end).
@@ -69,6 +69,11 @@ def porous_scene(lmp):
         return int(f.readline())
 
 
+def against_label(k):
+    """the label of the k-th --against build's runs"""
+    return f" [against {k + 1}]"
+
+
 def run_once(lmp, script, variables):
     """one run; '@threads' (package omp N, which also threads the neighbour lists) and '@np' (MPI
     ranks) are how it runs, the rest LAMMPS variables; the speed is of the whole run (wall)"""
@@ -92,7 +97,8 @@ def main():
     p.add_argument("--scenes", default=",".join(SCENES), help="comma-separated, of: " + ", ".join(SCENES))
     p.add_argument("--variants", default=",".join(DEFAULT_VARIANTS), help="comma-separated, of: " + ", ".join(VARIANTS))
     p.add_argument("--lmp", default=lmp_runner.default_lmp())
-    p.add_argument("--against", help="another lmp wrapper (an older build): its ssph variants run beside, "
+    p.add_argument("--against", action="append", default=[],
+                   help="another lmp wrapper (an older build; once or more): its ssph variants run beside, "
                    "alternating, and their speed-up is reported")
     a = p.parse_args()
     scenes = a.scenes.split(",")
@@ -106,8 +112,8 @@ def main():
     if any(s.startswith("porous") for s in scenes):
         extra = {"dir": POROUS_DIR, "step": porous_scene(a.lmp)}
     runs = [(v, a.lmp) for v in variants]
-    if a.against:
-        runs += [(v + " [against]", a.against) for v in variants if VARIANTS[v][0] == "ssph"]
+    for k, old in enumerate(a.against):
+        runs += [(v + against_label(k), old) for v in variants if VARIANTS[v][0] == "ssph"]
     labels = [v for v, _ in runs]
     speed = {(s, v): [] for s in scenes for v in labels}
     info = {}
@@ -115,7 +121,7 @@ def main():
         for s in scenes:
             ssph, smd, svar = SCENES[s]
             for v, lmp in runs:
-                code, vvar = VARIANTS[v.replace(" [against]", "")]
+                code, vvar = VARIANTS[v.split(" [against")[0]]
                 var = dict(svar, nsteps=a.steps, **vvar)
                 if s.startswith("porous"):
                     var.update(dir=extra["dir"])
@@ -145,13 +151,13 @@ def main():
                 if v.startswith("ssph angular 2"):
                     r = [x / b for x, b in zip(speed[(s, v)], speed[(s, one)])]
                     print(f"| {s} | {v} | {statistics.median(r):.2f} | {min(r):.2f} .. {max(r):.2f} |")
-    if a.against:
-        print(f"\nspeed-up over {a.against} (median and range of each round's ratio)")
+    for k, old in enumerate(a.against):
+        print(f"\nspeed-up over {old} (median and range of each round's ratio)")
         for s in scenes:
             for v in variants:
                 if VARIANTS[v][0] != "ssph":
                     continue
-                r = [x / b for x, b in zip(speed[(s, v)], speed[(s, v + " [against]")])]
+                r = [x / b for x, b in zip(speed[(s, v)], speed[(s, v + against_label(k))])]
                 print(f"| {s} | {v} | {statistics.median(r):.3f} | {min(r):.3f} .. {max(r):.3f} |")
 
 

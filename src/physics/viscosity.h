@@ -35,13 +35,13 @@ inline double monaghan_pi(ViscosityMode mode, double vdotx, double r2, double h,
                           double rho, double alpha, double beta)
 {
   if (mode == ViscosityMode::OFF) return 0.0;
-  // approach speed > c  <=>  vdotx < 0 and vdotx^2 > c^2 r2: one test, rarely true, so
-  // the one branch is predicted (the sign of vdotx alone is not: half the pairs approach)
-  if (mode == ViscosityMode::SWITCHED && !((vdotx < 0.0) & (vdotx * vdotx > c * c * r2)))
-    return 0.0;
-  // a receding pair (STANDARD) gets mu = 0 and Pi = 0 without a branch
+  // a receding pair gets mu = 0 and Pi = 0 without a branch; SWITCHED keeps Pi where the
+  // approach speed exceeds c (vdotx < 0 and vdotx^2 > c^2 r2) by a select, so that the
+  // pair loops calling it have no branch and vectorise
   const double mu = h * std::min(vdotx, 0.0) / (r2 + 0.01 * h * h);
-  return (-alpha * c * mu + beta * mu * mu) / rho;
+  const double pi = (-alpha * c * mu + beta * mu * mu) / rho;
+  if (mode == ViscosityMode::SWITCHED) return (vdotx < 0.0) & (vdotx * vdotx > c * c * r2) ? pi : 0.0;
+  return pi;
 }
 
 }    // namespace ssph
