@@ -92,6 +92,19 @@ void ComputeSSPHGradient::compute_peratom()
 
   const int nthreads = std::max(1, comm->nthreads);
   fit_pairs(pairs, 2 * nthreads, list, nthreads, shares);
+  const bool keep_inside = model->plan.sums == Plan::SUM_GBF;
+  if (keep_inside) {
+    const int inum = list->inum;
+    inside.start.resize(inum + 1);
+    inside.count.resize(inum);
+    bigint at = 0;
+    for (int ii = 0; ii < inum; ii++) {
+      inside.start[ii] = at;
+      at += list->numneigh[list->ilist[ii]];
+    }
+    inside.start[inum] = at;
+    if ((bigint) inside.j.size() < at) inside.j.resize(at);
+  }
   if (nthreads > 1) {
     thread_sums.fit(nthreads, nall, Plan::WIDTH, atom->nmax);
     thread_neighbours.fit(nthreads, nall, 1, atom->nmax);
@@ -140,6 +153,12 @@ void ComputeSSPHGradient::compute_peratom()
     }
   }
   if (force->newton_pair) comm->reverse_comm(this);
+  if (keep_inside) {
+    inside.pass++;
+    inside.step = update->ntimestep;
+    inside.builds = neighbor->ncalls;
+    inside.nall = nall;
+  }
 }
 
 // At the set-up of a run: a smoothing length too small for the particle
@@ -330,6 +349,8 @@ __attribute__((noinline)) void ComputeSSPHGradient::pass(int iifrom, int iito, d
       n = p.gather<GREC>(list, i, type, cutsq[itype], uniform, reci + GX, rec + GX);
     // moment matrix of the force configuration x(n+1), as the force pass sees it
     if (SUMS == Plan::SUM_GBF) {
+      std::copy(pf.j.data(), pf.j.data() + nf, inside.j.data() + inside.start[ii]);
+      inside.count[ii] = nf;
       pf.kernel_gradients(*model, itype, nf);
       double Bfi[6] = {0, 0, 0, 0, 0, 0};
       double Bai[6] = {0, 0, 0, 0, 0, 0};
@@ -487,5 +508,7 @@ void ComputeSSPHGradient::unpack_reverse_comm(int n, int *slist, double *buf)
 double ComputeSSPHGradient::memory_usage()
 {
   return (double) nmax * (GREC + 8 + Plan::WIDTH + (model ? model->plan.moments() : 0)) *
-      sizeof(double);
+      sizeof(double) +
+      (double) inside.j.capacity() * sizeof(int) +
+      (double) inside.start.capacity() * (sizeof(bigint) + sizeof(int));
 }

@@ -48,6 +48,16 @@ class ComputeSSPHGradient : public Compute {
   // ghosts' mass and w from here
   enum { GX = 0, GM = 3, GW = 4, GREC = 8 };
   double *rec;
+  // correction angular: the neighbours within the support at the force configuration
+  // x(n+1) that the pass found for list entry ii, j[start[ii]] .. j[start[ii] + count[ii]),
+  // in the list's order.  The force pass of the same step takes them instead of testing
+  // the list again; pass, step and builds say which pass, step and list they are of.
+  struct Inside {
+    std::vector<int> j, count;
+    std::vector<bigint> start;
+    bigint pass = 0, step = -1, builds = -1;
+    int nall = -1;
+  } inside;
 
  private:
   class FixSSPH *fix;

@@ -377,6 +377,16 @@ void PairSSPH::compute(int eflag, int vflag)
     pack_records(nlocal + from, nlocal + to, false);
   }
 
+  // correction angular: the pairs inside the support at x(n+1) that the gradient pass of
+  // this step found on this list (each pass's once: a second force pass tests the list)
+  const ComputeSSPHGradient::Inside &in = fix->gradient->inside;
+  inside_pairs = nullptr;
+  if (in.pass > inside_taken && in.step == update->ntimestep && in.builds == neighbor->ncalls &&
+      in.nall == nall && (int) in.count.size() == list->inum) {
+    inside_pairs = &in;
+    inside_taken = in.pass;
+  }
+
   const int nclear = force->newton_pair ? nall : nlocal;
   if (nthreads > 1) {
     thread_f.fit(nthreads, nall, 3, atom->nmax);
@@ -537,6 +547,7 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
 
   const int *ilist = list->ilist;
   SSPHPairs &p = pairs[SSPHThreads::id()];
+  const ComputeSSPHGradient::Inside *inside = inside_pairs;
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -560,8 +571,13 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
     // the largest signal speed over h of i's pairs: one division per atom, not per pair
     double rate_max = 0.0;
 
-    const int n =
-        p.gather<stride>(list, i, type, cutsq[itype], m.uniform_kernel, reci + FX, rec + FX);
+    int n;
+    if (inside) {
+      n = inside->count[ii];
+      p.take<stride>(inside->j.data() + inside->start[ii], n, type, reci + FX, rec + FX);
+    } else {
+      n = p.gather<stride>(list, i, type, cutsq[itype], m.uniform_kernel, reci + FX, rec + FX);
+    }
     p.kernel_gradients(m, itype, n);
     // the pairs' forces, heat and signal rates: a loop without stores to shared arrays, which
     // the compiler vectorises (the neighbours' records by gathers); then their sums in the

@@ -11,6 +11,7 @@ PairStyle(ssph,PairSSPH);
 #ifndef LMP_PAIR_SSPH_H
 #define LMP_PAIR_SSPH_H
 
+#include "compute_ssph_gradient.h"
 #include "pair.h"
 #include "ssph_model.h"
 #include "ssph_pairs.h"
@@ -79,6 +80,10 @@ class PairSSPH : public Pair {
   SSPHThreads::Copies thread_f, thread_vatom;
   std::vector<SSPHPairs> pairs;
   std::vector<int> shares;    // the threads' shares of the list (fit_pairs)
+  // correction angular: the gradient pass's pairs inside the support at x(n+1), when its last
+  // pass is of this step and list and not yet taken (else nullptr: the pass tests the list)
+  const ComputeSSPHGradient::Inside *inside_pairs = nullptr;
+  bigint inside_taken = 0;    // the gradient pass whose pairs were taken last
   struct Tally {
     double dtmin, heat = 0.0, wart = 0.0;
     tagint dttag = 0;

@@ -132,6 +132,30 @@ struct SSPHPairs {
     return n;
   }
 
+  // the pairs with the n neighbours js known to lie within the support (the gradient
+  // pass's at this configuration): as gather, without the test
+  template <int STRIDE>
+  __attribute__((noinline)) void take(const int *js, int n, const int *type, const double *xi,
+                                      const double *pos)
+  {
+    const double x0 = xi[0], y0 = xi[1], z0 = xi[2];
+    int *__restrict pj = j.data(), *__restrict pt = jtype.data();
+    double *__restrict px = dx.data(), *__restrict py = dy.data(), *__restrict pz = dz.data(),
+                       *__restrict pr = rsq.data();
+#pragma GCC ivdep
+    for (int m = 0; m < n; m++) {
+      const int jn = js[m];
+      const double ddx = x0 - pos[STRIDE * jn], ddy = y0 - pos[STRIDE * jn + 1],
+                   ddz = z0 - pos[STRIDE * jn + 2];
+      pj[m] = jn;
+      pt[m] = type[jn];
+      px[m] = ddx;
+      py[m] = ddy;
+      pz[m] = ddz;
+      pr[m] = ddx * ddx + ddy * ddy + ddz * ddz;
+    }
+  }
+
   // (dW/dr)/r, r and 1/r of the n gathered pairs of an atom of type itype (out of
   // line: one copy for both passes)
   __attribute__((noinline)) void kernel_gradients(const SSPHModel &model, int itype, int n)
