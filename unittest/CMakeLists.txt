@@ -23,7 +23,12 @@ add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps
   lammps/test_validation.cpp
   lammps/test_extremes.cpp
   lammps/test_bad_input.cpp
+  lammps/test_pairs.cpp
   golden/test_golden.cpp)
+# (the gathers' test compiled as the plugin is: the vector path it runs)
+if(SSPH_ARCH)
+  set_source_files_properties(lammps/test_pairs.cpp PROPERTIES COMPILE_OPTIONS "-march=${SSPH_ARCH};-ffp-contract=off")
+endif()
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
   SSPH_PLUGIN="$<TARGET_FILE:ssphplugin>" SSPH_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
