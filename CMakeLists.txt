@@ -78,16 +78,19 @@ add_library(ssphplugin MODULE
 target_link_libraries(ssphplugin PRIVATE lammps ssph_physics)
 # no errno from sqrt, exp or pow and no floating-point traps (nothing reads either): lets
 # the pair loops' roots, divisions and kernel branches vectorise
-target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math)
+target_compile_options(ssphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -fno-trapping-math
+                       -ffp-contract=off)
 # (the physics the plugin calls, e.g. the state update, is compiled as the plugin is: the same rounding)
-target_compile_options(ssph_physics PRIVATE -fno-math-errno -fno-trapping-math)
+target_compile_options(ssph_physics PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 # the instruction set of the machine that builds (wider vectors); empty for a
-# portable build.  No fused multiply-adds: the results agree with any build's to round-off.
+# portable build.  No fused multiply-adds (-ffp-contract=off above, also with an -march of
+# CXXFLAGS): the vector and scalar loops give the same bits, and any build's results agree to
+# round-off.
 set(SSPH_ARCH "native" CACHE STRING "-march= of the plugin (native, x86-64-v3, ...; empty: the compiler's default)")
 if(SSPH_ARCH)
   # (GCC 12 reports Eigen 3.4's AVX-512 self-adjoint product as maybe uninitialised: a false positive)
-  target_compile_options(ssphplugin PRIVATE -march=${SSPH_ARCH} -ffp-contract=off -Wno-maybe-uninitialized)
-  target_compile_options(ssph_physics PRIVATE -march=${SSPH_ARCH} -ffp-contract=off -Wno-maybe-uninitialized)
+  target_compile_options(ssphplugin PRIVATE -march=${SSPH_ARCH} -Wno-maybe-uninitialized)
+  target_compile_options(ssph_physics PRIVATE -march=${SSPH_ARCH} -Wno-maybe-uninitialized)
 endif()
 set_target_properties(ssphplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugin")

@@ -156,7 +156,8 @@ void ComputeSSPHGradient::compute_peratom()
   if (keep_inside) {
     inside.pass++;
     inside.step = update->ntimestep;
-    inside.builds = neighbor->ncalls;
+    inside.builds = fix->list_builds;
+    inside.calls = neighbor->ncalls;
     inside.nall = nall;
   }
 }

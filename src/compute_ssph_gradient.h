@@ -51,11 +51,13 @@ class ComputeSSPHGradient : public Compute {
   // correction angular: the neighbours within the support at the force configuration
   // x(n+1) that the pass found for list entry ii, j[start[ii]] .. j[start[ii] + count[ii]),
   // in the list's order.  The force pass of the same step takes them instead of testing
-  // the list again; pass, step and builds say which pass, step and list they are of.
+  // the list again (nothing moves the atoms between the two: pre_force, then the pair);
+  // pass, step, builds (fix ssph's list_builds) and calls (LAMMPS's) say which pass, step
+  // and list they are of.
   struct Inside {
     std::vector<int> j, count;
     std::vector<bigint> start;
-    bigint pass = 0, step = -1, builds = -1;
+    bigint pass = 0, step = -1, builds = -1, calls = -1;
     int nall = -1;
   } inside;
 

@@ -102,7 +102,17 @@ FixSSPH::~FixSSPH()
 
 int FixSSPH::setmask()
 {
-  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | POST_FORCE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_NEIGHBOR | PRE_FORCE | POST_FORCE | FINAL_INTEGRATE;
+}
+
+void FixSSPH::setup_pre_neighbor()
+{
+  list_builds++;
+}
+
+void FixSSPH::pre_neighbor()
+{
+  list_builds++;
 }
 
 void FixSSPH::init()

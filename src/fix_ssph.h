@@ -59,6 +59,8 @@ class FixSSPH : public Fix {
   void post_constructor() override;
   int setmask() override;
   void init() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
   void setup_pre_force(int) override;
   void pre_force(int) override;
   void setup(int) override;
@@ -87,6 +89,9 @@ class FixSSPH : public Fix {
   // the gradient pass, created with the fix (ID gradient_id)
   std::string gradient_id;
   class ComputeSSPHGradient *gradient;
+  // the neighbour-list builds of this fix's runs (pre_neighbor): which list the
+  // gradient pass's pairs are of (compute ssph/gradient's Inside)
+  bigint list_builds = 0;
 
   // the per-atom arrays below, declared once (what each is, where it travels)
   SSPHPerAtom peratom;

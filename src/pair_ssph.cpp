@@ -381,8 +381,12 @@ void PairSSPH::compute(int eflag, int vflag)
   // this step found on this list (each pass's once: a second force pass tests the list)
   const ComputeSSPHGradient::Inside &in = fix->gradient->inside;
   inside_pairs = nullptr;
-  if (in.pass > inside_taken && in.step == update->ntimestep && in.builds == neighbor->ncalls &&
-      in.nall == nall && (int) in.count.size() == list->inum) {
+  if (fix->gradient != inside_from) {    // a new fix ssph: its passes count from 0
+    inside_from = fix->gradient;
+    inside_taken = 0;
+  }
+  if (in.pass > inside_taken && in.step == update->ntimestep && in.builds == fix->list_builds &&
+      in.calls == neighbor->ncalls && in.nall == nall && (int) in.count.size() == list->inum) {
     inside_pairs = &in;
     inside_taken = in.pass;
   }
@@ -572,7 +576,8 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
     double rate_max = 0.0;
 
     int n;
-    if (inside) {
+    // (an atom's pairs never outnumber its list entries, for which the pairs' arrays are sized)
+    if (inside && inside->count[ii] <= list->numneigh[i]) {
       n = inside->count[ii];
       p.take<stride>(inside->j.data() + inside->start[ii], n, type, reci + FX, rec + FX);
     } else {

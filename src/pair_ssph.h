@@ -43,6 +43,8 @@ class PairSSPH : public Pair {
 
   // the model of the run; nullptr before the first init
   const SSPHModel *model() const { return model_ready ? &model_ : nullptr; }
+  // whether the last force pass took the gradient pass's pairs (correction angular)
+  bool took_inside() const { return inside_pairs != nullptr; }
   // of the last force pass on this rank: the heat power of the viscosity,
   // sum m_i m_j Pi_ij w_ij . grad_i W >= 0, and the power of the artificial
   // stress forces, sum f_ij . w_ij (fix ssph adds them over the step)
@@ -83,7 +85,8 @@ class PairSSPH : public Pair {
   // correction angular: the gradient pass's pairs inside the support at x(n+1), when its last
   // pass is of this step and list and not yet taken (else nullptr: the pass tests the list)
   const ComputeSSPHGradient::Inside *inside_pairs = nullptr;
-  bigint inside_taken = 0;    // the gradient pass whose pairs were taken last
+  const ComputeSSPHGradient *inside_from = nullptr;
+  bigint inside_taken = 0;    // the pass of inside_from whose pairs were taken last
   struct Tally {
     double dtmin, heat = 0.0, wart = 0.0;
     tagint dttag = 0;

@@ -25,9 +25,10 @@ add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps
   lammps/test_bad_input.cpp
   lammps/test_pairs.cpp
   golden/test_golden.cpp)
-# (the gathers' test compiled as the plugin is: the vector path it runs)
+# (compiled as the plugin is: test_pairs.cpp tests the plugin's gathers, the vector path it runs)
+target_compile_options(test_lammps PRIVATE -ffp-contract=off)
 if(SSPH_ARCH)
-  set_source_files_properties(lammps/test_pairs.cpp PROPERTIES COMPILE_OPTIONS "-march=${SSPH_ARCH};-ffp-contract=off")
+  target_compile_options(test_lammps PRIVATE -march=${SSPH_ARCH} -Wno-maybe-uninitialized)
 endif()
 target_include_directories(test_lammps PRIVATE "${CMAKE_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/lammps")
 target_compile_definitions(test_lammps PRIVATE
