@@ -91,19 +91,11 @@ void ComputeSSPHGradient::compute_peratom()
   comm->forward_comm(this);
 
   const int nthreads = std::max(1, comm->nthreads);
-  fit_pairs(pairs, 2 * nthreads, list, nthreads, shares);
   const bool keep_inside = model->plan.sums == Plan::SUM_GBF;
+  fit_pairs(pairs, 2 * nthreads, list, nthreads, shares, keep_inside ? &inside.start : nullptr);
   if (keep_inside) {
-    const int inum = list->inum;
-    inside.start.resize(inum + 1);
-    inside.count.resize(inum);
-    bigint at = 0;
-    for (int ii = 0; ii < inum; ii++) {
-      inside.start[ii] = at;
-      at += list->numneigh[list->ilist[ii]];
-    }
-    inside.start[inum] = at;
-    if ((bigint) inside.j.size() < at) inside.j.resize(at);
+    inside.count.resize(list->inum);
+    if ((bigint) inside.j.size() < inside.start[list->inum]) inside.j.resize(inside.start[list->inum]);
   }
   if (nthreads > 1) {
     thread_sums.fit(nthreads, nall, Plan::WIDTH, atom->nmax);

@@ -186,19 +186,26 @@ struct SSPHPairs {
 // most neighbours, and the shares of the list of `parts` threads: ranges
 // [share[t], share[t+1]) of its entries ii with about equal work (an atom's
 // taken as its list entries plus ATOM_COST: compacted matter holds twice the
-// neighbours of the rest, so equal numbers of atoms are not equal work)
+// neighbours of the rest, so equal numbers of atoms are not equal work); and,
+// if asked, where each entry's neighbours begin among all of the list's
+// (start[ii], start[inum] their number)
 inline void fit_pairs(std::vector<SSPHPairs> &pairs, int count, const NeighList *list, int parts,
-                      std::vector<int> &share)
+                      std::vector<int> &share, std::vector<bigint> *start = nullptr)
 {
   constexpr long ATOM_COST = 16;
   const int inum = list->inum;
   int most = 0;
   long work = 0;
+  if (start) start->resize(inum + 1);
+  bigint at = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int n = list->numneigh[list->ilist[ii]];
     most = std::max(most, n);
     work += n + ATOM_COST;
+    if (start) (*start)[ii] = at;
+    at += n;
   }
+  if (start) (*start)[inum] = at;
   pairs.resize(count);
   for (auto &p : pairs) p.fit(most);
   share.assign(parts + 1, inum);

@@ -19,10 +19,7 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
-import run as perf  # noqa: E402
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(here)), "scripts"))
-import lmp_runner  # noqa: E402
+import run as perf  # noqa: E402  (it puts scripts/ on the path)
 
 
 def variants(skins):
@@ -38,7 +35,7 @@ def main():
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--steps", type=int, default=200)
     p.add_argument("--skins", default="0.2,0.3,0.4,0.6", help="the fluid's skins, in h")
-    p.add_argument("--lmp", default=lmp_runner.default_lmp())
+    p.add_argument("--lmp", default=perf.lmp_runner.default_lmp())
     a = p.parse_args()
     try:
         skins = [float(s) for s in a.skins.split(",")]
@@ -58,12 +55,11 @@ def main():
         r = perf.round_ratios(runs[v["name"]], base)
         print(f"| {v['name']} | {m['builds']:.0f} | {m['neigh']:.2f} | {m['pair']:.2f} | "
               f"{r['median']:.2f} ({r['lo']:.2f} .. {r['hi']:.2f}) |")
-    best = {}
-    for group in (full, fluid):
-        meds = {v["name"]: statistics.median(x["loop"] for x in runs[v["name"]]) for v in group}
-        best[group is full] = min(meds, key=meds.get)
-    q = perf.round_ratios(runs[best[False]], runs[best[True]])
-    print(f"\neach at its fastest skin: {best[False]} over {best[True]}: {q['median']:.2f} "
+    def fastest(group):
+        return min((v["name"] for v in group), key=lambda n: statistics.median(x["loop"] for x in runs[n]))
+    f_full, f_fluid = fastest(full), fastest(fluid)
+    q = perf.round_ratios(runs[f_fluid], runs[f_full])
+    print(f"\neach at its fastest skin: {f_fluid} over {f_full}: {q['median']:.2f} "
           f"({q['lo']:.2f} .. {q['hi']:.2f})")
 
 

@@ -111,17 +111,17 @@ def main():
     extra = {}
     if any(s.startswith("porous") for s in scenes):
         extra = {"dir": POROUS_DIR, "step": porous_scene(a.lmp)}
-    runs = [(v, a.lmp) for v in variants]
+    runs = [(v, v, a.lmp) for v in variants]    # label, variant, build
     for k, old in enumerate(a.against):
-        runs += [(v + against_label(k), old) for v in variants if VARIANTS[v][0] == "ssph"]
-    labels = [v for v, _ in runs]
+        runs += [(v + against_label(k), v, old) for v in variants if VARIANTS[v][0] == "ssph"]
+    labels = [label for label, _, _ in runs]
     speed = {(s, v): [] for s in scenes for v in labels}
     info = {}
     for r in range(a.repeats):
         for s in scenes:
             ssph, smd, svar = SCENES[s]
-            for v, lmp in runs:
-                code, vvar = VARIANTS[v.split(" [against")[0]]
+            for v, variant, lmp in runs:
+                code, vvar = VARIANTS[variant]
                 var = dict(svar, nsteps=a.steps, **vvar)
                 if s.startswith("porous"):
                     var.update(dir=extra["dir"])
