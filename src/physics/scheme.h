@@ -50,10 +50,10 @@ struct Scheme {
 //   B  = sum_j m_j (x_j - x_i) (x) grad_i W_ij      9..14 (xx yy zz xy xz yz)
 // and the neighbours within the support in an array of their own (beside the
 // sums' vector stores a count in their row would wait for them); with
-// correction angular, in one row of the moments (a loop of its own over the
-// pairs of the force configuration: an array of its own):
-//   Bf = B at the force configuration x(n+1)        0..5
-//   Ba = Bf with the artificial stress's weights    6..11 (with the artificial stress)
+// correction consistent and angular, in one row of the moments (a loop of its
+// own over the pairs of the force configuration: an array of its own):
+//   Bf = B at the force configuration x(n+1)        0..5 (the operator of the force)
+//   Ba = Bf with the artificial stress's weights    6..11 (angular, with the artificial stress)
 // SUM_DIV sums only tr G (in column 0): a fluid scene needs the divergence alone.
 struct Plan {
   enum Sums { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } sums = SUM_GB;
@@ -79,12 +79,12 @@ inline Plan make_plan(const Scheme &s, bool strength)
     p.sums = Plan::SUM_DIV;
   else if (s.correction == Correction::OFF)
     p.sums = Plan::SUM_G;
-  else if (s.correction == Correction::ANGULAR)
+  else if (s.correction == Correction::ANGULAR || s.correction == Correction::CONSISTENT)
     p.sums = Plan::SUM_GBF;
   else
     p.sums = Plan::SUM_GB;
   p.artificial = s.as_eps > 0.0;
-  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF;
+  p.art_moments = p.artificial && s.correction == Correction::ANGULAR;
   p.viscosity = s.viscosity != ViscosityMode::OFF;
   // the force stress is p I without strength, symmetric unless a correction acts on it
   if (!strength)

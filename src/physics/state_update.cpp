@@ -11,6 +11,14 @@ namespace ssph {
 
 namespace {
 
+  // the factor 1 + x of a density step: exact in compression (x >= 0); in
+  // expansion 1/(1 - x + x^2 - x^3) = 1 + x + O(x^4), which stays positive
+  // however large the step (and joins 1 + x at 0 with three derivatives)
+  inline double density_factor(double x)
+  {
+    return x >= 0.0 ? 1.0 + x : 1.0 / (1.0 + (-x) * (1.0 + (-x) * (1.0 + (-x))));
+  }
+
   using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
   void invalidate(AtomUpdate &out, const char *what, double value)
@@ -57,33 +65,41 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   out.strain_rate = 0.0;
 
   // continuity with the uncorrected divergence (the paper corrects only the
-  // strain and rotation rates)
-  const double r_sum = in.rho;
-  const Eigen::Matrix3d Gm = Eigen::Map<const RowMajor3>(in.sums + Plan::G) / r_sum;
-  const double div = Gm.trace();
-  double r = r_sum;
+  // strain and rotation rates): d rho_i/dt = -sum_j m_j (w_j - w_i).grad_i W_ij
+  // does not depend on rho_i, so the midpoint sums give its step exactly,
+  // rho' = rho + d (the increment of the summation density to third order;
+  // in expansion a positive form equal to it to fourth order: density_factor).  (rho exp(-dt tr G), the step of d ln rho/dt = -tr G, is off by
+  // d^2/(2 rho) each step, of one sign: a first-order energy error.)  The
+  // rates take the density of the midpoint they are of, (rho + rho')/2.
+  const double r_old = in.rho;
+  const Eigen::Map<const RowMajor3> Gs(in.sums + Plan::G);
+  const double dsum = -dt * Gs.trace();
+  double r = r_old;
   if (dt > 0.0) {
-    r = r_sum * std::exp(-dt * div);
-    out.drho = (r - r_sum) / dt;
+    r = r_old * density_factor(dsum / r_old);
+    out.drho = (r - r_old) / dt;
   } else {
-    out.drho = -r * div;
+    out.drho = -Gs.trace();
   }
   out.rho = r;
   if (!(r > 0.0) || !std::isfinite(r)) {
     invalidate(out, "density", r);
     return;
   }
+  const double r_mid = 0.5 * (r_old + r);
+  const Eigen::Matrix3d Gm = Gs / r_mid;
+  const double div = Gm.trace();
 
   // equation of state first: it may move the history (rho0') of porous materials
   double p, c;
   const bool dissipates = dt > 0.0 && eos.dissipative();
-  const double u_old = dissipates ? eos.specific_energy(r_sum, in.eos) : 0.0;
+  const double u_old = dissipates ? eos.specific_energy(r_old, in.eos) : 0.0;
   eos.evaluate(r, in.eos, p, c);
   if (dissipates) {    // irreversible work of the step: compaction or tensile yield
     const auto process = eos.process(in.eos);
     if (process != Eos::NONE) {
       const double w = in.mass *
-          irreversible_work(r_sum, in.pressure, u_old, r, p, eos.specific_energy(r, in.eos));
+          irreversible_work(r_old, in.pressure, u_old, r, p, eos.specific_energy(r, in.eos));
       (process == Eos::COMPACTION ? out.w_compaction : out.w_tensile) = w;
     }
   }
@@ -101,13 +117,13 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   Eigen::Matrix3d L = Gm;
   if (strength && C == Correction::RATES) {
     const auto res =
-        correction_tensor(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit);
+        correction_tensor(sym_from6(in.sums + Plan::B) / r_mid, dim, scheme.correction_limit);
     if (res.corrected) {
       L = Gm * res.C;
       out.crank = dim;
     }
   } else if (consistent_force) {
-    op = torque_free_correction(sym_from6(in.sums + Plan::B) / r_sum, dim, scheme.correction_limit,
+    op = torque_free_correction(sym_from6(in.sums + Plan::B) / r_mid, dim, scheme.correction_limit,
                                 C == Correction::ANGULAR);
     L = op.Q * Gm * op.R;
     out.crank = op.rank;
@@ -122,10 +138,10 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
     double wplastic = 0.0;
     if (in.plastic) wplastic = in.plastic->plastic_return(in.index, out.S, in.S, {r, p, mu, &mat});
     Snew = sym_from6(out.S);
-    const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() * 0.5 * (1.0 / r_sum + 1.0 / r);
+    const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() / r_mid;
     out.w_stress_rate = in.mass *
             (mat.specific_shear_energy(r, Snew.squaredNorm()) -
-             mat.specific_shear_energy(r_sum, Sold.squaredNorm()) - power * dt) +
+             mat.specific_shear_energy(r_old, Sold.squaredNorm()) - power * dt) +
         wplastic;
     dS = (Snew - Sold) / dt;
   } else if (strength) {
@@ -148,16 +164,19 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
 
   // force stress F = (Q S R - p I)/rho^2 (Q = R = I: correction off or rates):
   // the momentum equation f_i = sum_j m_i m_j (F_i + F_j - Pi_ij I) grad_i W_ij
-  // is the adjoint of the rates L = Q G R and of the continuity equation's tr G;
-  // angular takes (Q, R) of the force configuration (no torque)
+  // is the adjoint of the rates L = Q G R and of the continuity equation's tr G.
+  // Over a step the pairing is that of the trapezoid: the force of x(n+1) takes
+  // the state and the operator of x(n+1) (B of the force configuration and
+  // rho(n+1)), the rates those of the midpoint, so that the force work and the
+  // stress power of a step agree to third order in dt (the operator of the
+  // midpoint in the force of x(n+1) would lag it by half a step: first order);
+  // angular's operator is also torque-free
   const Eigen::Matrix3d pI = p * Eigen::Matrix3d::Identity();
   Eigen::Map<RowMajor3> F(out.F);
-  if (strength && C == Correction::ANGULAR) {
-    const auto t = torque_free_correction(sym_from6(in.moments + Plan::BF) / r_sum, dim,
-                                          scheme.correction_limit);
+  if (consistent_force) {
+    const auto t = torque_free_correction(sym_from6(in.moments + Plan::BF) / r, dim,
+                                          scheme.correction_limit, C == Correction::ANGULAR);
     F = (t.Q * Snew * t.R - pI) / (r * r);
-  } else if (consistent_force) {
-    F = (op.Q * Snew * op.R - pI) / (r * r);
   } else {
     F = (Snew - pI) / (r * r);
   }

@@ -235,10 +235,13 @@ TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
 // correction angular keeps the angular momentum of a spinning, shearing
 // elastic-plastic ball (the non-porous ice with von Mises yield stress
 // 1549 Pa, fix ssph/vonmises: it yields within a few steps) to round-off over
-// 500 steps; off, rates and consistent do not (their pair forces exert torques).
+// 500 steps; off and rates do not (their pair forces exert torques).  Every
+// particle of this ball stays above the correction floor (tr Q = 3), where
+// consistent's operator of the force configuration is angular's, R = B^-1,
+// torque-free as well (it differs only in the taper band, where Q = I).
 // The linear momentum stays at round-off in every mode.  Bounds: 1e-11
 // (issue target; round-off of the sums over ~1900 particles and 500 steps
-// is ~1e-14), and > 1e-8 for the other modes (the torque is real).
+// is ~1e-14), and > 1e-8 for off and rates (the torque is real).
 TEST(Elastic, AngularModeKeepsAngularMomentum)
 {
   const std::string ice = SSPH_POTENTIALS "/ice.ssph";
@@ -247,14 +250,14 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
   const double dx = 0.14;
   const std::string art = " artificial_stress 0.3 4 " + std::to_string(dx);
   const std::string modes[6] = {"off", "rates", "consistent", "angular", "rates" + art, "angular" + art};
-  double dL[6], dP[6], rmax[6];
+  double dL[6], dP[6], rmax[6], rank_min = 3.0;
   int yielded = 0;
   for (int k = 0; k < 6; k++) {
     Lmp l;
     l.cmd(ball(dx, 0.5));
     l.cmd("pair_style ssph correction " + modes[k] + "\npair_coeff * * " + ice + " ice_plastic h " +
           std::to_string(1.3 * dx / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n" + SPIN_AND_SHEAR +
-          "compute f all ssph/atom vmfactor rxx ryy rzz\nrun 0 post no");
+          "compute f all ssph/atom vmfactor rxx ryy rzz crank\nrun 0 post no");
     const Eigen::Vector3d L0 = angular_momentum(l);
     l.cmd("run 500 post no");
     const Eigen::Vector3d L1 = angular_momentum(l);
@@ -267,11 +270,12 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
       vmax = std::max(vmax, Eigen::Vector3d(v[i], v[i + 1], v[i + 2]).norm());
     }
     dP[k] = P.norm() / (vmax * v.size() / 3);
-    const auto f = l.gather("c_f", 4);
+    const auto f = l.gather("c_f", 5);
     rmax[k] = 0.0;
-    for (std::size_t i = 0; i < f.size(); i += 4) {
+    for (std::size_t i = 0; i < f.size(); i += 5) {
       yielded += f[i] < 1.0;
       for (int c = 1; c < 4; c++) rmax[k] = std::max(rmax[k], std::fabs(f[i + c]));
+      if (k == 2) rank_min = std::min(rank_min, f[i + 4]);
     }
     std::printf("spinning, shearing plastic ball, correction %-10s: |dL|/|L| = %.3g, |P|/(N vmax) = %.3g, "
                 "max |R_aa| = %.3g\n", modes[k].c_str(), dL[k], dP[k], rmax[k]);
@@ -279,7 +283,8 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
   EXPECT_GT(yielded, 100);
   EXPECT_GT(dL[0], 1e-8);
   EXPECT_GT(dL[1], 1e-8);
-  EXPECT_GT(dL[2], 1e-8);
+  EXPECT_EQ(rank_min, 3.0);
+  EXPECT_LT(dL[2], 1e-11);
   EXPECT_LT(dL[3], 1e-11);
   EXPECT_GT(rmax[5], 0.0);    // the ball is under tension somewhere: the artificial stress acts
   EXPECT_LT(dL[5], 1e-11);

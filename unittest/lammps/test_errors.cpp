@@ -183,16 +183,17 @@ TEST(Warnings, MissingModelAndSkin)
 
 // The guard: a state that turns non-finite (or a density non-positive) stops
 // the run at that step, naming the atom and the quantity.  A light particle
-// (1 kg) beside a heavy one (1e9 kg) at 1 m/s: its volume weight m_j/rho_i
-// makes dt div v ~ 1e6, so rho exp(-dt div v) underflows to 0 when they part
-// and overflows when they approach, in the first step.  Without the guard
-// the density 0 passed, the forces turned infinite a step later.
+// (1 kg) beside one of 1e308 kg at 1 m/s: its volume weight m_j/rho_i makes
+// the density step's x = d/rho beyond 1e305, so when they part the continuity's
+// positive factor 1/(1 - x + x^2 - x^3) underflows to 0, and when they
+// approach rho (1 + x) overflows, in the first step.  Without the guard the density 0 passed, the forces turned infinite a
+// step later.
 TEST(Errors, GuardStopsAtTheFirstInvalidState)
 {
   const std::string pair = "units si\nboundary f f f\natom_style atomic\natom_modify map array\n"
                            "region box block -1 1 -1 1 -1 1 units box\ncreate_box 2 box\n"
                            "create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 0.1 0 0 units box\n"
-                           "mass 1 1e9\nmass 2 1\npair_style ssph\npair_coeff * * " + MAT +
+                           "mass 1 1e308\nmass 2 1\npair_style ssph\npair_coeff * * " + MAT +
                            " ice_elastic ice_elastic h 0.1\nneighbor 0.05 nsq\nfix state all ssph\ntimestep 1e-4\n";
   for (const char *v : {"1", "-1"}) {
     Lmp l;
@@ -206,10 +207,11 @@ TEST(Errors, GuardStopsAtTheFirstInvalidState)
 // The guard for each quantity it watches, each provoked alone (atom 2 made
 // bad before "run 5"): a velocity of inf of an atom without neighbours moves
 // it to inf in the first step's initial integration (position); the light
-// and heavy pair of the test above with a heavy mass of 3e5 kg lets the light
-// one's density fall to ~1e-160 (finite, positive) in the first step, so its
+// and heavy pair of the test above with a heavy mass of 1e55 kg lets the light
+// one's density fall to ~1e-154 (finite, positive: the continuity step's
+// factor is 1/(1 - x + x^2 - x^3) at x ~ -1e52) in the first step, so its
 // force stress K/rho^2 and the pair force overflow and the heavy atom's
-// velocity turns NaN at that step's final integration (velocity); a density
+// velocity turns infinite at that step's final integration (velocity); a density
 // of 1e55 rho0 of Murnaghan's solid (n = 6) gives a finite phi^5 but an
 // infinite p, caught at the setup's evaluation (pressure; its sound speed
 // still finite); a NaN put into the deviatoric stress likewise (deviatoric
@@ -229,8 +231,8 @@ TEST(Errors, GuardNamesEachQuantity)
       {"atom 2 has a non-finite position inf at step 1",
        "create_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 0.5 0 0 units box\nmass * 0.1\n",
        "ice_elastic", 0, inf},
-      {"atom 1 has a non-finite velocity -nan at step 1",
-       "create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 0.1 0 0 units box\nmass 1 3e5\nmass 2 1\n"
+      {"atom 1 has a non-finite velocity inf at step 1",
+       "create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single 0.1 0 0 units box\nmass 1 1e55\nmass 2 1\n"
        "set atom 2 vx 1\n", "ice_elastic", -1, 0.0},
       {"atom 2 has a non-finite pressure inf at step 0",
        "create_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 0.1 0 0 units box\nmass * 0.1\n",

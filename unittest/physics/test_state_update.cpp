@@ -5,10 +5,15 @@
 
 #include "physics/voigt.h"
 
+#include "particles.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <memory>
+#include <random>
+#include <vector>
 
 using namespace ssph;
 
@@ -51,7 +56,8 @@ AtomUpdate step(const Scheme &sc, const Material &mat, const Sums &s, double rho
 
 }    // namespace
 
-// Uniform compression at rate e (L = -e I): rho' = rho exp(3 e dt) exactly,
+// Uniform compression at rate e (L = -e I): the sums of the step raise the
+// summation density by d = 3 e dt rho, and rho' = rho + d (to fourth order in d/rho),
 // the pressure of the linear EOS at rho', no deviatoric stress, and the force
 // stress of a fluid -p I / rho^2.
 TEST(StateUpdate, UniformCompression)
@@ -63,8 +69,8 @@ TEST(StateUpdate, UniformCompression)
   const double S0[6] = {0, 0, 0, 0, 0, 0};
   const auto u = step(sc, mat, Sums(rho, -e * Eigen::Matrix3d::Identity()), rho, S0, dt);
   ASSERT_EQ(u.invalid, nullptr);
-  const double r = rho * std::exp(3.0 * e * dt);
-  EXPECT_NEAR(u.rho, r, 1e-12 * r);
+  const double r = rho * (1.0 + 3.0 * e * dt);
+  EXPECT_NEAR(u.rho, r, 1e-14 * r);
   EXPECT_NEAR(u.p, 9.0e9 * (r / 1000.0 - 1.0), 1e-9 * 9.0e9 * 3.0 * e * dt);
   for (double s : u.S) EXPECT_NEAR(s, 0.0, 1e-6);    // (a deviatoric rate of zero: round-off of 2 mu e dt ~ 1e6)
   EXPECT_NEAR(u.F[0], -u.p / (r * r), 1e-12 * u.p / (r * r));
@@ -212,4 +218,104 @@ TEST(StateUpdate, NonFiniteGradientIsInvalid)
   const auto u = step(sc, mat, Sums(1000.0, L), 1000.0, S0, 1e-6);
   ASSERT_NE(u.invalid, nullptr);
   EXPECT_STREQ(u.invalid, "density");
+}
+
+// The force as the adjoint of the rates over a real step, per atom.  The pair
+// force f_i = sum_j m_i m_j (F_i + F_j) grad_i W_ij does the work
+// -sum_i v.f_i = sum_i m_i F_i : G_i (G_i the unnormalised sum of the
+// gradient pass), so atom i's share of velocity Verlet's force work over a
+// step with the chord velocity w is W_i = dt/2 m_i [F_i(n):G_i(x(n)) +
+// F_i(n+1):G_i(x(n+1))] (the trapezoid).  Its internal energy changes by the
+// bulk energy m u(rho), plus the stress power the fix's total carries for the
+// deviatoric part (the change of the shear energy less the stress-rate work).
+// The two must agree to third order in dt at every atom, the surface, a chain
+// whose tip is below the correction floor and an isolated pair included: the
+// largest difference falls 8 times per halving of dt (bound 6; a second-order
+// defect, as from the earlier density normalisation -- rho' = rho exp(-dt tr G),
+// the rates and the force's moment matrix divided by rho(n) -- falls 4 times),
+// and is far below the work itself.  The paper's rates is not adjoint: its
+// defect is of the order dt of the work.
+TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
+{
+  const double h = 1.3;
+  const ssph::CubicSpline W(3, h);
+  auto p = ssph_test::lattice_ball(3, 1.0, 2.6, 0.1, 5);
+  for (const Eigen::Vector3d x : {Eigen::Vector3d(3.4, 0.1, 0.0), Eigen::Vector3d(4.5, 0.2, 0.1),
+                                  Eigen::Vector3d(9.0, 0.0, 0.0), Eigen::Vector3d(9.9, 0.3, 0.0)})
+    p.x.push_back(x);
+  p.volume = 1.0;    // the masses m_j = 1 (the sums' weights)
+  const std::size_t n = p.x.size(), tip = n - 3;
+  Material mat;
+  mat.name = "unit";
+  mat.rho0 = 1.0;
+  mat.mu = 0.5;
+  mat.eos = std::make_shared<LinearEos>(1.0, 1.0);
+  std::mt19937 gen(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Eigen::Vector3d> w(n);
+  std::vector<double> rho(n);
+  std::vector<std::array<double, 6>> S(n);
+  for (std::size_t i = 0; i < n; i++) {
+    w[i] = Eigen::Vector3d(g(gen), g(gen), g(gen)) * 0.1;
+    rho[i] = 1.0 + 0.02 * g(gen);
+    for (int k = 0; k < 3; k++) S[i][k] = 0.05 * g(gen);
+    const double tr = (S[i][0] + S[i][1] + S[i][2]) / 3.0;
+    for (int k = 0; k < 3; k++) S[i][k] -= tr;
+    for (int k = 3; k < 6; k++) S[i][k] = 0.05 * g(gen);
+  }
+  // the sums of the gradient pass at x (G with w, B) and the moment matrix of x (BF)
+  auto sums_at = [&](const std::vector<Eigen::Vector3d> &x, std::size_t i, double *row, double *moments) {
+    ssph_test::Particles q{x, 1.0};
+    Eigen::Matrix3d G, B;
+    ssph_test::gradient_sums(q, w, W, i, G, B);
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) row[Plan::G + 3 * a + b] = G(a, b);
+    sym_to6(B, row + Plan::B);
+    sym_to6(B, moments + Plan::BF);
+    return G;
+  };
+  for (Correction c : {Correction::OFF, Correction::CONSISTENT, Correction::ANGULAR, Correction::RATES}) {
+    Scheme sc;
+    sc.correction = c;
+    const Plan plan = make_plan(sc, true);
+    double worst[3], work = 0.0, tip_rank = 3.0;
+    for (int k = 0; k < 3; k++) {
+      const double dt = 0.02 / (1 << k);
+      std::vector<Eigen::Vector3d> mid(n), end(n);
+      for (std::size_t i = 0; i < n; i++) {
+        mid[i] = p.x[i] + 0.5 * dt * w[i];
+        end[i] = p.x[i] + dt * w[i];
+      }
+      worst[k] = 0.0;
+      for (std::size_t i = 0; i < n; i++) {
+        double row0[16] = {}, mom0[12] = {}, rowm[16] = {}, momm[12] = {}, row1[16] = {}, mom1[12] = {};
+        const Eigen::Matrix3d G0 = sums_at(p.x, i, row0, mom0), G1 = sums_at(end, i, row1, mom1);
+        sums_at(mid, i, rowm, momm);
+        double eos0[max_eos_state] = {}, eos1[max_eos_state] = {};
+        AtomUpdate before{}, after{};
+        update_atom(sc, plan, 3, 0.0, {&mat, 1.0, row0, mom0, rho[i], 0.0, S[i].data(), eos0, nullptr, 0}, before);
+        update_atom(sc, plan, 3, dt, {&mat, 1.0, rowm, mom1, rho[i], 0.0, S[i].data(), eos1, nullptr, 0}, after);
+        ASSERT_EQ(after.invalid, nullptr);
+        const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> F0(before.F), F1(after.F);
+        const double Wi = 0.5 * dt * (F0.cwiseProduct(G0).sum() + F1.cwiseProduct(G1).sum());
+        const double dE = mat.eos->specific_energy(after.rho, eos1) - mat.eos->specific_energy(rho[i], eos0) +
+            mat.specific_shear_energy(after.rho, sym_from6(after.S).squaredNorm()) -
+            mat.specific_shear_energy(rho[i], sym_from6(S[i].data()).squaredNorm()) - after.w_stress_rate;
+        worst[k] = std::max(worst[k], std::fabs(dE - Wi));
+        if (k == 0) work = std::max(work, std::fabs(Wi));
+        if (i == tip) tip_rank = after.crank;
+      }
+    }
+    std::printf("correction %-10s: largest defect %.3e / %.3e / %.3e (ratios %.2f, %.2f) of the work %.3e; "
+                "chain tip's rank %.3f\n",
+                name(c), worst[0], worst[1], worst[2], worst[0] / worst[1], worst[1] / worst[2], work, tip_rank);
+    if (c == Correction::RATES) {
+      EXPECT_GT(worst[0], 1e-3 * work);
+      continue;
+    }
+    EXPECT_GT(worst[0] / worst[1], 6.0);
+    EXPECT_GT(worst[1] / worst[2], 6.0);
+    EXPECT_LT(worst[0], 1e-4 * work);
+    if (c != Correction::OFF) EXPECT_LT(tip_rank, 3.0);
+  }
 }

@@ -41,9 +41,10 @@ class NothingLost(unittest.TestCase):
                                capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             # the same run on 2 ranks, killed (SIGKILL to the campaign, mpirun and LAMMPS)
-            # once both restart files exist and the run has gone on past them
+            # once both restart files exist (steps 20 and 40 of about 80, 2 ms each) and
+            # the run has gone on past them, well before its end
             interrupt.kill_after_restarts(CAMPAIGN + ["--out", killed, "--report", os.path.join(d, "b.md")],
-                                          os.path.join(killed, "test_b0", "test_b0.restart."))
+                                          os.path.join(killed, "test_b0", "test_b0.restart."), linger=0.05)
             self.assertFalse(os.path.exists(os.path.join(killed, "test_b0", "test_b0.json")), "killed before the end")
             r = subprocess.run(CAMPAIGN + ["--out", killed, "--report", os.path.join(d, "b.md")],
                                capture_output=True, text=True)
