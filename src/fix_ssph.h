@@ -44,8 +44,9 @@ class SSPHPlasticity : public ssph::PlasticityModel {
 //   pre_force:  the gradient pass (compute ssph/gradient) of the chord
 //               velocities w = (x(n+1) - x(n))/dt at the midpoint
 //               configuration, then each owned atom's state update
-//               (physics/state_update.h): rho(n+1) = rho(n) exp(-dt div w),
-//               S(n+1) by the Jaumann/Hooke step, the force stress
+//               (physics/state_update.h): rho(n+1) = rho(n) + d (d the
+//               midpoint sum's increment), S(n+1) by the Jaumann/Hooke step
+//               at the midpoint density, the force stress of x(n+1)
 //   force:      pair ssph, forces from sigma(n+1) at x(n+1)
 //   final:      v(n+1) = v(n+1/2) + dt/2 a(n+1)
 // For a linear elastic solid this is the symplectic Verlet scheme of the

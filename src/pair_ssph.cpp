@@ -377,7 +377,7 @@ void PairSSPH::compute(int eflag, int vflag)
     pack_records(nlocal + from, nlocal + to, false);
   }
 
-  // correction angular: the pairs inside the support at x(n+1) that the gradient pass of
+  // correction consistent and angular: the pairs inside the support at x(n+1) that the gradient pass of
   // this step found on this list (each pass's once: a second force pass tests the list)
   const ComputeSSPHGradient::Inside &in = fix->gradient->inside;
   inside_pairs = nullptr;

@@ -55,10 +55,12 @@ inline CorrectionResult correction_tensor(const Eigen::Matrix3d &B, int dim, dou
 
 // The correction of the energy-consistent modes (pair ssph correction
 // consistent and angular): one operator (Q, R) of B, used alike in the
-// deviatoric rates and in the deviatoric force stress,
+// deviatoric rates (B of the midpoint configuration) and in the deviatoric
+// force stress (B of the force configuration),
 //   L_i = Q_i G_i R_i,   F_i = (Q_i S_i R_i - p_i I) / rho_i^2,
 // so that the force work -sum v.f equals the stress power sum V (S:L - p tr G)
-// for any velocities, at every particle (Bonet & Lok 1999, CMAME 180, 97:
+// for any velocities, at every particle, at a frozen configuration and over a
+// step to third order in the step (Bonet & Lok 1999, CMAME 180, 97:
 // the same corrected gradient in the rates and in the force); the pressure
 // keeps the standard gradient on both sides (continuity equation and force).
 // R is a matrix function of the symmetric B (eigenpairs lambda_k, q_k), with

@@ -11,9 +11,10 @@ namespace ssph {
 
 // correction of the gradient (doc/pair_ssph.rst): OFF the standard SPH
 // gradient; RATES the paper's (strain and rotation rates only, all or
-// nothing); CONSISTENT one tapered operator (Q, R) in the deviatoric rates and
-// force (the force is the adjoint of the rates); ANGULAR as CONSISTENT, the
-// force with the torque-free operator of the force configuration
+// nothing); CONSISTENT one tapered operator (Q, R) in the deviatoric rates (of
+// the midpoint configuration) and force (of the force configuration: the force
+// is the adjoint of the rates over a step); ANGULAR as CONSISTENT, with the
+// torque-free operator
 enum class Correction { OFF, RATES, CONSISTENT, ANGULAR };
 
 inline const char *const correction_names[] = {"off", "rates", "consistent", "angular"};
@@ -84,7 +85,7 @@ inline Plan make_plan(const Scheme &s, bool strength)
   else
     p.sums = Plan::SUM_GB;
   p.artificial = s.as_eps > 0.0;
-  p.art_moments = p.artificial && s.correction == Correction::ANGULAR;
+  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF && s.correction == Correction::ANGULAR;
   p.viscosity = s.viscosity != ViscosityMode::OFF;
   // the force stress is p I without strength, symmetric unless a correction acts on it
   if (!strength)

@@ -68,9 +68,10 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   // strain and rotation rates): d rho_i/dt = -sum_j m_j (w_j - w_i).grad_i W_ij
   // does not depend on rho_i, so the midpoint sums give its step exactly,
   // rho' = rho + d (the increment of the summation density to third order;
-  // in expansion a positive form equal to it to fourth order: density_factor).  (rho exp(-dt tr G), the step of d ln rho/dt = -tr G, is off by
-  // d^2/(2 rho) each step, of one sign: a first-order energy error.)  The
-  // rates take the density of the midpoint they are of, (rho + rho')/2.
+  // in expansion a positive form equal to it to fourth order: density_factor).
+  // (rho exp(d/rho), the step of d ln rho/dt = -tr G/rho, is off by d^2/(2 rho)
+  // each step, of one sign: a first-order energy error.)  The rates take the
+  // density of the midpoint they are of, (rho + rho')/2.
   const double r_old = in.rho;
   const Eigen::Map<const RowMajor3> Gs(in.sums + Plan::G);
   const double dsum = -dt * Gs.trace();
@@ -107,7 +108,8 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const double mu = mat.shear_modulus(r);
 
   // the deviatoric rates: rates corrects them all or nothing (the paper),
-  // consistent and angular with the operator (Q, R) of their force
+  // consistent and angular with their operator (Q, R) of the midpoint
+  // configuration (the force takes that of its own configuration, below)
   const bool strength = mat.has_strength();
   const bool consistent_force = strength &&
       (C == Correction::CONSISTENT || C == Correction::ANGULAR);

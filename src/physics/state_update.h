@@ -2,7 +2,7 @@
 // sums of the gradient pass to the new density, deviatoric stress, pressure,
 // signal speeds, the force stress of the momentum equation and the energy of
 // the step.  In order:
-//   continuity    rho' = rho exp(-dt tr G)            (uncorrected divergence)
+//   continuity    rho' = rho - dt tr(rho G)           (uncorrected divergence; positive)
 //   EOS           p, c at rho' (a porous EOS may move its history), and the
 //                 irreversible work of the step (compaction or tensile yield)
 //   correction    L = G (off), G C (rates: all or nothing), Q G R (consistent,
@@ -11,11 +11,13 @@
 //   plastic       the plasticity model's return of S' (optional)
 //   energy        the stress-rate work: the change of the stored shear energy
 //                 and the plastic work less the stress power of the step
-//   force stress  F = (Q S R - p I)/rho^2, and the artificial stress R
-// G and B carry the weight 1/rho_i of the density the sums were taken with
-// (weights m_j/rho_i instead of the paper's m_j/rho_j, the same to first
-// order): the continuity equation is then the exact partner of the momentum
-// equation, and in the corrected L the weight cancels.
+//   force stress  F = (Q S R - p I)/rho'^2 with (Q, R) of x(n+1), and the
+//                 artificial stress R
+// G and B carry the weight 1/rho_i (weights m_j/rho_i instead of the paper's
+// m_j/rho_j, the same to first order), of the midpoint density (rho + rho')/2
+// in the rates and of rho' in the force's moment matrix: the continuity
+// equation is then the exact partner of the momentum equation, over a step
+// to third order, and in the corrected L the weight cancels.
 #pragma once
 
 #include "material.h"

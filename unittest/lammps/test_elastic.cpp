@@ -230,6 +230,18 @@ TEST(Elastic, AngularMomentumExactOnlyWithoutStrength)
   // particles and 300 steps is ~1e-14
   EXPECT_LT(drift[0], 1e-12);
   EXPECT_GT(drift[1], 1e-8);
+  // the fluid under the default correction with the artificial stress: its
+  // isotropic R keeps the forces central (the gradient pass sums no moments
+  // for a fluid; the artificial stress then asks for none)
+  Lmp l;
+  l.cmd(ball(0.14, 0.5, "ssph artificial_stress 0.3 4 0.14", "ice_fluid"));
+  l.cmd(std::string(SPIN_AND_SHEAR) + "run 0 post no");
+  const Eigen::Vector3d L0 = angular_momentum(l);
+  l.cmd("run 100 post no");
+  const double fluid_art = (angular_momentum(l) - L0).norm() / L0.norm();
+  std::printf("spinning, shearing ball, ice_fluid, correction angular, artificial stress: |dL|/|L| = %.3g\n",
+              fluid_art);
+  EXPECT_LT(fluid_art, 1e-12);
 }
 
 // correction angular keeps the angular momentum of a spinning, shearing
@@ -299,13 +311,13 @@ TEST(Elastic, AngularModeKeepsAngularMomentum)
 // volumetric strain and independent of the step).  A fixed step 4e-4 s
 // (Courant factor 0.29 at the start) for 2000 steps, and 2e-4 s for 4000.
 // "off", "consistent" and "angular" pair the stress power with the force
-// work, so the time discretisation error remains, second order: measured
-// -0.148 / -0.029 % (consistent, ratio 5.1), +0.056 / +0.015 % (off, 3.8),
-// -0.355 / -0.096 % (angular, 3.7; its force takes the moment matrix of the
-// end configuration, its strain rate the midpoint one).  The paper's "rates"
-// feeds a corrected strain rate to S but not to the force: +7 %.  Bounds: 0.3 %
-// (the target; angular 0.5 %), a ratio above 2.5 (first order gives
-// 2), and "rates" above 3 %.
+// work over a step, so the time discretisation error remains, second order
+// (EnergyOrder.SecondOrderInTheStep asserts the order over the whole run):
+// measured at the end -0.0156 / -0.0051 % (off, ratio 3.1), -0.0747 / -0.0146 %
+// (consistent and angular, 5.1: no particle of these spheres reaches the taper
+// band, where the two differ).  The paper's "rates" feeds a corrected strain
+// rate to S but not to the force: +7.5 %.  Bounds: 0.3 % (the target;
+// angular 0.5 %), a ratio above 2.5 (first order gives 2), and "rates" above 3 %.
 TEST(Elastic, EnergyOfFreeRinging)
 {
   const char *modes[4] = {"off", "consistent", "angular", "rates"};
@@ -812,9 +824,9 @@ StressRateWork stress_rate_work(Lmp &l, int steps, double dt, double mass, doubl
 // The stress-rate work is not a residual that closes the budget by
 // definition: it is checked against the integral it stands for (above),
 // for the colliding elastic spheres (viscosity off, 0.08 s: contact and
-// rebound) at two steps.  Measured: tally and integral agree to 2.7e-3 of
-// the integral's scale (the sum of |its terms|) at dt = 4e-4 and to 7e-4 at
-// 2e-4 (second order, ratio 3.9); bounds 5e-3, 1.5e-3 and a ratio above 3.
+// rebound) at two steps.  Measured: tally and integral agree to 2.9e-3 of
+// the integral's scale (the sum of |its terms|) at dt = 4e-4 and to 7.2e-4 at
+// 2e-4 (second order, ratio 4.0); bounds 5e-3, 1.5e-3 and a ratio above 3.
 // A Hooke's law with 2.02 mu instead of 2 mu (the shear energy still
 // S:S/(4 mu rho)) leaves them 1.3e-2 and 1.5e-2 apart: it fails all three.
 TEST(Elastic, StressRateWorkAgainstItsIntegral)

@@ -183,10 +183,10 @@ TEST(Warnings, MissingModelAndSkin)
 
 // The guard: a state that turns non-finite (or a density non-positive) stops
 // the run at that step, naming the atom and the quantity.  A light particle
-// (1 kg) beside one of 1e308 kg at 1 m/s: its volume weight m_j/rho_i makes
-// the density step's x = d/rho beyond 1e305, so when they part the continuity's
-// positive factor 1/(1 - x + x^2 - x^3) underflows to 0, and when they
-// approach rho (1 + x) overflows, in the first step.  Without the guard the density 0 passed, the forces turned infinite a
+// (1 kg) beside one of 1e308 kg at 1 m/s: the sum of its gradient pass
+// overflows, so the density step's x = d/rho is -inf when they part (the
+// continuity's positive factor 1/(1 - x + x^2 - x^3) is 0) and +inf when they
+// approach, in the first step.  Without the guard the density 0 passed, the forces turned infinite a
 // step later.
 TEST(Errors, GuardStopsAtTheFirstInvalidState)
 {

@@ -331,10 +331,10 @@ TEST(Porous, CompactingParticlesStepWithTheElasticSpeed)
 // lattice, 600 steps (0.14 s, the bodies have come to rest).  kinetic +
 // bulk + shear elastic + deviatoric plastic work + viscous heat + compaction
 // + tensile-yield work - stress-rate work (fix ssph's total) stays at its start
-// to 0.20-0.26 % (measured; first order in the step: 0.13 % at half the
-// Courant factor) with the energy-consistent corrections (off, consistent,
-// angular); bound 1 % (the target); without the stress-rate work
-// -0.01 / +0.06 / +0.08 %, the same bound (the tally hides no error here).  The
+// to 0.08 % (measured, with the switched viscosity and the adaptive step) with
+// the energy-consistent corrections (off, consistent, angular); bound 1 % (the
+// issue's target); without the stress-rate work -0.13 / -0.11 / -0.11 %, the
+// same bound (the tally hides no error here).  The
 // compaction work is about 30 % of the impact energy (without its tally the
 // budget would miss that), so the bound separates.  The paper's rates
 // gains about 30 % (its strain rate does work the forces do not: the energy

@@ -4,6 +4,7 @@
 #include "physics/state_update.h"
 
 #include "physics/voigt.h"
+#include "physics/yield.h"
 
 #include "particles.h"
 
@@ -225,16 +226,45 @@ TEST(StateUpdate, NonFiniteGradientIsInvalid)
 // -sum_i v.f_i = sum_i m_i F_i : G_i (G_i the unnormalised sum of the
 // gradient pass), so atom i's share of velocity Verlet's force work over a
 // step with the chord velocity w is W_i = dt/2 m_i [F_i(n):G_i(x(n)) +
-// F_i(n+1):G_i(x(n+1))] (the trapezoid).  Its internal energy changes by the
-// bulk energy m u(rho), plus the stress power the fix's total carries for the
-// deviatoric part (the change of the shear energy less the stress-rate work).
+// F_i(n+1):G_i(x(n+1))] (the trapezoid).  Its internal energy changes by
+// what fix ssph's total carries: the bulk energy m u(rho), the stress power
+// of the deviatoric part (the change of the shear energy and the plastic
+// work less the stress-rate work) and the porous EOS's irreversible work.
 // The two must agree to third order in dt at every atom, the surface, a chain
-// whose tip is below the correction floor and an isolated pair included: the
-// largest difference falls 8 times per halving of dt (bound 6; a second-order
-// defect, as from the earlier density normalisation -- rho' = rho exp(-dt tr G),
-// the rates and the force's moment matrix divided by rho(n) -- falls 4 times),
-// and is far below the work itself.  The paper's rates is not adjoint: its
-// defect is of the order dt of the work.
+// whose tip has an eigenvalue in the correction's taper band and an isolated
+// pair included: the largest difference falls 8 times per halving of dt
+// (bound 6; a second-order defect, as from the earlier density normalisation
+// -- rho' = rho exp(-dt tr G), the rates and the force's moment matrix divided
+// by rho(n) -- falls 4 times: planted back, each alone gives 3.9 to 4.0), and
+// is far below the work itself.  Two materials: a linear elastic solid, and
+// the paper's porous ice (Sirono's EOS, density-dependent moduli; its
+// densities on both sides of rho0 compact and yield in tension) with a
+// von Mises return (radial) that yields, its stresses on the yield surface
+// (a yield that begins within a step has a kink in the stress there, a defect
+// of second order at that step once; a run has a fixed number of them).  The
+// paper's rates is not adjoint:
+// its defect is of the order of the work itself.
+namespace {
+// the von Mises return at the material's yield strength (fix ssph/vonmises's, radial)
+class RadialReturn : public PlasticityModel {
+ public:
+  explicit RadialReturn(double mass) : mass_(mass) {}
+  double plastic_return(int, double *S, const double *S_old, const StressPoint &at) override
+  {
+    const auto r = von_mises_return(VonMisesForm::RADIAL, S_old, S, at.mat->yield_strength(at.rho), at.mu, at.rho);
+    for (int k = 0; k < 6; k++) S[k] *= r.factor;
+    yielded += r.factor < 1.0;
+    last = mass_ * r.work;
+    return last;
+  }
+  int yielded = 0;
+  double last = 0.0;    // the plastic work of the last return
+
+ private:
+  double mass_;
+};
+}    // namespace
+
 TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
 {
   const double h = 1.3;
@@ -243,79 +273,117 @@ TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
   for (const Eigen::Vector3d x : {Eigen::Vector3d(3.4, 0.1, 0.0), Eigen::Vector3d(4.5, 0.2, 0.1),
                                   Eigen::Vector3d(9.0, 0.0, 0.0), Eigen::Vector3d(9.9, 0.3, 0.0)})
     p.x.push_back(x);
-  p.volume = 1.0;    // the masses m_j = 1 (the sums' weights)
   const std::size_t n = p.x.size(), tip = n - 3;
-  Material mat;
-  mat.name = "unit";
-  mat.rho0 = 1.0;
-  mat.mu = 0.5;
-  mat.eos = std::make_shared<LinearEos>(1.0, 1.0);
-  std::mt19937 gen(3);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<Eigen::Vector3d> w(n);
-  std::vector<double> rho(n);
-  std::vector<std::array<double, 6>> S(n);
-  for (std::size_t i = 0; i < n; i++) {
-    w[i] = Eigen::Vector3d(g(gen), g(gen), g(gen)) * 0.1;
-    rho[i] = 1.0 + 0.02 * g(gen);
-    for (int k = 0; k < 3; k++) S[i][k] = 0.05 * g(gen);
-    const double tr = (S[i][0] + S[i][1] + S[i][2]) / 3.0;
-    for (int k = 0; k < 3; k++) S[i][k] -= tr;
-    for (int k = 3; k < 6; k++) S[i][k] = 0.05 * g(gen);
-  }
-  // the sums of the gradient pass at x (G with w, B) and the moment matrix of x (BF)
-  auto sums_at = [&](const std::vector<Eigen::Vector3d> &x, std::size_t i, double *row, double *moments) {
-    ssph_test::Particles q{x, 1.0};
-    Eigen::Matrix3d G, B;
-    ssph_test::gradient_sums(q, w, W, i, G, B);
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) row[Plan::G + 3 * a + b] = G(a, b);
-    sym_to6(B, row + Plan::B);
-    sym_to6(B, moments + Plan::BF);
-    return G;
+  // a linear elastic solid (rho0 = 1, K = 1, mu = 0.5), and the paper's porous
+  // ice (Schaefer et al. 2007: K0 = 6e5 Pa, Sigma0 = 600 Pa, T0 = 6000 Pa)
+  Material unit;
+  unit.name = "unit";
+  unit.rho0 = 1.0;
+  unit.mu = 0.5;
+  unit.eos = std::make_shared<LinearEos>(1.0, 1.0);
+  const auto file = parse_material_file(
+      "# UNITS: si\nmaterial ice\n  density 100.0\n  eos sirono\n  bulk_modulus 6.0e5\n  bulk_exponent 4.0\n"
+      "  compressive_strength 600.0\n  compressive_exponent 6.0\n  tensile_strength 6000.0\n"
+      "  tensile_exponent 5.0\n  solid_density 1000.0\n  shear_ratio 0.5\nend\n");
+  const Material ice = make_material(file.materials.at("ice"));
+  struct Case {
+    const Material *mat;
+    double rho0, stress;    // the scale of the densities (masses m = rho0) and of the stresses
+    bool plastic;
+    double dt;    // the largest step (the ice's: a strain of 5e-4 per step, 0.15 Y)
   };
-  for (Correction c : {Correction::OFF, Correction::CONSISTENT, Correction::ANGULAR, Correction::RATES}) {
-    Scheme sc;
-    sc.correction = c;
-    const Plan plan = make_plan(sc, true);
-    double worst[3], work = 0.0, tip_rank = 3.0;
-    for (int k = 0; k < 3; k++) {
-      const double dt = 0.02 / (1 << k);
-      std::vector<Eigen::Vector3d> mid(n), end(n);
-      for (std::size_t i = 0; i < n; i++) {
-        mid[i] = p.x[i] + 0.5 * dt * w[i];
-        end[i] = p.x[i] + dt * w[i];
-      }
-      worst[k] = 0.0;
-      for (std::size_t i = 0; i < n; i++) {
-        double row0[16] = {}, mom0[12] = {}, rowm[16] = {}, momm[12] = {}, row1[16] = {}, mom1[12] = {};
-        const Eigen::Matrix3d G0 = sums_at(p.x, i, row0, mom0), G1 = sums_at(end, i, row1, mom1);
-        sums_at(mid, i, rowm, momm);
-        double eos0[max_eos_state] = {}, eos1[max_eos_state] = {};
-        AtomUpdate before{}, after{};
-        update_atom(sc, plan, 3, 0.0, {&mat, 1.0, row0, mom0, rho[i], 0.0, S[i].data(), eos0, nullptr, 0}, before);
-        update_atom(sc, plan, 3, dt, {&mat, 1.0, rowm, mom1, rho[i], 0.0, S[i].data(), eos1, nullptr, 0}, after);
-        ASSERT_EQ(after.invalid, nullptr);
-        const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> F0(before.F), F1(after.F);
-        const double Wi = 0.5 * dt * (F0.cwiseProduct(G0).sum() + F1.cwiseProduct(G1).sum());
-        const double dE = mat.eos->specific_energy(after.rho, eos1) - mat.eos->specific_energy(rho[i], eos0) +
-            mat.specific_shear_energy(after.rho, sym_from6(after.S).squaredNorm()) -
-            mat.specific_shear_energy(rho[i], sym_from6(S[i].data()).squaredNorm()) - after.w_stress_rate;
-        worst[k] = std::max(worst[k], std::fabs(dE - Wi));
-        if (k == 0) work = std::max(work, std::fabs(Wi));
-        if (i == tip) tip_rank = after.crank;
+  for (const Case &cs : {Case{&unit, 1.0, 0.05, false, 0.02}, Case{&ice, 100.0, 2e3, true, 0.005}}) {
+    const Material &mat = *cs.mat;
+    std::mt19937 gen(3);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<Eigen::Vector3d> w(n);
+    std::vector<double> rho(n);
+    std::vector<std::array<double, 6>> S(n);
+    for (std::size_t i = 0; i < n; i++) {
+      w[i] = Eigen::Vector3d(g(gen), g(gen), g(gen)) * 0.1;
+      rho[i] = cs.rho0 * (1.0 + 0.02 * g(gen));
+      for (int k = 0; k < 3; k++) S[i][k] = cs.stress * g(gen);
+      const double tr = (S[i][0] + S[i][1] + S[i][2]) / 3.0;
+      for (int k = 0; k < 3; k++) S[i][k] -= tr;
+      for (int k = 3; k < 6; k++) S[i][k] = cs.stress * g(gen);
+      if (cs.plastic) {    // on the yield surface: a yield that begins within a step has a kink there
+        const double f = mat.yield_strength(rho[i]) / std::sqrt(3.0 * second_invariant(S[i].data()));
+        for (double &v : S[i]) v *= f;
       }
     }
-    std::printf("correction %-10s: largest defect %.3e / %.3e / %.3e (ratios %.2f, %.2f) of the work %.3e; "
-                "chain tip's rank %.3f\n",
-                name(c), worst[0], worst[1], worst[2], worst[0] / worst[1], worst[1] / worst[2], work, tip_rank);
-    if (c == Correction::RATES) {
-      EXPECT_GT(worst[0], 1e-3 * work);
-      continue;
+    // the sums of the gradient pass at x (G with w, B) and the moment matrix of x (BF), masses rho0
+    auto sums_at = [&](const std::vector<Eigen::Vector3d> &x, std::size_t i, double *row, double *moments) {
+      ssph_test::Particles q{x, cs.rho0};
+      Eigen::Matrix3d G, B;
+      ssph_test::gradient_sums(q, w, W, i, G, B);
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) row[Plan::G + 3 * a + b] = G(a, b);
+      sym_to6(B, row + Plan::B);
+      sym_to6(B, moments + Plan::BF);
+      return G;
+    };
+    for (Correction c : {Correction::OFF, Correction::CONSISTENT, Correction::ANGULAR, Correction::RATES}) {
+      Scheme sc;
+      sc.correction = c;
+      const Plan plan = make_plan(sc, true);
+      RadialReturn ret(cs.rho0);
+      double worst[3], work = 0.0, tip_rank = 3.0, irreversible = 0.0;
+      for (int k = 0; k < 3; k++) {
+        const double dt = cs.dt / (1 << k);
+        std::vector<Eigen::Vector3d> mid(n), end(n);
+        for (std::size_t i = 0; i < n; i++) {
+          mid[i] = p.x[i] + 0.5 * dt * w[i];
+          end[i] = p.x[i] + dt * w[i];
+        }
+        worst[k] = 0.0;
+        for (std::size_t i = 0; i < n; i++) {
+          double row0[16] = {}, mom0[12] = {}, rowm[16] = {}, momm[12] = {}, row1[16] = {}, mom1[12] = {};
+          const Eigen::Matrix3d G0 = sums_at(p.x, i, row0, mom0), G1 = sums_at(end, i, row1, mom1);
+          sums_at(mid, i, rowm, momm);
+          // the EOS history of the state of step n (a porous EOS settles it at rho(n))
+          double eos0[max_eos_state] = {}, eos1[max_eos_state] = {}, p0, c0;
+          mat.eos->init_state(eos0);
+          mat.eos->evaluate(rho[i], eos0, p0, c0);
+          std::copy(eos0, eos0 + max_eos_state, eos1);
+          const double m = cs.rho0;
+          AtomUpdate before{}, after{};
+          ret.last = 0.0;
+          update_atom(sc, plan, 3, 0.0, {&mat, m, row0, mom0, rho[i], p0, S[i].data(), eos0, nullptr, 0}, before);
+          update_atom(sc, plan, 3, dt,
+                      {&mat, m, rowm, mom1, rho[i], p0, S[i].data(), eos1, cs.plastic ? &ret : nullptr, 0}, after);
+          ASSERT_EQ(after.invalid, nullptr);
+          const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> F0(before.F), F1(after.F);
+          const double Wi = 0.5 * dt * m * (F0.cwiseProduct(G0).sum() + F1.cwiseProduct(G1).sum());
+          const auto e0 = elastic_energy(mat, m, rho[i], eos0, S[i].data()),
+                     e1 = elastic_energy(mat, m, after.rho, eos1, after.S);
+          // (the plastic work is in the stress-rate work and in the state, fix ssph/vonmises's)
+          const double dE = e1.bulk - e0.bulk + e1.shear - e0.shear + after.w_compaction + after.w_tensile -
+              after.w_stress_rate + ret.last;
+          worst[k] = std::max(worst[k], std::fabs(dE - Wi));
+          if (k == 0) {
+            work = std::max(work, std::fabs(Wi));
+            irreversible += std::fabs(after.w_compaction) + std::fabs(after.w_tensile);
+          }
+          if (i == tip) tip_rank = after.crank;
+        }
+      }
+      std::printf("%s, correction %-10s: largest defect %.3e / %.3e / %.3e (ratios %.2f, %.2f) of the work %.3e; "
+                  "chain tip's rank %.3f; irreversible work %.3g, yielding returns %d\n",
+                  mat.name.c_str(), name(c), worst[0], worst[1], worst[2], worst[0] / worst[1], worst[1] / worst[2],
+                  work, tip_rank, irreversible, ret.yielded);
+      if (cs.plastic) EXPECT_GT(ret.yielded, 10);
+      if (cs.mat == &ice) EXPECT_GT(irreversible, 1e-3 * work);
+      if (c == Correction::RATES) {
+        EXPECT_GT(worst[0], 1e-3 * work);
+        continue;
+      }
+      EXPECT_GT(worst[0] / worst[1], 6.0);
+      EXPECT_GT(worst[1] / worst[2], 6.0);
+      EXPECT_LT(worst[0], 1e-3 * work);    // (measured 3e-5 to 1e-4; rates: 0.2 to 1)
+      if (c != Correction::OFF) {    // one of the tip's eigenvalues in the taper band
+        EXPECT_GT(tip_rank, 0.0);
+        EXPECT_LT(tip_rank, 1.0);
+      }
     }
-    EXPECT_GT(worst[0] / worst[1], 6.0);
-    EXPECT_GT(worst[1] / worst[2], 6.0);
-    EXPECT_LT(worst[0], 1e-4 * work);
-    if (c != Correction::OFF) EXPECT_LT(tip_rank, 3.0);
   }
 }

@@ -1,0 +1,107 @@
+// The energy of bodies that meet and part is second order in the time step,
+// in every mode whose force is the adjoint of its rates (off, consistent,
+// angular), on an elastic, a porous and a plastic scene, without viscosity.
+#include "ssph_lammps.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using ssph_test::Lmp;
+
+namespace {
+
+struct Scene {
+  const char *name;
+  const char *file, *material;
+  double a, vx, dt, tend;
+  const char *extra;    // what the scene adds (a plasticity fix)
+};
+
+// two spheres of radius 0.5 m at +-vx (scenes/two_spheres.lmp), h = 1.3 a/sqrt(2)
+const Scene scenes[] = {
+    // c_L = 100 m/s: they meet, ring and part by 0.15 s
+    {"elastic", "elastic.ssph", "ice_elastic", 0.15, 5.0, 4e-4, 0.2, ""},
+    // the paper's porous ice (Sirono's EOS, density-dependent strengths):
+    // compaction, then the bodies stick
+    {"porous", "ice.ssph", "ice", 0.2235, 10.0, 2e-4, 0.3, "fix yield all ssph/vonmises form radial\n"},
+    // linear EOS with von Mises (the paper's Benz return): yielding contact
+    {"plastic", "ice.ssph", "ice_plastic", 0.2235, 10.0, 2e-4, 0.3, "fix yield all ssph/vonmises\n"},
+    // without strength (the pressure alone; every correction mode is the same)
+    {"fluid", "elastic.ssph", "ice_fluid", 0.15, 5.0, 4e-4, 0.1, ""},
+};
+
+// the largest |E(t) - E(0)| over the run, sampled every 0.01 s, of fix ssph's
+// conserved total, over the impact energy
+double largest_energy_error(const Scene &s, const char *mode, double dt)
+{
+  Lmp l;
+  l.cmd(ssph_test::two_spheres(s.a, 0.5, s.vx, 0.0));
+  char buf[4096];
+  std::snprintf(buf, sizeof(buf),
+                "pair_style ssph correction %s viscosity off\npair_coeff * * %s/%s %s %s h %.17g\n"
+                "neighbor %.17g bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\n%s"
+                "timestep %.17g\nvariable etot equal f_state[10]\nvariable kin equal ke\n"
+                "thermo_style custom step ke v_etot\nrun 0 post no\n",
+                mode, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0), 0.2 * s.a,
+                s.extra, dt);
+  l.cmd(buf);
+  const double e0 = l.variable("etot"), k0 = l.variable("kin");
+  const int every = static_cast<int>(std::lround(0.01 / dt)), chunks = static_cast<int>(std::lround(s.tend / 0.01));
+  double worst = 0.0;
+  for (int c = 0; c < chunks; c++) {
+    l.cmd("run " + std::to_string(every) + " post no");
+    worst = std::max(worst, std::fabs(l.variable("etot") - e0) / k0);
+  }
+  return worst;
+}
+
+class EnergyOrder : public ::testing::TestWithParam<std::tuple<int, const char *>> {};
+
+}    // namespace
+
+// Three steps, each half the last (the largest at a Courant factor of about
+// 0.3 for the elastic scene, 0.15 for the others): the largest energy error
+// falls 3.5 times or more per halving (second order gives 4, first order 2;
+// measured 3.7 to 4.6).  Before the continuity step was made exact for its
+// right-hand side (rho exp(-dt tr G), off by d^2/(2 rho) per step) and the
+// force's operator took its own configuration's density, the same runs fell
+// 2.0 times per halving (1.95 to 2.04 on the elastic and porous scenes), with
+// errors 5 to 30 times larger.
+TEST_P(EnergyOrder, SecondOrderInTheStep)
+{
+  const Scene &s = scenes[std::get<0>(GetParam())];
+  const char *mode = std::get<1>(GetParam());
+  double e[3];
+  for (int k = 0; k < 3; k++) e[k] = largest_energy_error(s, mode, s.dt / (1 << k));
+  std::printf("%s scene, correction %s: largest energy error %.3e / %.3e / %.3e of the impact energy at dt "
+              "%g / %g / %g s: ratios %.2f, %.2f\n",
+              s.name, mode, e[0], e[1], e[2], s.dt, s.dt / 2, s.dt / 4, e[0] / e[1], e[1] / e[2]);
+  EXPECT_GT(e[0], 1e-7);    // the error is the step's, far above round-off
+  EXPECT_GT(e[0] / e[1], 3.5);
+  EXPECT_GT(e[1] / e[2], 3.5);
+  EXPECT_LT(e[0], 2e-3);
+}
+
+// the pressure alone (ice_fluid, linear EOS): the continuity step and the
+// pressure force; measured 3.98, 4.00 (before: first order)
+TEST(EnergyOrderFluid, SecondOrderInTheStep)
+{
+  double e[3];
+  for (int k = 0; k < 3; k++) e[k] = largest_energy_error(scenes[3], "off", scenes[3].dt / (1 << k));
+  std::printf("fluid scene: largest energy error %.3e / %.3e / %.3e: ratios %.2f, %.2f\n", e[0], e[1], e[2],
+              e[0] / e[1], e[1] / e[2]);
+  EXPECT_GT(e[0], 1e-7);
+  EXPECT_GT(e[0] / e[1], 3.5);
+  EXPECT_GT(e[1] / e[2], 3.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
+                         ::testing::Combine(::testing::Values(0, 1, 2),
+                                            ::testing::Values("off", "consistent", "angular")),
+                         [](const ::testing::TestParamInfo<EnergyOrder::ParamType> &p) {
+                           return std::string(scenes[std::get<0>(p.param)].name) + "_" + std::get<1>(p.param);
+                         });
