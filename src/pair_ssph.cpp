@@ -82,7 +82,7 @@ void PairSSPH::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style ssph [correction off|rates|consistent] [correction_limit L]
+   pair_style ssph [correction off|rates|consistent|angular|whole] [correction_limit L]
                    [viscosity switched|standard|off]
                    [artificial_stress off | artificial_stress eps n dp]
                    [sound_speed F]
@@ -100,7 +100,7 @@ void PairSSPH::settings(int narg, char **arg)
     if (key == "correction") {
       if (!ssph::parse(arg[iarg + 1], sc.correction))
         error->all(FLERR, iarg + 1,
-                   "Unknown pair style ssph correction mode {} (off, rates, consistent, angular)",
+                   "Unknown pair style ssph correction mode {} (off, rates, consistent, angular, whole)",
                    arg[iarg + 1]);
     } else if (key == "correction_limit") {
       sc.correction_limit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);

@@ -108,6 +108,11 @@ add_test(NAME scripts.Trade COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 set_tests_properties(scripts.Trade PROPERTIES LABELS scripts TIMEOUT 300
   ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
 
+# the energy order study (scripts/energy_order.py) on the fluid scene
+add_test(NAME scripts.EnergyOrder COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_energy_order.py)
+set_tests_properties(scripts.EnergyOrder PROPERTIES LABELS scripts TIMEOUT 300
+  ENVIRONMENT "SSPH_LMP=${CMAKE_BINARY_DIR}/lmp-ssph;OMP_NUM_THREADS=1")
+
 # the validation campaign on five of its cases (ours and SMD)
 add_test(NAME scripts.Validation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_validation.py)
 set_tests_properties(scripts.Validation PROPERTIES LABELS scripts TIMEOUT 300

@@ -15,9 +15,9 @@ namespace ssph {
 // the midpoint configuration) and force (of the force configuration: the force
 // is the adjoint of the rates over a step); ANGULAR as CONSISTENT, with the
 // torque-free operator
-enum class Correction { OFF, RATES, CONSISTENT, ANGULAR };
+enum class Correction { OFF, RATES, CONSISTENT, ANGULAR, WHOLE };
 
-inline const char *const correction_names[] = {"off", "rates", "consistent", "angular"};
+inline const char *const correction_names[] = {"off", "rates", "consistent", "angular", "whole"};
 inline const char *name(Correction c)
 {
   return correction_names[static_cast<int>(c)];
@@ -25,7 +25,7 @@ inline const char *name(Correction c)
 // the mode of a keyword's value; false if none has that name
 inline bool parse(const std::string &word, Correction &c)
 {
-  for (int k = 0; k < 4; k++)
+  for (int k = 0; k < 5; k++)
     if (word == correction_names[k]) {
       c = static_cast<Correction>(k);
       return true;
@@ -76,7 +76,9 @@ inline Plan make_plan(const Scheme &s, bool strength)
 {
   Plan p;
   p.strength = strength;
-  if (!strength)
+  if (s.correction == Correction::WHOLE)
+    p.sums = Plan::SUM_GBF;
+  else if (!strength)
     p.sums = Plan::SUM_DIV;
   else if (s.correction == Correction::OFF)
     p.sums = Plan::SUM_G;
@@ -85,10 +87,10 @@ inline Plan make_plan(const Scheme &s, bool strength)
   else
     p.sums = Plan::SUM_GB;
   p.artificial = s.as_eps > 0.0;
-  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF && s.correction == Correction::ANGULAR;
+  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF && (s.correction == Correction::ANGULAR || s.correction == Correction::WHOLE);
   p.viscosity = s.viscosity != ViscosityMode::OFF;
   // the force stress is p I without strength, symmetric unless a correction acts on it
-  if (!strength)
+  if (!strength && s.correction != Correction::WHOLE)
     p.force_components = 1;
   else if (s.correction == Correction::OFF || s.correction == Correction::RATES)
     p.force_components = 6;

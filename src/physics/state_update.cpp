@@ -76,7 +76,16 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const Eigen::Map<const RowMajor3> Gs(in.sums + Plan::G);
   const double dsum = -dt * Gs.trace();
   double r = r_old;
-  if (dt > 0.0) {
+  if (C == Correction::WHOLE) {
+    double rm = r_old;
+    for (int pass = 0; pass < 2; pass++) {
+      const auto t = torque_free_correction(sym_from6(in.sums + Plan::B) / rm, dim, scheme.correction_limit);
+      const double tr = (t.Q * (Gs / rm) * t.R).trace();
+      r = dt > 0.0 ? r_old * std::exp(-dt * tr) : r_old;
+      out.drho = dt > 0.0 ? (r - r_old) / dt : -r_old * tr;
+      rm = 0.5 * (r_old + r);
+    }
+  } else if (dt > 0.0) {
     r = r_old * density_factor(dsum / r_old);
     out.drho = (r - r_old) / dt;
   } else {
@@ -111,8 +120,8 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   // consistent and angular with their operator (Q, R) of the midpoint
   // configuration (the force takes that of its own configuration, below)
   const bool strength = mat.has_strength();
-  const bool consistent_force = strength &&
-      (C == Correction::CONSISTENT || C == Correction::ANGULAR);
+  const bool consistent_force = C == Correction::WHOLE ||
+      (strength && (C == Correction::CONSISTENT || C == Correction::ANGULAR));
   const Eigen::Matrix3d Sold = sym_from6(in.S);
   TorqueFreeCorrection op;
   out.crank = 0.0;
@@ -126,7 +135,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
     }
   } else if (consistent_force) {
     op = torque_free_correction(sym_from6(in.sums + Plan::B) / r_mid, dim, scheme.correction_limit,
-                                C == Correction::ANGULAR);
+                                C != Correction::CONSISTENT);
     L = op.Q * Gm * op.R;
     out.crank = op.rank;
   }
@@ -177,13 +186,14 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   Eigen::Map<RowMajor3> F(out.F);
   if (consistent_force) {
     const auto t = torque_free_correction(sym_from6(in.moments + Plan::BF) / r, dim,
-                                          scheme.correction_limit, C == Correction::ANGULAR);
-    F = (t.Q * Snew * t.R - pI) / (r * r);
+                                          scheme.correction_limit, C != Correction::CONSISTENT);
+    F = C == Correction::WHOLE ? Eigen::Matrix3d(t.Q * (Snew - pI) * t.R / (r * r))
+                               : Eigen::Matrix3d((t.Q * Snew * t.R - pI) / (r * r));
   } else {
     F = (Snew - pI) / (r * r);
   }
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
-  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * div);
+  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * (C == Correction::WHOLE ? L.trace() : div));
   if (ART) artificial(scheme, plan, dim, Snew - pI, r, in.moments, out);
 }
 
@@ -194,6 +204,7 @@ template <bool ART> AtomUpdater for_correction(Correction c)
     case Correction::OFF: return &update_as<Correction::OFF, ART>;
     case Correction::RATES: return &update_as<Correction::RATES, ART>;
     case Correction::CONSISTENT: return &update_as<Correction::CONSISTENT, ART>;
+    case Correction::WHOLE: return &update_as<Correction::WHOLE, ART>;
     default: return &update_as<Correction::ANGULAR, ART>;
   }
 }

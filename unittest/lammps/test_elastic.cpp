@@ -352,6 +352,28 @@ TEST(Elastic, EnergyOfFreeRinging)
   EXPECT_GT(gain[3], 0.03);
 }
 
+// correction whole (the whole stress through angular's operator) is torque-free
+// as angular is (R B = Q makes Q (S - p I) R M symmetric): the spinning,
+// shearing plastic ball of the test above keeps its angular momentum to
+// round-off over 300 steps (measured 2e-15; bound 1e-11, as above), while 68
+// of its particles yield at the last step.
+TEST(Elastic, WholeStressKeepsAngularMomentum)
+{
+  Lmp l;
+  l.cmd(ball(0.14, 0.5));
+  l.cmd("pair_style ssph correction whole\npair_coeff * * " SSPH_POTENTIALS "/ice.ssph ice_plastic h " +
+        std::to_string(1.3 * 0.14 / std::sqrt(2.0)) + "\nfix yield all ssph/vonmises\n" + SPIN_AND_SHEAR +
+        "compute f all ssph/atom vmfactor\nvariable y atom c_f<1.0\ncompute ny all reduce sum v_y\n"
+        "variable vmyielded equal c_ny\nthermo_style custom step c_ny\nrun 0 post no");
+  const Eigen::Vector3d L0 = angular_momentum(l);
+  l.cmd("run 300 post no");
+  const double dL = (angular_momentum(l) - L0).norm() / L0.norm();
+  std::printf("spinning, shearing plastic ball, correction whole: |dL|/|L| = %.3g, yielded %g\n", dL,
+              l.variable("vmyielded"));
+  EXPECT_LT(dL, 1e-11);
+  EXPECT_GT(l.variable("vmyielded"), 20.0);
+}
+
 // A pre-stressed body in prescribed rigid rotation (fix move; fix ssph then
 // integrates only rho and S): its deviatoric stress must rotate with it,
 // S(t) = Q S0 Q^T, with unchanged invariants.  The Jaumann sign error of the
@@ -862,24 +884,26 @@ TEST(Elastic, StressRateWorkAgainstItsIntegral)
 // bound 1e-10).  consistent and angular correct S but not p: they pass the two
 // states without pressure (1e-15), but under the uniaxial stress, where S and
 // p must cancel at the face, they leave 0.167 (sc) and 0.347 (fcc) of s dx^2
-// (doc/schemes.md, "Free surfaces and the pressure": the whole-stress form that passes was unstable at
-// separating contacts; this line of the test is the one to tighten).  On a
+// (doc/schemes.md, "Free surfaces and the pressure").  whole, the whole
+// stress through the operator, passes all three (measured 2e-14, 4e-14 under
+// the uniaxial stress; bound 1e-10).  On a
 // jittered lattice no momentum-conserving pair form built from a particle's
 // own neighbourhood passes: the residual sigma sum_j V_j (R_i + R_j) grad W_ij
 // of the interior is not zero for disordered particles (the zeroth-order
 // error of SPH; measured 0.19 with off and 0.27 with angular), printed here.
 TEST(Elastic, UniformStressAtFreeFaces)
 {
-  for (const char *mode : {"off", "rates", "consistent", "angular"})
+  for (const char *mode : {"off", "rates", "consistent", "angular", "whole"})
     for (const char *lattice : {"sc", "fcc"})
       for (int state = 0; state < 3; state++) {
         const double r = ssph_test::slab_force(mode, lattice, state, 0.0);
         std::printf("uniform stress %d, %s, correction %-10s: largest force %.3g s dx^2\n", state, lattice, mode, r);
-        const bool whole = std::string(mode) == "off" || std::string(mode) == "rates";
-        if (whole || state > 0) EXPECT_LT(r, 1e-10);
+        const std::string md(mode);
+        const bool one_operator = md == "off" || md == "rates" || md == "whole";    // on the whole stress
+        if (one_operator || state > 0) EXPECT_LT(r, 1e-10);
         else EXPECT_LT(r, 0.4);    // the known defect, measured 0.167 and 0.347
       }
-  for (const char *mode : {"off", "angular"})
+  for (const char *mode : {"off", "angular", "whole"})
     std::printf("jittered 10 %%, uniaxial, correction %-10s: largest force %.3g s dx^2\n", mode,
                 ssph_test::slab_force(mode, "sc", 0, 0.1));
 }
@@ -897,14 +921,14 @@ TEST(Elastic, UniformStressAtFreeFaces)
 // error of Elastic.UniformStressAtFreeFaces; with the edges 0.248).  Bounds:
 // rates within 0.05 of zero, the issue's criterion (consistent, whose
 // force corrects S alone, fails it); off 0.1; consistent and angular record
-// the known defect under 0.2 (the line to tighten; doc/schemes.md, "Free
-// surfaces and the pressure": the whole-stress form that meets 0.05 loses the energy of
-// separating contacts).
+// the known defect under 0.2 (doc/schemes.md, "Free surfaces and the
+// pressure"); whole (the whole stress through the operator) is exact:
+// measured 1.2e-6, bound 0.01.
 TEST(Elastic, StretchedBlockFreeFaces)
 {
   const double K = 9.47e9, mu = 3.5e9, nu = (3.0 * K - 2.0 * mu) / (2.0 * (3.0 * K + mu));
   const double dx = 0.1, c = 3.5 * dx;
-  for (const char *mode : {"off", "rates", "consistent", "angular"}) {
+  for (const char *mode : {"off", "rates", "consistent", "angular", "whole"}) {
     Lmp l;
     char buf[2048];
     std::snprintf(buf, sizeof(buf),
@@ -946,10 +970,10 @@ TEST(Elastic, StretchedBlockFreeFaces)
       count[k]++;
     }
     for (int k = 0; k < 3; k++) layer[k] /= count[k];
-    std::printf("stretched block, correction %-10s: outward a_y rho dx / s of the outer layers %+.3f %+.3f %+.3f\n",
+    std::printf("stretched block, correction %-10s: outward a_y rho dx / s of the outer layers %+.3g %+.3g %+.3g\n",
                 mode, layer[0], layer[1], layer[2]);
     const std::string md(mode);
-    const double bound = md == "rates" ? 0.05 : md == "off" ? 0.1 : 0.2;
+    const double bound = md == "whole" ? 0.01 : md == "rates" ? 0.05 : md == "off" ? 0.1 : 0.2;
     for (int k = 0; k < 3; k++) EXPECT_LT(std::fabs(layer[k]), bound) << mode << " layer " << k;
   }
 }

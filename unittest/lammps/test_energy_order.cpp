@@ -105,3 +105,53 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
                          [](const ::testing::TestParamInfo<EnergyOrder::ParamType> &p) {
                            return std::string(scenes[std::get<0>(p.param)].name) + "_" + std::get<1>(p.param);
                          });
+
+// correction whole (the whole stress through angular's operator, with the
+// corrected continuity equation d ln rho/dt = -tr(Q G R)): its force is the
+// adjoint of its rates over a step (StateUpdate.ForceWorkEqualsStressPowerOverAStep)
+// and its faces are exact, but where the ringing spheres part under tension
+// its motion is unstable to round-off.  Measured on the elastic scene: while
+// the bodies press (to 0.06 s) the energy error falls 4.00 times per halving
+// from 2e-4 to 2.5e-5 s; to the parting (0.12 s) the largest error is 7.8e-3,
+// 5.4e-3, 1.2e-4 and 1.6e-5 of the impact energy; afterwards the error at 5e-5
+// and 2.5e-5 s is 1e-5 to 4e-4 without a trend (scripts/energy_order.py
+// --mode whole), and moving every particle by
+// 1e-10 of the spacing changes it by as much (5.1e-5 at 0.22 s), where
+// angular's changes by 2.6e-13.  Asserted: the pressing phase second order (ratio 3.5),
+// and after the parting the perturbation's effect at least 1e-6 of the impact
+// energy in whole and below 1e-8 in angular (doc/schemes.md, "Free surfaces
+// and the pressure").
+TEST(WholeStress, SecondOrderWhilePressingUnstableAfterParting)
+{
+  const Scene &s = scenes[0];
+  auto energy_error = [&](const char *mode, double dt, double tend, double jitter) {
+    Lmp l;
+    l.cmd(ssph_test::two_spheres(s.a, 0.5, s.vx, 0.0));
+    char buf[4096], move[256] = "";
+    if (jitter > 0.0)
+      std::snprintf(move, sizeof(move), "displace_atoms all random %.17g %.17g %.17g 4321 units box\n", jitter, jitter,
+                    jitter);
+    std::snprintf(buf, sizeof(buf),
+                  "%spair_style ssph correction %s viscosity off\npair_coeff * * %s/%s %s %s h %.17g\n"
+                  "neighbor %.17g bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\n"
+                  "timestep %.17g\nvariable etot equal f_state[10]\nvariable kin equal ke\n"
+                  "thermo_style custom step ke v_etot\nrun 0 post no\n",
+                  move, mode, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0), 0.2 * s.a, dt);
+    l.cmd(buf);
+    const double e0 = l.variable("etot"), k0 = l.variable("kin");
+    l.cmd("run " + std::to_string(std::lround(tend / dt)) + " post no");
+    return (l.variable("etot") - e0) / k0;
+  };
+  double press[3];
+  for (int k = 0; k < 3; k++) press[k] = energy_error("whole", 2e-4 / (1 << k), 0.06, 0.0);
+  const double jit = 1e-10 * s.a;
+  const double whole = energy_error("whole", 5e-5, 0.22, jit) - energy_error("whole", 5e-5, 0.22, 0.0);
+  const double angular = energy_error("angular", 5e-5, 0.22, jit) - energy_error("angular", 5e-5, 0.22, 0.0);
+  std::printf("correction whole: energy error at 0.06 s %.3e / %.3e / %.3e (ratios %.2f, %.2f); a perturbation of "
+              "1e-10 dx moves it at 0.22 s by %.3g (whole), %.3g (angular)\n",
+              press[0], press[1], press[2], press[0] / press[1], press[1] / press[2], whole, angular);
+  EXPECT_GT(press[0] / press[1], 3.5);
+  EXPECT_GT(press[1] / press[2], 3.5);
+  EXPECT_GT(std::fabs(whole), 1e-6);
+  EXPECT_LT(std::fabs(angular), 1e-8);
+}

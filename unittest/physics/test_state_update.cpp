@@ -322,7 +322,7 @@ TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
       sym_to6(B, moments + Plan::BF);
       return G;
     };
-    for (Correction c : {Correction::OFF, Correction::CONSISTENT, Correction::ANGULAR, Correction::RATES}) {
+    for (Correction c : {Correction::OFF, Correction::CONSISTENT, Correction::ANGULAR, Correction::WHOLE, Correction::RATES}) {
       Scheme sc;
       sc.correction = c;
       const Plan plan = make_plan(sc, true);
