@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The energy error of bodies that meet and part, at several fixed steps.
 
-    scripts/energy_order.py [--mode angular] [--scene elastic|porous|plastic|fluid]
-                            [--tend T] [--tout S] [--jitter M] [--out DIR] DT [DT ...]
+    scripts/energy_order.py [--mode angular] [--scene elastic|porous|porous_benz|plastic|fluid]
+                            [--viscosity off|standard|switched] [--tend T] [--tout S]
+                            [--jitter M] [--out DIR] DT [DT ...]
 
 runs scripts/energy_order.in once per step DT (two at a time, one rank each)
 and prints, over the impact energy, the error of fix ssph's conserved total
@@ -33,7 +34,7 @@ def error_series(args, dt, out):
     """time -> relative energy error of one run"""
     f, mat, a, vx, y = SCENES[args.scene]
     var = dict(mode=args.mode, file=os.path.join(TOP, "potentials", f), mat=mat, dt=dt, tend=args.tend,
-               tout=args.tout, a=a, vx=vx, **{"yield": y}, jitter=args.jitter,
+               tout=args.tout, a=a, vx=vx, **{"yield": y}, jitter=args.jitter, viscosity=args.viscosity,
                scenes=os.path.join(TOP, "unittest", "scenes"))
     log = os.path.join(out, f"{args.scene}.{args.mode}.{dt}.log")
     lmp_runner.run(os.path.join(TOP, "scripts", "energy_order.in"), var, cwd=out, log=log)
@@ -53,6 +54,7 @@ def main():
     ap.add_argument("--tend", type=float, default=0.8)
     ap.add_argument("--tout", type=float, default=0.02)
     ap.add_argument("--jitter", type=float, default=0.0)
+    ap.add_argument("--viscosity", default="off", choices=["off", "standard", "switched"])
     ap.add_argument("--out", help="the runs' folder (default: a temporary one)")
     args = ap.parse_args()
     out = args.out or tempfile.mkdtemp(prefix="ssph_energy_order.")
@@ -60,7 +62,7 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(2) as ex:
         res = dict(zip(args.dt, ex.map(lambda d: error_series(args, d, out), args.dt)))
     ends = {d: max(r) if r else 0.0 for d, r in res.items()}
-    print(f"{args.scene}, correction {args.mode}, jitter {args.jitter:g} m; runs in {out}")
+    print(f"{args.scene}, correction {args.mode}, viscosity {args.viscosity}, jitter {args.jitter:g} m; runs in {out}")
     for d in args.dt:
         if ends[d] < args.tend - 1e-9:
             print(f"  dt {d}: the run stopped at t = {ends[d]:g} s (its log says why)")

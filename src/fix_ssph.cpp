@@ -56,6 +56,7 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   peratom.add(eos, ssph::max_eos_state, "ssph:eos", P::EXCHANGE | P::RESTART | P::HISTORY);
   peratom.add(fsave, 3, "ssph:fsave", P::EXCHANGE | P::RESTART);
   peratom.add(vsave, 3, "ssph:vsave", P::EXCHANGE | P::RESTART);
+  peratom.add(fdsave, 6, "ssph:fdsave", P::EXCHANGE | P::RESTART);
   peratom.add(saved, "ssph:saved", P::EXCHANGE | P::RESTART);
   peratom.add(wcompact, "ssph:wcompact", P::EXCHANGE | P::RESTART | P::HISTORY);
   peratom.add(wtensile, "ssph:wtensile", P::EXCHANGE | P::RESTART | P::HISTORY);
@@ -398,11 +399,14 @@ void FixSSPH::setup(int)
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
+  double **fd = pair->fdiss;
   for (int i = 0; i < atom->nlocal; i++) {
     const bool keep =
         saved[i] && v[i][0] == vsave[i][0] && v[i][1] == vsave[i][1] && v[i][2] == vsave[i][2];
     if (keep)
       for (int k = 0; k < 3; k++) f[i][k] = fsave[i][k];
+    else
+      for (int k = 0; k < 6; k++) fdsave[i][k] = fd ? fd[i][k] : 0.0;
     for (int k = 0; k < 3; k++) xprev[i][k] = x[i][k];
   }
 }
@@ -454,7 +458,19 @@ void FixSSPH::post_integrate()
     }
     return d2 <= skin2;
   });
-  if (bad == atom->nlocal) return;
+  if (bad == atom->nlocal) {
+    if (pair->fdiss) {    // the last force's dissipative parts with this step's velocity (post_force)
+      double heat = 0.0, wart = 0.0;
+      for (int i = 0; i < atom->nlocal; i++)
+        for (int k = 0; k < 3; k++) {
+          heat -= fdsave[i][k] * w[i][k];
+          wart += fdsave[i][3 + k] * w[i][k];
+        }
+      energy_local[HEAT] += 0.5 * dtv * heat;
+      energy_local[ART] += 0.5 * dtv * wart;
+    }
+    return;
+  }
   for (int k = 0; k < 3; k++)
     if (!std::isfinite(x[bad][k])) stop_invalid(bad, "position", x[bad][k]);
   error->one(
@@ -470,11 +486,15 @@ void FixSSPH::post_integrate()
 // the force pass's share of the ledger: its heat and artificial-stress power over the step
 void FixSSPH::post_force(int)
 {
-  energy_local[HEAT] += dtv * pair->heat_power;
-  energy_local[ART] += dtv * pair->art_power;
-  double **f = atom->f;
+  // velocity Verlet pairs the force of x(n+1) half with v(n+1/2), half with
+  // v(n+3/2): the trapezoid of the dissipative forces' work, its second half
+  // in the next step's post_integrate (the pass's own sum with w is the first)
+  energy_local[HEAT] += 0.5 * dtv * pair->heat_power;
+  energy_local[ART] += 0.5 * dtv * pair->art_power;
+  double **f = atom->f, **fd = pair->fdiss;
   SSPHThreads::each_atom(atom->nlocal, std::max(1, comm->nthreads), [&](int i) {
     for (int k = 0; k < 3; k++) fsave[i][k] = f[i][k];
+    for (int k = 0; k < 6; k++) fdsave[i][k] = fd ? fd[i][k] : 0.0;
     return true;
   });
 }

@@ -43,20 +43,22 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
     alpha_ij(nullptr), beta_ij(nullptr), fix(nullptr), warned_courant(false), warned_slow(false),
     announced(false), dt_cfl(0.0), dt_cfl_tag(0), nmax(0), frec(nullptr), frec_art(nullptr),
     stride(20), comm_first(FRHO), comm_last(19), thread_f(lmp->memory, "pair:thread_f"),
-    thread_vatom(lmp->memory, "pair:thread_vatom")
+    thread_vatom(lmp->memory, "pair:thread_vatom"), thread_fdiss(lmp->memory, "pair:thread_fdiss")
 {
+  fdiss = nullptr;
   single_enable = 0;
   restartinfo = 0;
   one_coeff = 1;
   manybody_flag = 1;
   comm_forward = 0;    // set by init_style from the plan
-  comm_reverse = 0;
+  comm_reverse = 6;    // the dissipative forces of ghosts (newton on)
 }
 
 PairSSPH::~PairSSPH()
 {
   memory->destroy(frec);
   memory->destroy(frec_art);
+  memory->destroy(fdiss);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -392,9 +394,20 @@ void PairSSPH::compute(int eflag, int vflag)
   }
 
   const int nclear = force->newton_pair ? nall : nlocal;
+  // the dissipative forces per atom (fix ssph's heat tally), with viscosity or artificial stress
+  const bool dissipative = model_.plan.viscosity || model_.plan.artificial;
+  if (dissipative && atom->nmax > nmax_fdiss) {
+    nmax_fdiss = atom->nmax;
+    memory->grow(fdiss, nmax_fdiss, 6, "pair:fdiss");
+  }
+  if (!dissipative) {
+    memory->destroy(fdiss);
+    nmax_fdiss = 0;
+  }
   if (nthreads > 1) {
     thread_f.fit(nthreads, nall, 3, atom->nmax);
     if (vflag_atom) thread_vatom.fit(nthreads, nall, 6, atom->nmax);
+    if (fdiss) thread_fdiss.fit(nthreads, nall, 6, atom->nmax);
   }
   std::vector<Tally> tally(nthreads);
   for (auto &t : tally) t.dtmin = std::numeric_limits<double>::max();
@@ -405,25 +418,37 @@ void PairSSPH::compute(int eflag, int vflag)
     const int tid = SSPHThreads::id();
     double **f = thread_f.of(tid, atom->f);
     double **va = vflag_atom ? thread_vatom.of(tid, vatom) : nullptr;
+    double **fd = fdiss ? thread_fdiss.of(tid, fdiss) : nullptr;
     if (tid > 0) {
       SSPHThreads::Copies::zero(f, nclear, 3);
       if (va) SSPHThreads::Copies::zero(va, nclear, 6);
     }
+    if (fd) {    // (the pass's own array, not cleared by LAMMPS: each thread a share of it)
+      int zfrom, zto;
+      SSPHThreads::share(nclear, nthreads, tid, zfrom, zto);
+      for (int i = zfrom; i < zto; i++) std::fill(fdiss[i], fdiss[i] + 6, 0.0);
+      if (tid > 0) SSPHThreads::Copies::zero(fd, nclear, 6);
+    }
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
     int from, to;
     from = shares[tid];
     to = shares[tid + 1];
     if (force->newton_pair)
-      force_pass_of_plan<1>(from, to, f, va, tally[tid]);
+      force_pass_of_plan<1>(from, to, f, va, fd, tally[tid]);
     else
-      force_pass_of_plan<0>(from, to, f, va, tally[tid]);
+      force_pass_of_plan<0>(from, to, f, va, fd, tally[tid]);
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif
     if (nthreads > 1) {
       thread_f.reduce(atom->f, nclear, 3);
       if (va) thread_vatom.reduce(vatom, nclear, 6);
+      if (fd) thread_fdiss.reduce(fdiss, nclear, 6);
     }
   }
+  if (fdiss && force->newton_pair) comm->reverse_comm(this);
   heat_power = art_power = 0.0;
   dt_cfl = std::numeric_limits<double>::max();
   for (const auto &t : tally) {
@@ -494,34 +519,35 @@ void PairSSPH::check_slow_step()
 
 // the force pass compiled for the force stress's components and the artificial stress
 template <int NEWTON>
-void PairSSPH::force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &tally)
+void PairSSPH::force_pass_of_plan(int iifrom, int iito, double **f, double **va, double **fd, Tally &tally)
 {
   switch (model_.scheme.viscosity) {
     case ssph::ViscosityMode::OFF:
-      force_pass_of_stress<NEWTON, 0>(iifrom, iito, f, va, tally);
+      force_pass_of_stress<NEWTON, 0>(iifrom, iito, f, va, fd, tally);
       break;
     case ssph::ViscosityMode::STANDARD:
-      force_pass_of_stress<NEWTON, 1>(iifrom, iito, f, va, tally);
+      force_pass_of_stress<NEWTON, 1>(iifrom, iito, f, va, fd, tally);
       break;
     default:
-      force_pass_of_stress<NEWTON, 2>(iifrom, iito, f, va, tally);
+      force_pass_of_stress<NEWTON, 2>(iifrom, iito, f, va, fd, tally);
   }
 }
 
 // the force pass compiled for the viscosity (AV: 0 off, 1 standard, 2 switched),
 // the force stress's components and the artificial stress
 template <int NEWTON, int AV>
-void PairSSPH::force_pass_of_stress(int iifrom, int iito, double **f, double **va, Tally &tally)
+void PairSSPH::force_pass_of_stress(int iifrom, int iito, double **f, double **va, double **fd,
+                                     Tally &tally)
 {
   const ssph::Plan &plan = model_.plan;
   if (plan.artificial)
-    force_pass<NEWTON, AV, 1, 9>(iifrom, iito, f, va, tally);
+    force_pass<NEWTON, AV, 1, 9>(iifrom, iito, f, va, fd, tally);
   else if (plan.force_components == 1)
-    force_pass<NEWTON, AV, 0, 1>(iifrom, iito, f, va, tally);
+    force_pass<NEWTON, AV, 0, 1>(iifrom, iito, f, va, fd, tally);
   else if (plan.force_components == 6)
-    force_pass<NEWTON, AV, 0, 6>(iifrom, iito, f, va, tally);
+    force_pass<NEWTON, AV, 0, 6>(iifrom, iito, f, va, fd, tally);
   else
-    force_pass<NEWTON, AV, 0, 9>(iifrom, iito, f, va, tally);
+    force_pass<NEWTON, AV, 0, 9>(iifrom, iito, f, va, fd, tally);
 }
 
 // NF components of the force stress F per atom in the records: 1 (F = f I,
@@ -529,7 +555,7 @@ void PairSSPH::force_pass_of_stress(int iifrom, int iito, double **f, double **v
 // (out of line: inlined into the threads' region it is slower)
 template <int NEWTON, int AV, int ART, int NF>
 __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double **f, double **va,
-                                                    Tally &tally)
+                                                    double **fd, Tally &tally)
 {
   int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -595,7 +621,9 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
                              *__restrict pr = p.r.data();
     double *__restrict ofx = p.fx.data(), *__restrict ofy = p.fy.data(),
                        *__restrict ofz = p.fz.data(), *__restrict oheat = p.heat.data(),
-                       *__restrict orate = p.rate.data(), *__restrict owart = p.wart.data();
+                       *__restrict orate = p.rate.data(), *__restrict owart = p.wart.data(),
+                       *__restrict ovisc = p.visc.data(), *__restrict oax = p.ax.data(),
+                       *__restrict oay = p.ay.data(), *__restrict oaz = p.az.data();
     const double *__restrict rvec = rec;
     const double *__restrict hrow = hij[itype], *__restrict ihrow = inv_hij[itype],
                              *__restrict arow = alpha_ij[itype], *__restrict brow = beta_ij[itype];
@@ -620,6 +648,7 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
       // with newton off a pair with a ghost atom is also computed on its owner's rank: half each
       const double weight = (NEWTON || j < nlocal) ? 1.0 : 0.5;
       oheat[k] = weight * mm * pi_ij * dwr * vdotx;
+      if (AV) ovisc[k] = mm * pi_ij;
       double fx, fy, fz;
       if (NF == 1) {
         const double t = Fi[0] + rvec[rj + FF] - pi_ij;
@@ -648,10 +677,13 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
           double a[9];
           for (int c = 0; c < 9; c++) a[c] = fn * (Ri[c] + Rj[c]);
           for (int c = 0; c < 9; c++) t[c] += a[c];
-          owart[k] = weight * mm *
-              (dvx * (a[0] * gx + a[1] * gy + a[2] * gz) +
-               dvy * (a[3] * gx + a[4] * gy + a[5] * gz) +
-               dvz * (a[6] * gx + a[7] * gy + a[8] * gz));
+          const double ax = mm * (a[0] * gx + a[1] * gy + a[2] * gz),
+                       ay = mm * (a[3] * gx + a[4] * gy + a[5] * gz),
+                       az = mm * (a[6] * gx + a[7] * gy + a[8] * gz);
+          owart[k] = weight * (dvx * ax + dvy * ay + dvz * az);
+          oax[k] = ax;
+          oay[k] = ay;
+          oaz[k] = az;
         }
         fx = mm * (t[0] * gx + t[1] * gy + t[2] * gz);
         fy = mm * (t[3] * gx + t[4] * gy + t[5] * gz);
@@ -664,11 +696,27 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
       const double approach = vdotx < 0.0 ? -vdotx * prinv[k] : 0.0;
       orate[k] = (0.5 * (cli + rvec[rj + FCL]) + approach) * ihrow[jtype];
     }
+    double fdi[6] = {0, 0, 0, 0, 0, 0};
     for (int k = 0; k < n; k++) {
       const int j = pj[k];
       const double fx = ofx[k], fy = ofy[k], fz = ofz[k];
       heat += oheat[k];
       if (ART) wart += owart[k];
+      // the pair's viscous and artificial-stress forces on i (-j); (most pairs of
+      // the switched viscosity have none: skipped)
+      if (AV && ovisc[k] != 0.0) {
+        const double t = -ovisc[k] * pdwr[k];
+        const double d[3] = {t * pdx[k], t * pdy[k], t * pdz[k]};
+        for (int c = 0; c < 3; c++) fdi[c] += d[c];
+        if (NEWTON || j < nlocal)
+          for (int c = 0; c < 3; c++) fd[j][c] -= d[c];
+      }
+      if (ART) {
+        const double d[3] = {oax[k], oay[k], oaz[k]};
+        for (int c = 0; c < 3; c++) fdi[3 + c] += d[c];
+        if (NEWTON || j < nlocal)
+          for (int c = 0; c < 3; c++) fd[j][3 + c] -= d[c];
+      }
       fxi += fx;
       fyi += fy;
       fzi += fz;
@@ -698,6 +746,8 @@ __attribute__((noinline)) void PairSSPH::force_pass(int iifrom, int iito, double
     f[i][0] += fxi;
     f[i][1] += fyi;
     f[i][2] += fzi;
+    if (AV || ART)
+      for (int c = 0; c < 6; c++) fd[i][c] += fdi[c];
     if (rate_max * dtmin > 1.0) {
       dtmin = 1.0 / rate_max;
       limiting = atom->tag[i];
@@ -779,6 +829,22 @@ void PairSSPH::unpack_forward_comm(int n, int first, double *buf)
     if (frec_art)
       for (int k = 0; k < 9; k++) frec_art[9 * i + k] = buf[m++];
   }
+}
+
+// the dissipative forces of the ghosts to their owners (newton on)
+int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 6; c++) buf[m++] = fdiss[i][c];
+  return m;
+}
+
+void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int c = 0; c < 6; c++) fdiss[list[i]][c] += buf[m++];
 }
 
 void *PairSSPH::extract(const char *str, int &dim)

@@ -49,6 +49,13 @@ class PairSSPH : public Pair {
   // sum m_i m_j Pi_ij w_ij . grad_i W >= 0, and the power of the artificial
   // stress forces, sum f_ij . w_ij (fix ssph adds them over the step)
   double heat_power, art_power;
+  // per atom, of the last force pass: the viscous force (0..2) and the
+  // artificial stress's force (3..5), owned atoms complete (reverse
+  // communicated); nullptr without viscosity and artificial stress.  fix ssph
+  // pairs them with the next step's velocity (the trapezoid of its heat tally)
+  double **fdiss;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
  protected:
   SSPHModel model_;
@@ -79,7 +86,8 @@ class PairSSPH : public Pair {
   void pack_records(int from, int to, bool owned);
 
   // threads: their own forces and per-atom virial, reduced after the pass
-  SSPHThreads::Copies thread_f, thread_vatom;
+  SSPHThreads::Copies thread_f, thread_vatom, thread_fdiss;
+  int nmax_fdiss = 0;
   std::vector<SSPHPairs> pairs;
   std::vector<int> shares;    // the threads' shares of the list (fit_pairs)
   // correction angular: the gradient pass's pairs inside the support at x(n+1), when its last
@@ -97,11 +105,11 @@ class PairSSPH : public Pair {
   void check_courant();
   void check_slow_step();
   template <int NEWTON>
-  void force_pass_of_plan(int iifrom, int iito, double **f, double **va, Tally &);
+  void force_pass_of_plan(int iifrom, int iito, double **f, double **va, double **fd, Tally &);
   template <int NEWTON, int AV>
-  void force_pass_of_stress(int iifrom, int iito, double **f, double **va, Tally &);
+  void force_pass_of_stress(int iifrom, int iito, double **f, double **va, double **fd, Tally &);
   template <int NEWTON, int AV, int ART, int NF>
-  void force_pass(int iifrom, int iito, double **f, double **va, Tally &);
+  void force_pass(int iifrom, int iito, double **f, double **va, double **fd, Tally &);
 };
 
 }    // namespace LAMMPS_NS

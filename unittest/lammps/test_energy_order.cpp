@@ -19,6 +19,7 @@ struct Scene {
   const char *file, *material;
   double a, vx, dt, tend;
   const char *extra;    // what the scene adds (a plasticity fix)
+  const char *options = "viscosity off";    // of pair_style ssph
 };
 
 // two spheres of radius 0.5 m at +-vx (scenes/two_spheres.lmp), h = 1.3 a/sqrt(2)
@@ -32,6 +33,10 @@ const Scene scenes[] = {
     {"plastic", "ice.ssph", "ice_plastic", 0.2235, 10.0, 2e-4, 0.3, "fix yield all ssph/vonmises\n"},
     // without strength (the pressure alone; every correction mode is the same)
     {"fluid", "elastic.ssph", "ice_fluid", 0.15, 5.0, 4e-4, 0.1, ""},
+    // the elastic scene with the dissipative forces: the standard viscosity and
+    // the artificial stress, whose work fix ssph tallies (heat, element 1; work, 2)
+    {"dissipative", "elastic.ssph", "ice_elastic", 0.15, 5.0, 4e-4, 0.2, "",
+     "viscosity standard artificial_stress 0.3 4 0.106"},
 };
 
 // the largest |E(t) - E(0)| over the run, sampled every 0.01 s, of fix ssph's
@@ -42,11 +47,11 @@ double largest_energy_error(const Scene &s, const char *mode, double dt)
   l.cmd(ssph_test::two_spheres(s.a, 0.5, s.vx, 0.0));
   char buf[4096];
   std::snprintf(buf, sizeof(buf),
-                "pair_style ssph correction %s viscosity off\npair_coeff * * %s/%s %s %s h %.17g\n"
+                "pair_style ssph correction %s %s\npair_coeff * * %s/%s %s %s h %.17g\n"
                 "neighbor %.17g bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\n%s"
                 "timestep %.17g\nvariable etot equal f_state[10]\nvariable kin equal ke\n"
                 "thermo_style custom step ke v_etot\nrun 0 post no\n",
-                mode, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0), 0.2 * s.a,
+                mode, s.options, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0), 0.2 * s.a,
                 s.extra, dt);
   l.cmd(buf);
   const double e0 = l.variable("etot"), k0 = l.variable("kin");
@@ -70,7 +75,9 @@ class EnergyOrder : public ::testing::TestWithParam<std::tuple<int, const char *
 // right-hand side (rho exp(-dt tr G), off by d^2/(2 rho) per step) and the
 // force's operator took its own configuration's density, the same runs fell
 // 2.0 times per halving (1.95 to 2.04 on the elastic and porous scenes), with
-// errors 5 to 30 times larger.
+// errors 5 to 30 times larger.  The dissipative scene's heat and work tallies
+// are the trapezoids of the step as well (fix ssph pairs the force of x(n+1)
+// with v(n+1/2) and v(n+3/2)); tallied with v(n+1/2) alone they fell 1.98.
 TEST_P(EnergyOrder, SecondOrderInTheStep)
 {
   const Scene &s = scenes[std::get<0>(GetParam())];
@@ -100,7 +107,7 @@ TEST(EnergyOrderFluid, SecondOrderInTheStep)
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
-                         ::testing::Combine(::testing::Values(0, 1, 2),
+                         ::testing::Combine(::testing::Values(0, 1, 2, 4),
                                             ::testing::Values("off", "consistent", "angular")),
                          [](const ::testing::TestParamInfo<EnergyOrder::ParamType> &p) {
                            return std::string(scenes[std::get<0>(p.param)].name) + "_" + std::get<1>(p.param);

@@ -57,6 +57,7 @@ struct LatticeResult {
   double dmin;          // smallest pair distance / spacing
   double rho_min, rho_max;
   double e0, e1;        // total energy (KE + elastic + heat - work) at start and end
+  double art;           // the work of the artificial stress's forces (fix ssph)
 };
 
 // A periodic 2D square lattice (spacing 0.1, h = 1.3 dx, 400 particles) of
@@ -78,7 +79,7 @@ LatticeResult stressed_lattice(const std::string &pair_options, int nsteps, doub
                 "compute s all ssph/atom energy rho\ncompute e all reduce sum c_s[1]\n"
                 "compute rmin all reduce min c_s[2]\ncompute rmax all reduce max c_s[2]\n"
                 "compute ke all ke\nvariable et equal c_ke+c_e+f_state[1]-f_state[2]\n"
-                "variable rmn equal c_rmin\nvariable rmx equal c_rmax\n"
+                "variable rmn equal c_rmin\nvariable rmx equal c_rmax\nvariable art equal f_state[2]\n"
                 "thermo_style custom step v_et c_rmin c_rmax\nrun 0 post no\n",
                 1.0 / (dx * dx), n, n, dx * dx, pair_options.c_str(), 1.3 * dx, 0.3 * dx);
   l.cmd(buf);
@@ -89,6 +90,7 @@ LatticeResult stressed_lattice(const std::string &pair_options, int nsteps, doub
   r.e0 = l.variable("et");
   l.cmd("run " + std::to_string(nsteps) + " post no");
   r.e1 = l.variable("et");
+  r.art = l.variable("art");
   r.dmin = min_pair_distance(l.gather("x", 3), n * dx) / dx;
   r.rho_min = l.variable("rmn");
   r.rho_max = l.variable("rmx");
@@ -133,7 +135,12 @@ void remove_outputs(const std::string &name)
 // artificial stress and the standard viscosity the lattice keeps its spacing
 // (0.98) and its tension (density 0.898 .. 0.909), and the energy budget
 // (with the viscous heat) closes; with the artificial stress but no
-// viscosity the energy grows (x3 by step 1000): the documented failure mode.
+// viscosity the lattice breaks up all the same (0.009), while the artificial
+// stress's forces do 15 times the lattice's initial energy in work (measured
+// 0.341 against 0.023; bound 2): the documented failure mode, energy pumped
+// into particle-scale motion.  (The budget with that work tallied ends at
+// 0.75 of its start: the pairs' collapse is not resolved by the step.  Before
+// the work was tallied as the trapezoid of the step the budget read x3.)
 TEST(Validation, TensileLattice)
 {
   const auto plain = stressed_lattice("correction off viscosity off", 1000, 0.9);
@@ -142,16 +149,17 @@ TEST(Validation, TensileLattice)
   const auto rest = stressed_lattice("correction off viscosity off", 1000, 1.0);
   std::printf("tensile lattice, 1000 steps: smallest distance / dx: plain %.3f, artificial stress + "
               "viscosity %.3f (rho %.4f .. %.4f, energy %.6g -> %.6g), without viscosity %.3f (energy %.3g -> "
-              "%.3g), unstressed %.3f\n",
+              "%.3g, the artificial stress's work %.3g), unstressed %.3f\n",
               plain.dmin, cured.dmin, cured.rho_min, cured.rho_max, cured.e0, cured.e1, undamped.dmin,
-              undamped.e0, undamped.e1, rest.dmin);
+              undamped.e0, undamped.e1, undamped.art, rest.dmin);
   EXPECT_LT(plain.dmin, 0.3);
   EXPECT_GT(rest.dmin, 0.9);
   EXPECT_GT(cured.dmin, 0.85);
   EXPECT_GT(cured.rho_min, 0.88);
   EXPECT_LT(cured.rho_max, 0.92);
   EXPECT_LT(std::fabs(cured.e1 - cured.e0) / cured.e0, 0.02);
-  EXPECT_GT(undamped.e1 / undamped.e0, 2.0);
+  EXPECT_LT(undamped.dmin, 0.3);
+  EXPECT_GT(undamped.art / undamped.e0, 2.0);
 }
 
 // compute ssph/atom rxx ... ryz is Monaghan's (2000) artificial stress of the
