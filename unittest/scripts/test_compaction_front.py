@@ -12,7 +12,8 @@ spread of the mean 0.0006.  A force that transmits a stress the material does no
 the deviatoric force stress of consistent scaled by 1.05 gives 0.967 (tried).  The plateau's SPH
 density follows its layer spacing to 0.03 % (bound 0.2 %), and the modes agree with each other
 to 0.35 % (bound 0.5 %): in the plateau B is the identity to 0.2 %, so the correction must not
-change what the front transmits.
+change what the front transmits.  correction whole is the exception the test records: its density
+falls below the spacing's (0.9915, bound 0.995), its stress to 0.987 of the flux (bound 2 %).
 """
 import concurrent.futures
 import json
@@ -28,6 +29,9 @@ import lmp_runner  # noqa: E402
 
 EXAMPLE = os.path.join(top, "examples", "compaction_front")
 MODES = ("off", "rates", "consistent", "angular")
+# correction whole's corrected continuity equation is not integrable: its density leaves the layer
+# spacing (measured 0.9915, and the stress 0.987 of the flux; doc/schemes.md), recorded here
+WHOLE = "whole"
 
 
 def front(mode, top_dir):
@@ -49,7 +53,12 @@ class CompactionFront(unittest.TestCase):
     def test_jump_conditions_in_every_mode(self):
         with tempfile.TemporaryDirectory() as top_dir:
             with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-                res = list(pool.map(lambda m: front(m, top_dir), MODES))
+                res = list(pool.map(lambda m: front(m, top_dir), MODES + (WHOLE,)))
+        whole, whole_text = res.pop()
+        print(f"correction {WHOLE}:\n{whole_text}")
+        self.assertIsNotNone(whole, whole_text)
+        self.assertLess(whole["rho_sph"] / whole["rho_spacing"], 0.995)
+        self.assertLess(abs(whole["ratio"] - 1.0), 0.02)
         out = {}
         for mode, (r, text) in zip(MODES, res):
             print(f"correction {mode}:\n{text}")
