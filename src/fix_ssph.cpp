@@ -400,6 +400,7 @@ void FixSSPH::setup(int)
   double **v = atom->v;
   double **f = atom->f;
   double **fd = pair->fdiss;
+  fdsave_live = true;
   for (int i = 0; i < atom->nlocal; i++) {
     const bool keep =
         saved[i] && v[i][0] == vsave[i][0] && v[i][1] == vsave[i][1] && v[i][2] == vsave[i][2];
@@ -459,7 +460,9 @@ void FixSSPH::post_integrate()
     return d2 <= skin2;
   });
   if (bad == atom->nlocal) {
-    if (pair->fdiss) {    // the last force's dissipative parts with this step's velocity (post_force)
+    // the last force's dissipative parts with this step's velocity (post_force); also the first
+    // step after a scheme without them, whose restored force may still hold them (setup)
+    if (pair->fdiss || fdsave_live) {
       double heat = 0.0, wart = 0.0;
       for (int i = 0; i < atom->nlocal; i++)
         for (int k = 0; k < 3; k++) {
@@ -468,6 +471,7 @@ void FixSSPH::post_integrate()
         }
       energy_local[HEAT] += 0.5 * dtv * heat;
       energy_local[ART] += 0.5 * dtv * wart;
+      fdsave_live = pair->fdiss != nullptr;
     }
     return;
   }

@@ -130,6 +130,7 @@ class FixSSPH : public Fix {
   double **fsave;      // force of the last step, restored at setup for exact continuation
   double **vsave;      // velocity when fsave was taken; restore only if unchanged
   double **fdsave;     // the viscous (0..2) and artificial-stress (3..5) parts of fsave
+  bool fdsave_live = false;    // fdsave may be non-zero: its work joins the next step's tally
   int *saved;          // 1 if fsave/vsave hold valid data
   double *wcompact;    // compaction work of the atom (porous EOS), energy
   double *wtensile;    // tensile-yield work of the atom

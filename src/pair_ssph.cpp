@@ -400,8 +400,9 @@ void PairSSPH::compute(int eflag, int vflag)
     nmax_fdiss = atom->nmax;
     memory->grow(fdiss, nmax_fdiss, 6, "pair:fdiss");
   }
-  if (!dissipative) {
+  if (!dissipative && fdiss) {
     memory->destroy(fdiss);
+    thread_fdiss.release();
     nmax_fdiss = 0;
   }
   if (nthreads > 1) {
@@ -861,5 +862,6 @@ void *PairSSPH::extract(const char *str, int &dim)
 
 double PairSSPH::memory_usage()
 {
-  return (double) nmax * (stride + (frec_art ? 9 : 0)) * sizeof(double);
+  return (double) nmax * (stride + (frec_art ? 9 : 0)) * sizeof(double) +
+      (double) nmax_fdiss * 6 * sizeof(double);
 }

@@ -14,7 +14,8 @@ namespace ssph {
 // nothing); CONSISTENT one tapered operator (Q, R) in the deviatoric rates (of
 // the midpoint configuration) and force (of the force configuration: the force
 // is the adjoint of the rates over a step); ANGULAR as CONSISTENT, with the
-// torque-free operator
+// torque-free operator; WHOLE angular's operator on the whole stress (the
+// pressure too) and the corrected divergence in the continuity equation
 enum class Correction { OFF, RATES, CONSISTENT, ANGULAR, WHOLE };
 
 inline const char *const correction_names[] = {"off", "rates", "consistent", "angular", "whole"};
@@ -51,10 +52,10 @@ struct Scheme {
 //   B  = sum_j m_j (x_j - x_i) (x) grad_i W_ij      9..14 (xx yy zz xy xz yz)
 // and the neighbours within the support in an array of their own (beside the
 // sums' vector stores a count in their row would wait for them); with
-// correction consistent and angular, in one row of the moments (a loop of its
-// own over the pairs of the force configuration: an array of its own):
+// correction consistent, angular and whole, in one row of the moments (a loop
+// of its own over the pairs of the force configuration: an array of its own):
 //   Bf = B at the force configuration x(n+1)        0..5 (the operator of the force)
-//   Ba = Bf with the artificial stress's weights    6..11 (angular, with the artificial stress)
+//   Ba = Bf with the artificial stress's weights    6..11 (angular and whole, with the artificial stress)
 // SUM_DIV sums only tr G (in column 0): a fluid scene needs the divergence alone.
 struct Plan {
   enum Sums { SUM_DIV, SUM_G, SUM_GB, SUM_GBF } sums = SUM_GB;

@@ -64,7 +64,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   out.w_compaction = out.w_tensile = out.w_stress_rate = 0.0;
   out.strain_rate = 0.0;
 
-  // continuity with the uncorrected divergence (the paper corrects only the
+  // continuity (but for whole) with the uncorrected divergence (the paper corrects only the
   // strain and rotation rates): d rho_i/dt = -sum_j m_j (w_j - w_i).grad_i W_ij
   // does not depend on rho_i, so the midpoint sums give its step exactly,
   // rho' = rho + d (the increment of the summation density to third order;
@@ -75,15 +75,21 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const double r_old = in.rho;
   const Eigen::Map<const RowMajor3> Gs(in.sums + Plan::G);
   const double dsum = -dt * Gs.trace();
-  double r = r_old;
+  double r = r_old, r_whole = r_old;
   if (C == Correction::WHOLE) {
-    double rm = r_old;
+    // whole: the corrected divergence tr(Q G R) in the continuity equation,
+    // d ln rho/dt = -tr(Q G R), whose right-hand side does not depend on rho
+    // where the correction acts fully (the weight cancels): the midpoint rule
+    // of ln rho is its step.  In the taper band the operator depends on the
+    // density: a second pass takes it at the midpoint of the first (the rates
+    // below take that of the step's midpoint, the same to second order)
     for (int pass = 0; pass < 2; pass++) {
-      const auto t = torque_free_correction(sym_from6(in.sums + Plan::B) / rm, dim, scheme.correction_limit);
-      const double tr = (t.Q * (Gs / rm) * t.R).trace();
+      const auto t = torque_free_correction(sym_from6(in.sums + Plan::B) / r_whole, dim, scheme.correction_limit);
+      const double tr = (t.Q * (Gs / r_whole) * t.R).trace();
       r = dt > 0.0 ? r_old * std::exp(-dt * tr) : r_old;
       out.drho = dt > 0.0 ? (r - r_old) / dt : -r_old * tr;
-      rm = 0.5 * (r_old + r);
+      if (pass == 1 || t.rank == dim) break;    // (fully corrected: the density cancels)
+      r_whole = 0.5 * (r_old + r);
     }
   } else if (dt > 0.0) {
     r = r_old * density_factor(dsum / r_old);

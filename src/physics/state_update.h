@@ -2,7 +2,8 @@
 // sums of the gradient pass to the new density, deviatoric stress, pressure,
 // signal speeds, the force stress of the momentum equation and the energy of
 // the step.  In order:
-//   continuity    rho' = rho - dt tr(rho G)           (uncorrected divergence; positive)
+//   continuity    rho' = rho - dt tr(rho G)           (uncorrected divergence; positive;
+//                 whole: rho' = rho exp(-dt tr(Q G R)), the corrected one)
 //   EOS           p, c at rho' (a porous EOS may move its history), and the
 //                 irreversible work of the step (compaction or tensile yield)
 //   correction    L = G (off), G C (rates: all or nothing), Q G R (consistent,
@@ -11,8 +12,8 @@
 //   plastic       the plasticity model's return of S' (optional)
 //   energy        the stress-rate work: the change of the stored shear energy
 //                 and the plastic work less the stress power of the step
-//   force stress  F = (Q S R - p I)/rho'^2 with (Q, R) of x(n+1), and the
-//                 artificial stress R
+//   force stress  F = (Q S R - p I)/rho'^2 with (Q, R) of x(n+1) (whole:
+//                 Q (S - p I) R/rho'^2), and the artificial stress R
 // G and B carry the weight 1/rho_i (weights m_j/rho_i instead of the paper's
 // m_j/rho_j, the same to first order), of the midpoint density (rho + rho')/2
 // in the rates and of rho' in the force's moment matrix: the continuity

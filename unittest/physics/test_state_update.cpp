@@ -239,7 +239,8 @@ TEST(StateUpdate, NonFiniteGradientIsInvalid)
 // is far below the work itself.  Two materials: a linear elastic solid, and
 // the paper's porous ice (Sirono's EOS, density-dependent moduli; its
 // densities on both sides of rho0 compact and yield in tension) with a
-// von Mises return (radial) that yields, its stresses on the yield surface
+// von Mises return (radial) that yields, its stresses on the yield surface,
+// and a fluid (the pressure alone, whose force whole corrects too)
 // (a yield that begins within a step has a kink in the stress there, a defect
 // of second order at that step once; a run has a fixed number of them).  The
 // paper's rates is not adjoint:
@@ -292,7 +293,11 @@ TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
     bool plastic;
     double dt;    // the largest step (the ice's: a strain of 5e-4 per step, 0.15 Y)
   };
-  for (const Case &cs : {Case{&unit, 1.0, 0.05, false, 0.02}, Case{&ice, 100.0, 2e3, true, 0.005}}) {
+  Material fluid = unit;    // without strength: the pressure alone
+  fluid.name = "fluid";
+  fluid.mu = 0.0;
+  for (const Case &cs : {Case{&unit, 1.0, 0.05, false, 0.02}, Case{&ice, 100.0, 2e3, true, 0.005},
+                         Case{&fluid, 1.0, 0.0, false, 0.02}}) {
     const Material &mat = *cs.mat;
     std::mt19937 gen(3);
     std::normal_distribution<double> g(0.0, 1.0);
@@ -325,7 +330,7 @@ TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
     for (Correction c : {Correction::OFF, Correction::CONSISTENT, Correction::ANGULAR, Correction::WHOLE, Correction::RATES}) {
       Scheme sc;
       sc.correction = c;
-      const Plan plan = make_plan(sc, true);
+      const Plan plan = make_plan(sc, mat.has_strength());
       RadialReturn ret(cs.rho0);
       double worst[3], work = 0.0, tip_rank = 3.0, irreversible = 0.0;
       for (int k = 0; k < 3; k++) {
@@ -373,14 +378,14 @@ TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
                   work, tip_rank, irreversible, ret.yielded);
       if (cs.plastic) EXPECT_GT(ret.yielded, 10);
       if (cs.mat == &ice) EXPECT_GT(irreversible, 1e-3 * work);
-      if (c == Correction::RATES) {
+      if (c == Correction::RATES && mat.has_strength()) {    // (without strength rates is off)
         EXPECT_GT(worst[0], 1e-3 * work);
         continue;
       }
       EXPECT_GT(worst[0] / worst[1], 6.0);
       EXPECT_GT(worst[1] / worst[2], 6.0);
       EXPECT_LT(worst[0], 1e-3 * work);    // (measured 3e-5 to 1e-4; rates: 0.2 to 1)
-      if (c != Correction::OFF) {    // one of the tip's eigenvalues in the taper band
+      if (c != Correction::OFF && (mat.has_strength() || c == Correction::WHOLE)) {    // one of the tip's eigenvalues in the taper band
         EXPECT_GT(tip_rank, 0.0);
         EXPECT_LT(tip_rank, 1.0);
       }
