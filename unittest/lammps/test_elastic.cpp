@@ -374,6 +374,50 @@ TEST(Elastic, WholeStressKeepsAngularMomentum)
   EXPECT_GT(l.variable("vmyielded"), 20.0);
 }
 
+// The viscous heat is the trapezoid of the step: the force of x(n+1) half with
+// v(n+1/2), half with v(n+3/2) (doc/fix_ssph.rst).  Across a change of the
+// scheme between runs the second half is still owed: the colliding spheres
+// with the standard viscosity, then "viscosity off" for one step, whose
+// first kick takes the restored force of the last step (viscous part
+// included).  The heat of that step must be -dt/2 sum_i fv_i . w_i, fv the
+// saved viscous force of the last step and w that step's chord velocity
+// (to round-off: bound 1e-12 of it); measured 2.9046 J, equal to 4e-15;
+// without the pairing on the step after a scheme without dissipation, 0.
+TEST(Elastic, ViscousHeatOwedAcrossASchemeChange)
+{
+  Lmp l;
+  const double a = 0.15, dt = 2e-4;
+  l.cmd(ssph_test::two_spheres(a, 0.5, 5, 0));
+  l.cmd("pair_style ssph viscosity standard\npair_coeff * * " + MAT + " ice_elastic ice_elastic h " +
+        std::to_string(1.3 * a / std::sqrt(2.0)) + "\nneighbor " + std::to_string(0.2 * a) +
+        " bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\ntimestep " + std::to_string(dt) +
+        "\nvariable heat equal f_state[1]\nthermo_style custom step v_heat\nrun 300 post no");
+  auto *fix = static_cast<LAMMPS_NS::FixSSPH *>(l.lmp->modify->get_fix_by_id("state"));
+  auto *atom = l.lmp->atom;
+  const int n = atom->nlocal;
+  std::vector<double> fv(3 * (n + 1)), x0(3 * (n + 1));    // by atom ID (the set-up sorts the atoms)
+  double owed_scale = 0.0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) {
+      fv[3 * atom->tag[i] + k] = fix->fdsave[i][k];
+      x0[3 * atom->tag[i] + k] = atom->x[i][k];
+      owed_scale += std::fabs(fix->fdsave[i][k]);
+    }
+  const double h0 = l.variable("heat");
+  l.cmd("pair_style ssph viscosity off\nrun 1 post no");
+  double owed = 0.0;
+  for (int i = 0; i < n; i++) {
+    const int t = atom->tag[i];
+    for (int k = 0; k < 3; k++) owed -= 0.5 * dt * fv[3 * t + k] * (atom->x[i][k] - x0[3 * t + k]) / dt;
+  }
+  const double step_heat = l.variable("heat") - h0;
+  std::printf("viscous heat owed across a scheme change: %.15g, tallied %.15g (heat so far %.6g)\n", owed,
+              step_heat, h0);
+  EXPECT_GT(owed_scale, 0.0);
+  EXPECT_GT(std::fabs(owed), 1e-12);
+  EXPECT_NEAR(step_heat, owed, 1e-12 * std::fabs(owed) + 1e-300);
+}
+
 // A pre-stressed body in prescribed rigid rotation (fix move; fix ssph then
 // integrates only rho and S): its deviatoric stress must rotate with it,
 // S(t) = Q S0 Q^T, with unchanged invariants.  The Jaumann sign error of the
