@@ -22,6 +22,7 @@
 #include "physics/material.h"
 #include "physics/yield.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -472,6 +473,8 @@ void FixSSPH::post_integrate()
       energy_local[HEAT] += 0.5 * dtv * heat;
       energy_local[ART] += 0.5 * dtv * wart;
       fdsave_live = pair->fdiss != nullptr;
+      if (!fdsave_live)    // (its work is tallied: none is owed by a pass without dissipation)
+        for (int i = 0; i < atom->nlocal; i++) std::fill(fdsave[i], fdsave[i] + 6, 0.0);
     }
     return;
   }
@@ -498,7 +501,8 @@ void FixSSPH::post_force(int)
   double **f = atom->f, **fd = pair->fdiss;
   SSPHThreads::each_atom(atom->nlocal, std::max(1, comm->nthreads), [&](int i) {
     for (int k = 0; k < 3; k++) fsave[i][k] = f[i][k];
-    for (int k = 0; k < 6; k++) fdsave[i][k] = fd ? fd[i][k] : 0.0;
+    if (fd)
+      for (int k = 0; k < 6; k++) fdsave[i][k] = fd[i][k];
     return true;
   });
 }

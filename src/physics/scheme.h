@@ -88,7 +88,9 @@ inline Plan make_plan(const Scheme &s, bool strength)
   else
     p.sums = Plan::SUM_GB;
   p.artificial = s.as_eps > 0.0;
-  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF && (s.correction == Correction::ANGULAR || s.correction == Correction::WHOLE);
+  // (a fluid under angular sums no moments: its isotropic R needs none)
+  p.art_moments = p.artificial && p.sums == Plan::SUM_GBF &&
+      (s.correction == Correction::ANGULAR || s.correction == Correction::WHOLE);
   p.viscosity = s.viscosity != ViscosityMode::OFF;
   // the force stress is p I without strength, symmetric unless a correction acts on it
   if (!strength && s.correction != Correction::WHOLE)

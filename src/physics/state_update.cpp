@@ -64,8 +64,8 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   out.w_compaction = out.w_tensile = out.w_stress_rate = 0.0;
   out.strain_rate = 0.0;
 
-  // continuity (but for whole) with the uncorrected divergence (the paper corrects only the
-  // strain and rotation rates): d rho_i/dt = -sum_j m_j (w_j - w_i).grad_i W_ij
+  // continuity (but for whole) with the uncorrected divergence (the paper
+  // corrects only the strain and rotation rates): d rho_i/dt = -sum_j m_j (w_j - w_i).grad_i W_ij
   // does not depend on rho_i, so the midpoint sums give its step exactly,
   // rho' = rho + d (the increment of the summation density to third order;
   // in expansion a positive form equal to it to fourth order: density_factor).
@@ -74,8 +74,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   // density of the midpoint they are of, (rho + rho')/2.
   const double r_old = in.rho;
   const Eigen::Map<const RowMajor3> Gs(in.sums + Plan::G);
-  const double dsum = -dt * Gs.trace();
-  double r = r_old, r_whole = r_old;
+  double r = r_old;
   if (C == Correction::WHOLE) {
     // whole: the corrected divergence tr(Q G R) in the continuity equation,
     // d ln rho/dt = -tr(Q G R), whose right-hand side does not depend on rho
@@ -83,16 +82,17 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
     // of ln rho is its step.  In the taper band the operator depends on the
     // density: a second pass takes it at the midpoint of the first (the rates
     // below take that of the step's midpoint, the same to second order)
+    double rm = r_old;
     for (int pass = 0; pass < 2; pass++) {
-      const auto t = torque_free_correction(sym_from6(in.sums + Plan::B) / r_whole, dim, scheme.correction_limit);
-      const double tr = (t.Q * (Gs / r_whole) * t.R).trace();
+      const auto t = torque_free_correction(sym_from6(in.sums + Plan::B) / rm, dim, scheme.correction_limit);
+      const double tr = (t.Q * (Gs / rm) * t.R).trace();
       r = dt > 0.0 ? r_old * std::exp(-dt * tr) : r_old;
       out.drho = dt > 0.0 ? (r - r_old) / dt : -r_old * tr;
-      if (pass == 1 || t.rank == dim) break;    // (fully corrected: the density cancels)
-      r_whole = 0.5 * (r_old + r);
+      if (t.rank == dim) break;    // (fully corrected: the density cancels)
+      rm = 0.5 * (r_old + r);
     }
   } else if (dt > 0.0) {
-    r = r_old * density_factor(dsum / r_old);
+    r = r_old * density_factor(-dt * Gs.trace() / r_old);
     out.drho = (r - r_old) / dt;
   } else {
     out.drho = -Gs.trace();
@@ -199,7 +199,8 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
     F = (Snew - pI) / (r * r);
   }
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
-  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * (C == Correction::WHOLE ? L.trace() : div));
+  const double tr_continuity = C == Correction::WHOLE ? L.trace() : div;
+  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * tr_continuity);
   if (ART) artificial(scheme, plan, dim, Snew - pI, r, in.moments, out);
 }
 

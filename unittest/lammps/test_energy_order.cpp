@@ -39,29 +39,42 @@ const Scene scenes[] = {
      "viscosity standard artificial_stress 0.3 4 0.106"},
 };
 
-// the largest |E(t) - E(0)| over the run, sampled every 0.01 s, of fix ssph's
-// conserved total, over the impact energy
-double largest_energy_error(const Scene &s, const char *mode, double dt)
+// fix ssph's conserved total E(t) - E(0) over the impact energy, sampled every
+// 0.01 s up to tend: its largest magnitude and its last value; jitter (m)
+// displaces every atom at random first
+struct EnergyRun {
+  double largest, last;
+};
+EnergyRun energy_run(const Scene &s, const char *mode, double dt, double tend, double jitter = 0.0)
 {
   Lmp l;
   l.cmd(ssph_test::two_spheres(s.a, 0.5, s.vx, 0.0));
-  char buf[4096];
+  char buf[4096], move[256] = "";
+  if (jitter > 0.0)
+    std::snprintf(move, sizeof(move), "displace_atoms all random %.17g %.17g %.17g 4321 units box\n", jitter, jitter,
+                  jitter);
   std::snprintf(buf, sizeof(buf),
-                "pair_style ssph correction %s %s\npair_coeff * * %s/%s %s %s h %.17g\n"
+                "%spair_style ssph correction %s %s\npair_coeff * * %s/%s %s %s h %.17g\n"
                 "neighbor %.17g bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\n%s"
                 "timestep %.17g\nvariable etot equal f_state[10]\nvariable kin equal ke\n"
                 "thermo_style custom step ke v_etot\nrun 0 post no\n",
-                mode, s.options, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0), 0.2 * s.a,
-                s.extra, dt);
+                move, mode, s.options, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0),
+                0.2 * s.a, s.extra, dt);
   l.cmd(buf);
   const double e0 = l.variable("etot"), k0 = l.variable("kin");
-  const int every = static_cast<int>(std::lround(0.01 / dt)), chunks = static_cast<int>(std::lround(s.tend / 0.01));
-  double worst = 0.0;
+  const int every = static_cast<int>(std::lround(0.01 / dt)), chunks = static_cast<int>(std::lround(tend / 0.01));
+  EnergyRun r{0.0, 0.0};
   for (int c = 0; c < chunks; c++) {
     l.cmd("run " + std::to_string(every) + " post no");
-    worst = std::max(worst, std::fabs(l.variable("etot") - e0) / k0);
+    r.last = (l.variable("etot") - e0) / k0;
+    r.largest = std::max(r.largest, std::fabs(r.last));
   }
-  return worst;
+  return r;
+}
+
+double largest_energy_error(const Scene &s, const char *mode, double dt)
+{
+  return energy_run(s, mode, dt, s.tend).largest;
 }
 
 class EnergyOrder : public ::testing::TestWithParam<std::tuple<int, const char *>> {};
@@ -123,8 +136,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
 // 5.4e-3, 1.2e-4 and 1.6e-5 of the impact energy; afterwards the error at 5e-5
 // and 2.5e-5 s is 1e-5 to 4e-4 without a trend (scripts/energy_order.py
 // --mode whole), and moving every particle by
-// 1e-10 of the spacing changes it by as much (5.1e-5 at 0.22 s), where
-// angular's changes by 2.6e-13.  Asserted: the pressing phase second order (ratio 3.5),
+// 1e-10 of the spacing changes it by as much (1.5e-4 at 0.22 s; 5.1e-5 when
+// the 0.22 s are one run, not runs of 0.01 s: round-off alone moves it),
+// where angular's changes by 2.6e-13.  Asserted: the pressing phase second order (ratio 3.5),
 // and after the parting the perturbation's effect at least 1e-6 of the impact
 // energy in whole and below 1e-8 in angular (doc/schemes.md, "Free surfaces
 // and the pressure").
@@ -132,22 +146,7 @@ TEST(WholeStress, SecondOrderWhilePressingUnstableAfterParting)
 {
   const Scene &s = scenes[0];
   auto energy_error = [&](const char *mode, double dt, double tend, double jitter) {
-    Lmp l;
-    l.cmd(ssph_test::two_spheres(s.a, 0.5, s.vx, 0.0));
-    char buf[4096], move[256] = "";
-    if (jitter > 0.0)
-      std::snprintf(move, sizeof(move), "displace_atoms all random %.17g %.17g %.17g 4321 units box\n", jitter, jitter,
-                    jitter);
-    std::snprintf(buf, sizeof(buf),
-                  "%spair_style ssph correction %s viscosity off\npair_coeff * * %s/%s %s %s h %.17g\n"
-                  "neighbor %.17g bin\nneigh_modify every 1 delay 0 check yes\nfix state all ssph\n"
-                  "timestep %.17g\nvariable etot equal f_state[10]\nvariable kin equal ke\n"
-                  "thermo_style custom step ke v_etot\nrun 0 post no\n",
-                  move, mode, SSPH_POTENTIALS, s.file, s.material, s.material, 1.3 * s.a / std::sqrt(2.0), 0.2 * s.a, dt);
-    l.cmd(buf);
-    const double e0 = l.variable("etot"), k0 = l.variable("kin");
-    l.cmd("run " + std::to_string(std::lround(tend / dt)) + " post no");
-    return (l.variable("etot") - e0) / k0;
+    return energy_run(s, mode, dt, tend, jitter).last;
   };
   double press[3];
   for (int k = 0; k < 3; k++) press[k] = energy_error("whole", 2e-4 / (1 << k), 0.06, 0.0);
