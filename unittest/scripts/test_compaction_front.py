@@ -5,12 +5,12 @@ momentum flux rho (U_s - u_0)(u_1 - u_0) + sigma_0 to 1 %.
 
 What the bounds rest on: momentum conservation makes the relation exact for a steady front
 (the piston's force per area matches the flux to 0.1 %). Measured over the plateau from 6 layers
-behind the front to 5 layers from the piston: 0.994 .. 0.997 (the state stress alone 0.987 ..
-0.989, the rest the viscous share that front.py computes, 0.7 % of the flux). What remains (0.3
+behind the front to 5 layers from the piston: 0.994 .. 0.996 (the state stress alone 0.987 ..
+0.988, the rest the viscous share that front.py computes, 0.7 % of the flux). What remains (0.3
 .. 0.6 %) is the SPH force sum's transmission of the stress on the compacted lattice, the frames'
 spread of the mean 0.0006.  A force that transmits a stress the material does not have fails:
 the deviatoric force stress of consistent scaled by 1.05 gives 0.967 (tried).  The plateau's SPH
-density follows its layer spacing to 0.03 % (bound 0.2 %), and the modes agree with each other
+density follows its layer spacing to 0.08 .. 0.10 % (bound 0.2 %), and the modes agree with each other
 to 0.35 % (bound 0.5 %): in the plateau B is the identity to 0.2 %, so the correction must not
 change what the front transmits.  correction whole is the exception the test records: its density
 falls below the spacing's (0.9915, bound 0.995), its stress to 0.987 of the flux (bound 2 %).
