@@ -78,8 +78,11 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   for (const auto &law : ssph::laws())
     if (law.kind == ssph::LawKind::STRESS_MODEL && !law.history.empty()) {
       model_state.push_back(nullptr);
-      Out names{{}, law.history.size() == 1 ? law.history[0].unit : ""};
-      for (const auto &q : law.history) names.names.push_back(q.name);
+      Out names;
+      for (const auto &q : law.history) {
+        names.names.push_back(q.name);
+        names.units.push_back(q.unit);
+      }
       peratom.add(model_state.back(), law.history.size(), "ssph:" + law.name,
                   law.history[0].restart ? P::EXCHANGE | P::RESTART : P::EXCHANGE,
                   law.history[0].init, names);
@@ -211,6 +214,22 @@ void FixSSPH::choose_state()
     width = std::max(width, mat.history_width());
     for (int k : mat.eos_tally) tallied[k] = true;
   }
+  // a law's row among the stress models' states (model_state), -1: it has none
+  auto state_row = [](const ssph::LawEntry &law) {
+    int row = 0;
+    for (const auto &e : ssph::laws()) {
+      if (e.kind != ssph::LawKind::STRESS_MODEL || e.history.empty()) continue;
+      if (&e == &law) return row;
+      row++;
+    }
+    return -1;
+  };
+  auto add_stage = [&](std::size_t k, const Stage &st) {
+    if (stages_of[k].size() == ssph::max_stress_stages)
+      error->all(FLERR, Error::NOLASTLINE, "Fix ssph: material {} has more than {} stress models",
+                 m.materials[k].name, ssph::max_stress_stages);
+    stages_of[k].push_back(st);
+  };
   // the faces, in the order they were defined, and the stages of each material
   stages_of.assign(m.materials.size(), {});
   faces_of_laws.clear();
@@ -223,29 +242,34 @@ void FixSSPH::choose_state()
     faces_of_laws.push_back(std::string(ifix->style) + " " + ifix->id);
     const int tally = law.processes.empty() ? -1 : tally_of(law.processes[0].name);
     if (tally >= 0) tallied[tally] = true;
-    int state = 0;    // its row among the stress models' states (model_state)
-    for (const auto &e : ssph::laws()) {
-      if (e.kind != ssph::LawKind::STRESS_MODEL || e.history.empty()) continue;
-      if (&e == &law) break;
-      state++;
-    }
-    if (law.history.empty()) state = -1;
+    const int state = state_row(law);
     for (std::size_t k = 0; k < m.materials.size(); k++)
-      if (face->stress_model()->acts_on(m.materials[k])) {
-        if (stages_of[k].size() == ssph::max_stress_stages)
-          error->all(FLERR, Error::NOLASTLINE,
-                     "Fix ssph: material {} has more than {} stress models", m.materials[k].name,
-                     ssph::max_stress_stages);
-        stages_of[k].push_back({face, state, tally});
-      }
+      if (face->stress_model()->acts_on(m.materials[k])) add_stage(k, {face, face->stress_model(),
+                                                                        face->stress_groupbit(), state, tally});
   }
-  // a stress model's state while a face of it is defined
+  // then each material's own (its fracture model), on all its atoms
+  for (std::size_t k = 0; k < m.materials.size(); k++) {
+    const auto *law = m.materials[k].fracture_law;
+    if (!law) continue;
+    const int tally = law->processes.empty() ? -1 : tally_of(law->processes[0].name);
+    if (tally >= 0) tallied[tally] = true;
+    add_stage(k, {nullptr, m.materials[k].fracture.get(), 1, state_row(*law), tally});
+  }
+  // a stress model's state while a face or a material uses it
   for (const auto &e : ssph::laws())
     if (e.kind == ssph::LawKind::STRESS_MODEL && !e.history.empty()) {
       bool on = false;
       for (const auto &f : faces) on = on || &f.second->stress_law() == &e;
+      for (const auto &mat : m.materials) on = on || mat.fracture_law == &e;
       peratom.use("ssph:" + e.name, on, memory);
     }
+  // the atoms of each material, over the ranks
+  std::vector<double> mine(m.materials.size(), 0.0);
+  population_of.assign(m.materials.size(), 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (m.type2mat[atom->type[i]] >= 0) mine[m.type2mat[atom->type[i]]] += 1.0;
+  if (!mine.empty())
+    MPI_Allreduce(mine.data(), population_of.data(), mine.size(), MPI_DOUBLE, MPI_SUM, world);
   for (std::size_t k = 0; k < ledger.size(); k++)
     peratom.use("ssph:w_" + ledger[k].name, tallied[k], memory);
   // the history: the owned atoms of a law wider than the columns kept start at its initial history
@@ -397,7 +421,7 @@ void FixSSPH::warn_scene()
     bool staged = false;
     if (k >= 0)
       for (const auto &st : stages_of[k])
-        staged = staged || (atom->mask[i] & st.face->stress_groupbit());
+        staged = staged || (st.face && (atom->mask[i] & st.groupbit));
     if (k >= 0 && m.materials[k].yields() && !staged) count[k]++;
     for (int f = 0; f < nf; f++)
       if (atom->mask[i] & faces[f].second->stress_groupbit()) {
@@ -536,8 +560,8 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     // the atom's chain: the stages of its material whose face's group holds it
     int length = 0;
     for (const auto &st : stages_of[m.type2mat[type[i]]])
-      if (mask[i] & st.face->stress_groupbit()) {
-        chain[length] = {st.face->stress_model(), st.state >= 0 ? model_state[st.state][i] : nullptr};
+      if (mask[i] & st.groupbit) {
+        chain[length] = {st.model, st.state >= 0 ? model_state[st.state][i] : nullptr};
         tally_of[length] = st.tally;
         stage_work[length] = st.tally >= 0 ? work[st.tally] : nullptr;
         length++;
@@ -553,6 +577,8 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     in.eos = eos ? eos[i] : nullptr;
     in.chain = chain;
     in.chain_length = length;
+    in.id = atom->tag[i];
+    in.population = population_of[m.type2mat[type[i]]];
     ssph::AtomUpdate u;
     m.update(m.scheme, m.plan, m.dim, dt, in, u);
     if (u.invalid) {    // (the run stops at this step: nothing of it is kept)
@@ -901,7 +927,7 @@ void FixSSPH::state_energies(double *e)
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     if (rho[i] <= 0.0) continue;    // not yet updated
-    const auto stored = ssph::elastic_energy(*mat, m, rho[i], eos ? eos[i] : nullptr, S[i]);
+    const auto stored = ssph::elastic_energy(*mat, m, rho[i], eos ? eos[i] : nullptr, S[i], pressure[i], damage_of(i));
     local[1] += stored.bulk;
     local[2] += stored.shear;
   }
@@ -1022,7 +1048,11 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
         auto *face = dynamic_cast<SSPHStressFace *>(ifix);
         faced = faced || (face && &face->stress_law() == &law);
       }
-      if (!faced) needs = "the stress model " + law.name + ": " + law.summary;
+      if (m)
+        for (const auto &mat : m->materials) faced = faced || mat.fracture_law == &law;
+      if (!faced)
+        needs = law.make_stress_model ? "a material with fracture " + law.name + ": " + law.summary
+                                      : "the stress model " + law.name + ": " + law.summary;
     }
     out.push_back({c.name, c.unit, c.value, needs});
   }
@@ -1033,7 +1063,8 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
   };
   auto energy = [=](int i) {
     const auto *mat = m->material(at->type[i]);
-    return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos ? f->eos[i] : nullptr, f->S[i])
+    return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos ? f->eos[i] : nullptr, f->S[i],
+                                      f->pressure[i], f->damage_of(i))
                : ssph::ElasticEnergy{0.0, 0.0};
   };
   out.push_back({"vonmises", "Pa", [=](int i) { return std::sqrt(3.0 * ssph::second_invariant(f->S[i])); }, ""});
@@ -1079,6 +1110,18 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
                    }, ""});
   }
   return out;
+}
+
+double FixSSPH::damage_of(int i) const
+{
+  const SSPHModel *m = model();
+  const int k = m ? m->type2mat[atom->type[i]] : -1;
+  if (k < 0 || k >= static_cast<int>(stages_of.size())) return 0.0;
+  double D = 0.0;
+  for (const auto &st : stages_of[k])
+    if (st.state >= 0 && (atom->mask[i] & st.groupbit) && model_state[st.state])
+      D = std::max(D, st.model->damage(model_state[st.state][i]));
+  return D;
 }
 
 const double *FixSSPH::work_of(const std::string &process) const

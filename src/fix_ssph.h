@@ -188,12 +188,17 @@ class FixSSPH : public Fix {
  private:
   class PairSSPH *pair;
   // the stress models' faces and, per material, the stages that may act on
-  // its atoms: (face, its model's state row, the ledger index of its process)
+  // its atoms: (its face, nullptr for the material's own model (fracture); the
+  // model; the group it acts on; its model's state row; the ledger index of its process)
   struct Stage {
     const SSPHStressFace *face;
-    int state, tally;
+    const ssph::StressModel *model;
+    int groupbit, state, tally;
   };
   std::vector<std::vector<Stage>> stages_of;
+  std::vector<double> population_of;    // atoms of each material (the flaws' count)
+  // the damage D of owned atom i (its chain's; 0 without damage)
+  double damage_of(int i) const;
   std::vector<std::pair<class Fix *, SSPHStressFace *>> faces;
   std::vector<std::string> faces_of_laws;    // the faces' laws (the scene's layout)
   bool warned_plastic, warned_skin, warned_rebuild;    // each WARNING once

@@ -33,10 +33,12 @@ class SSPHPerAtom {
   };
 
   // what compute ssph/atom gives of an array: one output name per column
-  // (empty: none) and their unit in units si ("" = dimensionless)
+  // (empty: none) and their unit in units si ("" = dimensionless), or one
+  // unit per column
   struct Output {
     std::vector<std::string> names;
     std::string unit;
+    std::vector<std::string> units;
   };
 
   void add(double *&v, const std::string &name, int flags, double init = 0.0, Output out = {})
@@ -239,7 +241,8 @@ class SSPHPerAtom {
         if (f.out.names[k].empty()) continue;
         const Field *fp = &f;
         const int c = static_cast<int>(k);
-        out.push_back({f.out.names[k], f.out.unit, f.name, [fp, c](int i) {
+        const auto &unit = k < f.out.units.size() ? f.out.units[k] : f.out.unit;
+        out.push_back({f.out.names[k], unit, f.name, [fp, c](int i) {
                          if (!fp->on) return 0.0;
                          if (fp->dvec) return (*fp->dvec)[i];
                          if (fp->darr) return (*fp->darr)[i][c];

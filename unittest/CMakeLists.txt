@@ -20,6 +20,7 @@ add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps
   lammps/test_bad_input.cpp
   lammps/test_pairs.cpp
   lammps/test_energy_order.cpp
+  lammps/test_fracture.cpp
   golden/test_golden.cpp)
 # (compiled as the plugin is: test_pairs.cpp tests the plugin's gathers, the vector path it runs)
 target_compile_options(test_lammps PRIVATE -ffp-contract=off)

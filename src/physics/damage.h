@@ -2,16 +2,18 @@
 // The growth of tensile damage from explicit flaws (Benz & Asphaug 1995,
 // Comput. Phys. Commun. 87, 253): a particle's flaws (physics/flaws.h) are
 // activated where its tensile strain passes their thresholds, and its damage
-// D grows as the cube of a crack's length across it,
-//   d(D^(1/3))/dt = c_g/R_s            per particle once a flaw is active (SINGLE), or
-//   d(D^(1/3))/dt = n_a c_g/R_s        summed over its n_a active flaws (SUMMED; miluphcuda
-//                                      and SWIFT do so),
+// D grows as the cube of the cracks' length across it, summed over its n_a
+// active flaws (as miluphcuda and SWIFT do),
+//   d(D^(1/3))/dt = n_a c_g/R_s,
 // with the crack speed c_g and the particle's size R_s, and D^(1/3) never
 // above (n_a/n)^(1/3) of its n flaws (a particle fails whole only when every
-// flaw is active).  doc/fracture.md derives what each law gives for a bar
-// under a constant strain rate.  One step here: the flaws the strain at the
-// step's end activates first, then D^(1/3) grows over the step and is capped
-// (first order in dt where a flaw activates within the step, exact between).
+// flaw is active).  doc/fracture.md derives what this gives for a bar under a
+// constant strain rate.  One step: the strain runs linearly from the step's
+// start to its end, each flaw activates where it passes the flaw's threshold
+// within the step, and D^(1/3) grows piecewise linearly between activations,
+// capped on each piece -- exact for a strain linear in time, so D(t) is a
+// second-order sample of the continuous law (an activation at the step's end
+// would make it first order).
 #pragma once
 
 #include "flaws.h"
@@ -21,8 +23,6 @@
 #include <cstdint>
 
 namespace ssph {
-
-enum class DamageGrowth { SINGLE, SUMMED };
 
 // a particle's damage state (its history)
 struct DamageState {
@@ -48,22 +48,27 @@ inline DamageState damage_start(const FlawSet &f)
   return s;
 }
 
-// one step of length dt at tensile strain eps (>= 0) at the step's end, with
-// growth rate c_g/R_s per active flaw (or per particle): returns the new D
-inline double damage_step(const FlawSet &f, DamageGrowth growth, double eps, double rate, double dt,
-                          DamageState &s)
+// one step of length dt with the tensile strain running linearly from eps_old
+// to eps, and the growth rate c_g/R_s per active flaw: returns the new D
+inline double damage_step(const FlawSet &f, double eps_old, double eps, double rate, double dt, DamageState &s)
 {
-  // the flaws the strain passes: k V eps^m > Lambda_j (no power of eps per flaw)
+  double done = 0.0;    // the fraction of the step D^(1/3) has grown over
+  auto grow = [&](double until) {
+    if (s.active > 0)
+      s.root = std::min(std::cbrt(static_cast<double>(s.active) / f.count),
+                        s.root + (until - done) * dt * s.active * rate);
+    done = until;
+  };
+  // the flaws the strain passes, k V eps^m > Lambda_j, each where in the step it does
   const double lambda = eps > 0.0 ? f.kV * std::pow(eps, f.m) : 0.0;
   while (s.active < f.count && lambda > s.lambda_next) {
+    const double threshold = std::pow(s.lambda_next / f.kV, 1.0 / f.m);
+    const double when = eps > eps_old ? (threshold - eps_old) / (eps - eps_old) : 1.0;
+    grow(std::min(1.0, std::max(done, when)));
     s.active++;
     s.lambda_next += flaw_exponential(f.seed, f.id, s.active + 1);
   }
-  if (s.active > 0) {
-    const double grow = growth == DamageGrowth::SUMMED ? s.active * rate : rate;
-    const double cap = std::cbrt(static_cast<double>(s.active) / f.count);
-    s.root = std::min(cap, s.root + dt * grow);
-  }
+  grow(1.0);
   return s.root * s.root * s.root;
 }
 

@@ -23,6 +23,7 @@ class Eos;
 class Strength;
 class StressModel;
 struct MaterialSpec;
+struct Material;
 
 enum class LawKind { EOS, STRENGTH, STRESS_MODEL };
 
@@ -85,6 +86,10 @@ struct LawEntry {
       make_eos;
   // the builder of a strength curve, given the material's EOS
   std::function<std::shared_ptr<const Strength>(const LawParams &, const Eos &)> make_strength;
+  // the builder of a stress model a material chooses (key fracture), given the
+  // material built so far (its EOS and moduli); stress models without one are
+  // chosen by a fix (their face, fix ssph/vonmises)
+  std::function<std::shared_ptr<const StressModel>(const LawParams &, const Material &)> make_stress_model;
 };
 
 // every law of the package, in the registry's order (physics/registry.cpp)

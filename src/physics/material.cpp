@@ -95,6 +95,7 @@ const std::vector<LawKey> &material_keys()
       {"strength", "", LawKey::ANY, 0.0,
        "the strength curve (a law below); default: the one the EOS implies, else the "
        "strength law whose keys are given, else none"},
+      {"fracture", "", LawKey::ANY, 0.0, "the fracture model (a law below); default: none"},
       {"shear_modulus", "Pa", LawKey::NON_NEGATIVE, 0.0,
        "constant shear modulus :math:`\\mu`; 0 = no deviatoric stress; not with ``shear_ratio``"},
       {"shear_ratio", "", LawKey::POSITIVE, 0.0,
@@ -253,12 +254,28 @@ Material make_material(const MaterialSpec &spec, double stiffness)
          spec.line);
   m.av_alpha = own("av_alpha");
   m.av_beta = own("av_beta");
+  // the fracture model, last: its builder reads the moduli
+  if (has("fracture")) {
+    const std::string &name = spec.values.at("fracture");
+    m.fracture_law = find_law(LawKind::STRESS_MODEL, name);
+    if (!m.fracture_law || !m.fracture_law->make_stress_model) {
+      std::string names;
+      for (const auto &e : laws())
+        if (e.make_stress_model) names += (names.empty() ? "" : ", ") + e.name;
+      fail("material " + spec.name + ": unknown fracture '" + name + "' (" + names + ")",
+           spec.lines.at("fracture"));
+    }
+    check_keys(spec, m.fracture_law->keys, " (fracture " + name + ")");
+    m.fracture = m.fracture_law->make_stress_model(LawParams(spec, m.fracture_law->keys), m);
+  }
   for (const auto &kv : spec.values) {
     const bool known = key_of(material_keys(), kv.first) || key_of(m.eos_law->keys, kv.first) ||
-        (m.strength_law && key_of(m.strength_law->keys, kv.first));
+        (m.strength_law && key_of(m.strength_law->keys, kv.first)) ||
+        (m.fracture_law && key_of(m.fracture_law->keys, kv.first));
     if (!known)
       fail("material " + spec.name + ": unknown key '" + kv.first + "' for eos " + eos +
-               (m.strength_law ? " and strength " + m.strength_law->name : std::string()),
+               (m.strength_law ? " and strength " + m.strength_law->name : std::string()) +
+               (m.fracture_law ? " and fracture " + m.fracture_law->name : std::string()),
            spec.lines.at(kv.first));
   }
   return m;
@@ -296,7 +313,10 @@ std::string material_key_table()
   };
   for (const auto &k : material_keys()) row(k, "all");
   for (const auto &e : laws()) {
-    const char *kind = e.kind == LawKind::EOS ? "eos " : e.kind == LawKind::STRENGTH ? "strength " : "";
+    const char *kind = e.kind == LawKind::EOS ? "eos "
+        : e.kind == LawKind::STRENGTH         ? "strength "
+        : e.make_stress_model                 ? "fracture "
+                                              : "";
     for (const auto &k : e.keys) row(k, kind + e.name);
   }
   return t;
@@ -305,7 +325,8 @@ std::string material_key_table()
 int max_history_width()
 {
   std::size_t w = 0;
-  for (const auto &e : laws()) w = std::max(w, e.history.size());
+  for (const auto &e : laws())
+    if (e.kind == LawKind::EOS) w = std::max(w, e.history.size());
   return static_cast<int>(w);
 }
 

@@ -44,8 +44,10 @@ struct Material {
   double av_beta = 0.0;
   std::shared_ptr<const Eos> eos;
   std::shared_ptr<const Strength> strength;    // nullptr: no yield limit
+  std::shared_ptr<const StressModel> fracture;    // the stress model it chooses; nullptr: none
   const LawEntry *eos_law = nullptr;           // the registry's entries of its laws
   const LawEntry *strength_law = nullptr;      // (nullptr: the EOS's own, or none)
+  const LawEntry *fracture_law = nullptr;
   // the ledger tally (an index of ledger_processes()) of each of the EOS's processes
   std::vector<int> eos_tally;
 
@@ -62,7 +64,7 @@ struct Material {
   {
     return strength ? strength->yield_stress(rho, p, damage) : -1.0;
   }
-  // width of the EOS's per-atom history
+  // width of the EOS's per-atom history (a stress model's is its own)
   int history_width() const { return eos_law ? static_cast<int>(eos_law->history.size()) : 0; }
   // shear energy per unit mass S:S/(4 mu rho) (SS = S:S)
   double specific_shear_energy(double rho, double SS) const
@@ -73,17 +75,20 @@ struct Material {
 };
 
 // The stored elastic energy of a particle of mass m at density rho with EOS
-// history `state` and deviatoric stress S (six values): compression m u(rho)
-// and shear m S:S/(4 mu rho).  The one definition of the package: fix ssph's
-// global vector and compute ssph/atom energy, ebulk, eshear.
+// history `state`, deviatoric stress S (six values), pressure p and damage D:
+// compression m u(rho) and shear m S:S/(4 mu rho), the shear and the tension
+// (p < 0) times 1 - D (physics/stress_model.h).  The one definition of the
+// package: fix ssph's global vector and compute ssph/atom energy, ebulk, eshear.
 struct ElasticEnergy {
   double bulk, shear;
 };
 inline ElasticEnergy elastic_energy(const Material &mat, double m, double rho, const double *state,
-                                    const double *S)
+                                    const double *S, double p = 0.0, double damage = 0.0)
 {
-  return {m * mat.eos->specific_energy(rho, state),
-          m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S))};
+  const double u = m * mat.eos->specific_energy(rho, state);
+  const double es = m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S));
+  if (damage == 0.0) return {u, es};
+  return {p < 0.0 ? (1.0 - damage) * u : u, (1.0 - damage) * es};
 }
 
 class MaterialError : public std::runtime_error {

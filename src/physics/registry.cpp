@@ -12,6 +12,7 @@
 #include "laws/murnaghan.h"
 #include "laws/sirono.h"
 #include "laws/vonmises.h"
+#include "laws/weibull.h"
 
 namespace ssph {
 
@@ -25,6 +26,7 @@ const std::vector<LawEntry> &laws()
       vonmises_law(),
       collins_law(),
       geretshauser_law(),
+      weibull_law(),
   };
   return all;
 }

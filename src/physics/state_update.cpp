@@ -6,6 +6,7 @@
 #include "hooke.h"
 #include "voigt.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssph {
@@ -96,20 +97,25 @@ namespace {
 
   // the equation of state at rho' = r (it may move the history, e.g. rho0' of a
   // porous law) and the irreversible work of the step, of the process it went through
+  // (u_old and u_new: the specific energies of the step's ends, where it dissipates)
   void eos_step(const Material &mat, double dt, const AtomStep &in, double r, AtomUpdate &out, double &p,
-                double &c)
+                double &c, double &u_old, double &u_new)
   {
     const Eos &eos = *mat.eos;
     const bool dissipates = dt > 0.0 && eos.dissipative();
-    const double u_old = dissipates ? eos.specific_energy(in.rho, in.eos) : 0.0;
+    u_old = dissipates ? eos.specific_energy(in.rho, in.eos) : 0.0;
     eos.evaluate(r, in.eos, p, c);
     if (dissipates) {
       out.eos_process = eos.process(in.eos);
-      if (out.eos_process != Eos::NONE)
-        out.work_eos = in.mass *
-            irreversible_work(in.rho, in.pressure, u_old, r, p, eos.specific_energy(r, in.eos));
+      if (out.eos_process != Eos::NONE) {
+        u_new = eos.specific_energy(r, in.eos);
+        out.work_eos = in.mass * irreversible_work(in.rho, in.pressure, u_old, r, p, u_new);
+      }
     }
   }
+
+  // the pressure the forces feel at damage D, and the stored energy's share of u
+  inline double damaged_pressure(double p, double D) { return p < 0.0 ? (1.0 - D) * p : p; }
 
   // the velocity gradient L of the deviatoric rates from the midpoint's G:
   // rates corrects it all or nothing (the paper), consistent and angular (and
@@ -140,9 +146,13 @@ namespace {
   // stress-rate work of the step: the change of the stored shear energy and
   // the chain's work, less the stress power of the trapezoid stress
   // (fix_ssph.h).  Returns the new S (at dt = 0 the state's, with its rate).
-  Eigen::Matrix3d stress_step(const Material &mat, double dt, const AtomStep &in, const Eigen::Matrix3d &L,
-                              const Eigen::Matrix3d &D, double r, double r_mid, double mu, double &p,
-                              AtomUpdate &out)
+  // With damage (D_old at the step's start, out.damage at its end) the stored
+  // shear energy is (1 - D) e_s, the stress power that of (1 - D) S, and the
+  // chain's work less what damage released from the tension energy (which the
+  // pressure forces' work balances, not the stress-rate law).
+  Eigen::Matrix3d stress_step(const Material &mat, int dim, double dt, const AtomStep &in, const Eigen::Matrix3d &L,
+                              const Eigen::Matrix3d &D, double r, double r_mid, double mu, double D_old,
+                              double &p, double &released_bulk, AtomUpdate &out)
   {
     const Eigen::Matrix3d Sold = sym_from6(in.S);
     Eigen::Matrix3d Snew, dS;
@@ -150,19 +160,23 @@ namespace {
       sym_to6(jaumann_stress_update(L, Sold, mu, dt), out.S);
       double work_chain = 0.0;
       if (in.chain_length > 0) {
-        StressPoint at{r, p, mu, in.mass, out.S, in.S, &mat};
+        StressPoint at{r, p, mu, in.mass, out.S, in.S, &mat, in.rho, in.pressure, in.eos, dt, in.id, dim,
+                       in.population, D_old, 0.0};
         for (int k = 0; k < in.chain_length; k++) {
           out.work_stage[k] = in.chain[k].model->apply(at, in.chain[k].state);
           work_chain += out.work_stage[k];
         }
         p = at.p;
+        out.damage = at.damage;
+        released_bulk = at.released_bulk;
       }
       Snew = sym_from6(out.S);
-      const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() / r_mid;
+      const double a = 1.0 - D_old, b = 1.0 - out.damage;
+      const double power = 0.5 * (a * Sold + b * Snew).cwiseProduct(D).sum() / r_mid;
       out.work_stress_rate = in.mass *
-              (mat.specific_shear_energy(r, Snew.squaredNorm()) -
-               mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
-          work_chain;
+              (b * mat.specific_shear_energy(r, Snew.squaredNorm()) -
+               a * mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
+          (work_chain - released_bulk);
       dS = (Snew - Sold) / dt;
     } else {
       Snew = Sold;
@@ -183,6 +197,7 @@ namespace {
   // stress power of a step agree to third order in dt (the operator of the
   // midpoint in the force of x(n+1) would lag it by half a step: first order);
   // angular's operator is also torque-free
+  // (Snew and pI: the stress the forces feel, damaged)
   template <Correction C>
   void force_stress(const Scheme &scheme, int dim, const AtomStep &in, const Eigen::Matrix3d &Snew,
                     const Eigen::Matrix3d &pI, double r, bool consistent_force, AtomUpdate &out)
@@ -224,8 +239,14 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const Eigen::Matrix3d Gm = Eigen::Map<const RowMajor3>(in.sums + Plan::G) / r_mid;
   const double div = Gm.trace();
 
-  double p, c;
-  eos_step(mat, dt, in, r, out, p, c);
+  double p, c, u_old = 0.0, u_new = 0.0;
+  eos_step(mat, dt, in, r, out, p, c, u_old, u_new);
+  const double p_eos = p;
+  // the damage of the step's start (of the chain's states)
+  double D_old = 0.0;
+  for (int k = 0; k < in.chain_length; k++) D_old = std::max(D_old, in.chain[k].model->damage(in.chain[k].state));
+  out.damage = D_old;
+  double released_bulk = 0.0;
   const double cdt = mat.eos->signal_speed(r, in.eos, c);
   const double mu = mat.shear_modulus(r);
 
@@ -236,7 +257,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
   Eigen::Matrix3d Snew = Eigen::Matrix3d::Zero();
   if (strength) {
-    Snew = stress_step(mat, dt, in, L, D, r, r_mid, mu, p, out);
+    Snew = stress_step(mat, dim, dt, in, L, D, r, r_mid, mu, D_old, p, released_bulk, out);
   } else {
     sym_to6(Snew, out.S);
     sym_to6(Snew, out.dS);
@@ -252,11 +273,26 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   // the viscosity keeps the EOS's c (the paper's sqrt(dSigma/drho) while compacting)
   out.cl = std::sqrt(cdt * cdt + 4.0 * mu / (3.0 * r));
 
-  const Eigen::Matrix3d pI = p * Eigen::Matrix3d::Identity();
+  // what the forces feel: the damaged stress; a dissipative EOS's work of a
+  // damaged step is that of the damaged pressure and energy, less the tension
+  // energy damage released (the fracture's)
+  const double Dn = out.damage;
+  if (Dn > 0.0) {
+    Snew *= 1.0 - Dn;
+    if (out.eos_process != Eos::NONE) {
+      const double uo = in.pressure < 0.0 ? (1.0 - D_old) * u_old : u_old;
+      const double un = p_eos < 0.0 ? (1.0 - Dn) * u_new : u_new;
+      out.work_eos = in.mass * irreversible_work(in.rho, damaged_pressure(in.pressure, D_old), uo, r,
+                                                 damaged_pressure(p_eos, Dn), un) -
+          released_bulk;
+    }
+  }
+  const double pf = damaged_pressure(p, Dn);
+  const Eigen::Matrix3d pI = pf * Eigen::Matrix3d::Identity();
   force_stress<C>(scheme, dim, in, Snew, pI, r, consistent_force, out);
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
   const double tr_continuity = C == Correction::WHOLE ? L.trace() : div;
-  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - p * tr_continuity);
+  out.power = in.mass / r * (Snew.cwiseProduct(D).sum() - pf * tr_continuity);
   if (ART) artificial(scheme, plan, dim, Snew - pI, r, in.moments, out);
 }
 

@@ -14,7 +14,10 @@
 //   energy        the stress-rate work: the change of the stored shear energy
 //                 and the plastic work less the stress power of the step
 //   force stress  F = (Q S R - p I)/rho'^2 with (Q, R) of x(n+1) (whole:
-//                 Q (S - p I) R/rho'^2), and the artificial stress R
+//                 Q (S - p I) R/rho'^2), and the artificial stress R; with
+//                 damage D of the chain, (1 - D) S and p_D for S and p
+//                 (physics/stress_model.h), in the stress power and the
+//                 energies as well
 // G and B carry the weight 1/rho_i (weights m_j/rho_i instead of the paper's
 // m_j/rho_j, the same to first order), of the midpoint density (rho + rho')/2
 // in the rates and of rho' in the force's moment matrix: the continuity
@@ -41,6 +44,8 @@ struct AtomStep {
   double *eos;                 // history of the EOS: updated in place
   const StressStage *chain;    // the stress models acting on the atom, in order
   int chain_length;            // (0: elastic)
+  long long id;                // the atom's ID, and the atoms of its material (for its flaws)
+  double population;
 };
 
 // what the update gives; invalid names the first non-finite (or non-positive
@@ -54,6 +59,7 @@ struct AtomUpdate {
   int eos_process;     // that process (an index of its law's processes), Eos::NONE: none
   double work_stress_rate;
   double work_stage[max_stress_stages];    // work of each stage of the chain's process
+  double damage;    // D of the chain after the step (0: none)
   const char *invalid;
   double invalid_value;
 };

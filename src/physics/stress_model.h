@@ -5,6 +5,13 @@
 // keeps its per-atom state (its law entry's history) and returns the work of
 // its process (its entry's one process: a tally of the ledger and a per-atom
 // work).  A model that changes p accounts the work of that change itself.
+// Damage D scales what the forces feel, not the stored state: S and p stay
+// those of the intact matter, the force stress is (1 - D) S - p_D I with
+// p_D = (1 - D) p in tension (p < 0), p in compression, and the stored
+// energy is (1 - D) times that of the deviator and of the tension.  A model
+// that raises D returns the energy that releases as its work, and names the
+// part released from the bulk (tension) energy: the stress-rate tally takes
+// only the shear part (physics/state_update.h).
 #pragma once
 
 #include "material.h"
@@ -20,6 +27,14 @@ struct StressPoint {
   double *S;              // trial deviatoric stress (xx yy zz xy xz yz), changed in place
   const double *S_old;    // deviatoric stress at the start of the step
   const Material *mat;
+  double rho_old, p_old;  // density and pressure at the start of the step
+  const double *eos;      // the EOS history after the step
+  double dt;
+  long long id;           // the atom's ID
+  int dim;
+  double population;      // atoms of the material in the scene
+  double damage;          // D: at the step's start, as the models before left it
+  double released_bulk;   // of the models' work: what damage released from the tension energy
 };
 
 class StressModel {
@@ -30,6 +45,8 @@ class StressModel {
   // applies the model; `state` is the atom's row of its history; returns the
   // work of its process over the step (energy, >= 0 for a dissipative step)
   virtual double apply(StressPoint &at, double *state) const = 0;
+  // the damage D its state holds (0: the model does not damage)
+  virtual double damage(const double * /*state*/) const { return 0.0; }
 };
 
 // one model of an atom's chain and the atom's row of its state

@@ -38,6 +38,9 @@ const Scene scenes[] = {
     // the artificial stress, whose work fix ssph tallies (heat, element 1; work, 2)
     {"dissipative", "elastic.ssph", "ice_elastic", 0.15, 5.0, 4e-4, 0.2, "",
      "viscosity standard artificial_stress 0.3 4 0.106"},
+    // the elastic scene with tensile fracture (fracture weibull): the spheres
+    // crack where they part, the tally of the released energy (fracture) closes the budget
+    {"fracture", "elastic.ssph", "ice_brittle", 0.15, 5.0, 4e-4, 0.2, ""},
 };
 
 // fix ssph's conserved total E(t) - E(0) over the impact energy, sampled every
@@ -121,7 +124,7 @@ TEST(EnergyOrderFluid, SecondOrderInTheStep)
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
-                         ::testing::Combine(::testing::Values(0, 1, 2, 4),
+                         ::testing::Combine(::testing::Values(0, 1, 2, 4, 5),
                                             ::testing::Values("off", "consistent", "angular")),
                          [](const ::testing::TestParamInfo<EnergyOrder::ParamType> &p) {
                            return std::string(scenes[std::get<0>(p.param)].name) + "_" + std::get<1>(p.param);

@@ -402,3 +402,53 @@ TEST(StateUpdate, ForceWorkEqualsStressPowerOverAStep)
     }
   }
 }
+
+// Damage scales what the forces feel (physics/stress_model.h): a model that
+// holds D = 0.3 gives the force stress ((1 - D) S - p_D I)/rho^2 with p_D =
+// (1 - D) p in tension and p in compression, at the set-up (dt = 0) and over
+// a step; the stored S stays the intact one; the stress power and the
+// stress-rate tally of a step at constant D are (1 - D) times the intact ones
+// (the stored shear energy (1 - D) e_s and the power of (1 - D) S).  To
+// round-off (1e-12 relative); without the scaling the force is 43 % off.
+TEST(StateUpdate, DamageScalesTheForceStressAndItsEnergy)
+{
+  struct HeldDamage : StressModel {
+    bool acts_on(const Material &) const override { return true; }
+    double damage(const double *state) const override { return state[0]; }
+    double apply(StressPoint &at, double *state) const override
+    {
+      at.damage = std::max(at.damage, state[0]);
+      return 0.0;
+    }
+  } held;
+  const Material mat = solid();
+  Scheme sc;
+  sc.correction = Correction::OFF;
+  Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+  L(0, 1) = L(1, 0) = 40.0;
+  L(0, 0) = 5.0;
+  const double S0[6] = {1e6, -4e5, -6e5, 2e6, 0.0, -3e5};
+  for (double rho : {999.0, 1001.0}) {    // tension, compression
+    for (double dt : {0.0, 1e-6}) {
+      double intact_row = 0.0, damaged_row = 0.3;
+      const auto u0 = step(sc, mat, Sums(rho, L), rho, S0, dt, &held, &intact_row);
+      const auto u = step(sc, mat, Sums(rho, L), rho, S0, dt, &held, &damaged_row);
+      EXPECT_EQ(u.damage, 0.3);
+      const double r = u.rho, p = u.p, pD = p < 0.0 ? 0.7 * p : p;
+      EXPECT_EQ(u.p, u0.p);
+      for (int k = 0; k < 6; k++) EXPECT_EQ(u.S[k], u0.S[k]);    // the stored stress: intact
+      const Eigen::Matrix3d want = (0.7 * sym_from6(u.S) - pD * Eigen::Matrix3d::Identity()) / (r * r);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> F(u.F);
+      EXPECT_LT((F - want).norm(), 1e-12 * want.norm()) << "rho " << rho << " dt " << dt;
+      // (the rates of the sums rho L at the midpoint density)
+      const Eigen::Matrix3d Dm = rho / (0.5 * (rho + r)) * 0.5 * (L + L.transpose());
+      const double div = Dm.trace();
+      const double power = 2.0 / r * (0.7 * sym_from6(u.S).cwiseProduct(Dm).sum() - pD * div);
+      EXPECT_NEAR(u.power, power, 1e-12 * std::fabs(power));
+      if (dt > 0.0) {
+        EXPECT_NEAR(u.work_stress_rate, 0.7 * u0.work_stress_rate, 1e-9 * std::fabs(u0.work_stress_rate));
+        EXPECT_GT(std::fabs(u0.work_stress_rate), 0.0);
+      }
+    }
+  }
+}

@@ -15,15 +15,22 @@ class VonMisesModel final : public StressModel {
  public:
   explicit VonMisesModel(VonMisesForm form) : form_(form) {}
   bool acts_on(const Material &mat) const override { return mat.yields(); }
-  // state[0]: the factor f of the last return (1: elastic)
+  // state[0]: the factor f of the last return (1: elastic).  With damage D the
+  // forces feel (1 - D) S: the limit is on it, the intact S's at Y/(1 - D),
+  // and the work is (1 - D) that of the intact return (physics/stress_model.h)
   double apply(StressPoint &at, double *state) const override
   {
-    const auto ret = von_mises_return(form_, at.S_old, at.S, at.mat->yield_stress(at.rho, at.p),
-                                      at.mu, at.rho);
+    const double intact = 1.0 - at.damage;
+    if (!(intact > 0.0)) {    // (failed matter carries no deviator)
+      state[0] = 1.0;
+      return 0.0;
+    }
+    const auto ret = von_mises_return(form_, at.S_old, at.S,
+                                      at.mat->yield_stress(at.rho, at.p, at.damage) / intact, at.mu, at.rho);
     state[0] = ret.factor;
     if (ret.factor >= 1.0) return 0.0;
     for (int k = 0; k < 6; k++) at.S[k] *= ret.factor;
-    return at.mass * ret.work;
+    return intact * at.mass * ret.work;
   }
 
  private:
