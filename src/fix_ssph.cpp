@@ -189,7 +189,8 @@ std::string FixSSPH::scene_laws() const
   std::string s;
   for (const auto &mat : model()->materials)
     s += (s.empty() ? "" : "; ") + mat.name + ": eos " + mat.eos_law->name +
-        (mat.strength_law ? ", strength " + mat.strength_law->name : std::string());
+        (mat.strength_law ? ", strength " + mat.strength_law->name : std::string()) +
+        (mat.fracture_law ? ", fracture " + mat.fracture_law->name : std::string());
   for (const auto &f : faces_of_laws) s += "; " + f;
   return s;
 }
@@ -263,13 +264,23 @@ void FixSSPH::choose_state()
       for (const auto &mat : m.materials) on = on || mat.fracture_law == &e;
       peratom.use("ssph:" + e.name, on, memory);
     }
-  // the atoms of each material, over the ranks
-  std::vector<double> mine(m.materials.size(), 0.0);
-  population_of.assign(m.materials.size(), 0.0);
-  for (int i = 0; i < atom->nlocal; i++)
-    if (m.type2mat[atom->type[i]] >= 0) mine[m.type2mat[atom->type[i]]] += 1.0;
-  if (!mine.empty())
-    MPI_Allreduce(mine.data(), population_of.data(), mine.size(), MPI_DOUBLE, MPI_SUM, world);
+  // the atoms of each material and their volume m/rho0, over the ranks
+  const std::size_t nm = m.materials.size();
+  std::vector<double> mine(2 * nm, 0.0), all(2 * nm, 0.0);
+  bool fractures = false;
+  for (const auto &mat : m.materials) fractures = fractures || mat.fracture;
+  if (fractures && !atom->tag_enable)
+    error->all(FLERR, Error::NOLASTLINE,
+               "Fix ssph: fracture draws each atom's flaws from its ID: the atoms need IDs (atom_modify id yes)");
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int k = m.type2mat[atom->type[i]];
+    if (k < 0) continue;
+    mine[k] += 1.0;
+    mine[nm + k] += (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]) / m.materials[k].rho0;
+  }
+  if (nm > 0) MPI_Allreduce(mine.data(), all.data(), 2 * nm, MPI_DOUBLE, MPI_SUM, world);
+  population_of.assign(all.begin(), all.begin() + nm);
+  volume_of.assign(all.begin() + nm, all.end());
   for (std::size_t k = 0; k < ledger.size(); k++)
     peratom.use("ssph:w_" + ledger[k].name, tallied[k], memory);
   // the history: the owned atoms of a law wider than the columns kept start at its initial history
@@ -371,9 +382,14 @@ void FixSSPH::change_stiffness(double to)
           "porous material {} was made with (not supported: a porous state cannot be made "
           "stiffer)",
           std::sqrt(to), std::sqrt(stiffness), mat.name);
+  const SSPHModel &m = *model();
   for (int i = 0; i < atom->nlocal; i++) {
     for (int k = 0; k < 6; k++) S[i][k] *= ratio;
     saved[i] = 0;
+    const int mat = m.type2mat[atom->type[i]];
+    if (mat >= 0 && mat < static_cast<int>(stages_of.size()))
+      for (const auto &st : stages_of[mat])
+        if (st.state >= 0 && model_state[st.state]) st.model->scale_moduli(model_state[st.state][i], ratio);
   }
   stiffness = to;
   double e[3];
@@ -579,6 +595,7 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     in.chain_length = length;
     in.id = atom->tag[i];
     in.population = population_of[m.type2mat[type[i]]];
+    in.material_volume = volume_of[m.type2mat[type[i]]];
     ssph::AtomUpdate u;
     m.update(m.scheme, m.plan, m.dim, dt, in, u);
     if (u.invalid) {    // (the run stops at this step: nothing of it is kept)

@@ -196,7 +196,7 @@ class FixSSPH : public Fix {
     int groupbit, state, tally;
   };
   std::vector<std::vector<Stage>> stages_of;
-  std::vector<double> population_of;    // atoms of each material (the flaws' count)
+  std::vector<double> population_of, volume_of;    // atoms of each material and their volume (the flaws)
   // the damage D of owned atom i (its chain's; 0 without damage)
   double damage_of(int i) const;
   std::vector<std::pair<class Fix *, SSPHStressFace *>> faces;

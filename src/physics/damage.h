@@ -59,11 +59,13 @@ inline double damage_step(const FlawSet &f, double eps_old, double eps, double r
                         s.root + (until - done) * dt * s.active * rate);
     done = until;
   };
-  // the flaws the strain passes, k V eps^m > Lambda_j, each where in the step it does
-  const double lambda = eps > 0.0 ? f.kV * std::pow(eps, f.m) : 0.0;
+  // the flaws the strain passes, k V eps^m > Lambda_j, each where in the step it
+  // does (a strain the step starts above: at its start)
+  const double top = std::max(eps_old, eps);
+  const double lambda = top > 0.0 ? f.kV * std::pow(top, f.m) : 0.0;
   while (s.active < f.count && lambda > s.lambda_next) {
     const double threshold = std::pow(s.lambda_next / f.kV, 1.0 / f.m);
-    const double when = eps > eps_old ? (threshold - eps_old) / (eps - eps_old) : 1.0;
+    const double when = eps_old >= threshold ? done : (threshold - eps_old) / (eps - eps_old);
     grow(std::min(1.0, std::max(done, when)));
     s.active++;
     s.lambda_next += flaw_exponential(f.seed, f.id, s.active + 1);

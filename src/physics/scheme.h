@@ -65,6 +65,7 @@ struct Plan {
   bool artificial = false;     // artificial stress on
   bool art_moments = false;    // the artificial stress's own moment matrix Ba (angular)
   bool viscosity = true;       // the force pass reads the neighbours' rho and cs
+  bool damage = false;         // a material of the scene has a fracture model (its state update scales by 1 - D)
   int force_components = 9;    // force stress per atom: 1 (p I), 6 (symmetric), 9
 
   // values per row of the moments (0: none); of the sums, those the pass sums

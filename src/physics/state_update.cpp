@@ -150,6 +150,7 @@ namespace {
   // shear energy is (1 - D) e_s, the stress power that of (1 - D) S, and the
   // chain's work less what damage released from the tension energy (which the
   // pressure forces' work balances, not the stress-rate law).
+  template <bool DMG>
   Eigen::Matrix3d stress_step(const Material &mat, int dim, double dt, const AtomStep &in, const Eigen::Matrix3d &L,
                               const Eigen::Matrix3d &D, double r, double r_mid, double mu, double D_old,
                               double &p, double &released_bulk, AtomUpdate &out)
@@ -161,22 +162,32 @@ namespace {
       double work_chain = 0.0;
       if (in.chain_length > 0) {
         StressPoint at{r, p, mu, in.mass, out.S, in.S, &mat, in.rho, in.pressure, in.eos, dt, in.id, dim,
-                       in.population, D_old, 0.0};
+                       in.population, in.material_volume, D_old, 0.0};
         for (int k = 0; k < in.chain_length; k++) {
           out.work_stage[k] = in.chain[k].model->apply(at, in.chain[k].state);
           work_chain += out.work_stage[k];
         }
         p = at.p;
-        out.damage = at.damage;
-        released_bulk = at.released_bulk;
+        if (DMG) {
+          out.damage = at.damage;
+          released_bulk = at.released_bulk;
+        }
       }
       Snew = sym_from6(out.S);
-      const double a = 1.0 - D_old, b = 1.0 - out.damage;
-      const double power = 0.5 * (a * Sold + b * Snew).cwiseProduct(D).sum() / r_mid;
-      out.work_stress_rate = in.mass *
-              (b * mat.specific_shear_energy(r, Snew.squaredNorm()) -
-               a * mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
-          (work_chain - released_bulk);
+      if (DMG) {
+        const double a = 1.0 - D_old, b = 1.0 - out.damage;
+        const double power = 0.5 * (a * Sold + b * Snew).cwiseProduct(D).sum() / r_mid;
+        out.work_stress_rate = in.mass *
+                (b * mat.specific_shear_energy(r, Snew.squaredNorm()) -
+                 a * mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
+            (work_chain - released_bulk);
+      } else {
+        const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() / r_mid;
+        out.work_stress_rate = in.mass *
+                (mat.specific_shear_energy(r, Snew.squaredNorm()) -
+                 mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
+            work_chain;
+      }
       dS = (Snew - Sold) / dt;
     } else {
       Snew = Sold;
@@ -217,7 +228,7 @@ namespace {
 
 // the update compiled for the scheme's correction and artificial stress (update_for):
 // continuity, equation of state, rates, stress step and chain, force stress
-template <Correction C, bool ART>
+template <Correction C, bool ART, bool DMG>
 void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const AtomStep &in,
                AtomUpdate &out)
 {
@@ -242,9 +253,11 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   double p, c, u_old = 0.0, u_new = 0.0;
   eos_step(mat, dt, in, r, out, p, c, u_old, u_new);
   const double p_eos = p;
-  // the damage of the step's start (of the chain's states)
+  // the damage of the step's start (of the chain's states; only a material's
+  // fracture model damages)
   double D_old = 0.0;
-  for (int k = 0; k < in.chain_length; k++) D_old = std::max(D_old, in.chain[k].model->damage(in.chain[k].state));
+  if (DMG && mat.fracture)
+    for (int k = 0; k < in.chain_length; k++) D_old = std::max(D_old, in.chain[k].model->damage(in.chain[k].state));
   out.damage = D_old;
   double released_bulk = 0.0;
   const double cdt = mat.eos->signal_speed(r, in.eos, c);
@@ -257,7 +270,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
   Eigen::Matrix3d Snew = Eigen::Matrix3d::Zero();
   if (strength) {
-    Snew = stress_step(mat, dim, dt, in, L, D, r, r_mid, mu, D_old, p, released_bulk, out);
+    Snew = stress_step<DMG>(mat, dim, dt, in, L, D, r, r_mid, mu, D_old, p, released_bulk, out);
   } else {
     sym_to6(Snew, out.S);
     sym_to6(Snew, out.dS);
@@ -277,7 +290,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   // damaged step is that of the damaged pressure and energy, less the tension
   // energy damage released (the fracture's)
   const double Dn = out.damage;
-  if (Dn > 0.0) {
+  if (DMG && Dn > 0.0) {
     Snew *= 1.0 - Dn;
     if (out.eos_process != Eos::NONE) {
       const double uo = in.pressure < 0.0 ? (1.0 - D_old) * u_old : u_old;
@@ -287,7 +300,7 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
           released_bulk;
     }
   }
-  const double pf = damaged_pressure(p, Dn);
+  const double pf = DMG ? damaged_pressure(p, Dn) : p;
   const Eigen::Matrix3d pI = pf * Eigen::Matrix3d::Identity();
   force_stress<C>(scheme, dim, in, Snew, pI, r, consistent_force, out);
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
@@ -297,22 +310,26 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
 }
 
 namespace {
-template <bool ART> AtomUpdater for_correction(Correction c)
+template <bool ART, bool DMG> AtomUpdater for_correction(Correction c)
 {
   switch (c) {
-    case Correction::OFF: return &update_as<Correction::OFF, ART>;
-    case Correction::RATES: return &update_as<Correction::RATES, ART>;
-    case Correction::CONSISTENT: return &update_as<Correction::CONSISTENT, ART>;
-    case Correction::WHOLE: return &update_as<Correction::WHOLE, ART>;
-    default: return &update_as<Correction::ANGULAR, ART>;
+    case Correction::OFF: return &update_as<Correction::OFF, ART, DMG>;
+    case Correction::RATES: return &update_as<Correction::RATES, ART, DMG>;
+    case Correction::CONSISTENT: return &update_as<Correction::CONSISTENT, ART, DMG>;
+    case Correction::WHOLE: return &update_as<Correction::WHOLE, ART, DMG>;
+    default: return &update_as<Correction::ANGULAR, ART, DMG>;
   }
 }
 }    // namespace
 
+// (a scene without fracture runs the update without its scaling)
 AtomUpdater update_for(const Scheme &scheme, const Plan &plan)
 {
-  return plan.artificial ? for_correction<true>(scheme.correction)
-                         : for_correction<false>(scheme.correction);
+  if (plan.damage)
+    return plan.artificial ? for_correction<true, true>(scheme.correction)
+                           : for_correction<false, true>(scheme.correction);
+  return plan.artificial ? for_correction<true, false>(scheme.correction)
+                         : for_correction<false, false>(scheme.correction);
 }
 
 }    // namespace ssph

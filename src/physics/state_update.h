@@ -44,8 +44,8 @@ struct AtomStep {
   double *eos;                 // history of the EOS: updated in place
   const StressStage *chain;    // the stress models acting on the atom, in order
   int chain_length;            // (0: elastic)
-  long long id;                // the atom's ID, and the atoms of its material (for its flaws)
-  double population;
+  long long id;                // the atom's ID, the atoms of its material and their volume (its flaws)
+  double population, material_volume;
 };
 
 // what the update gives; invalid names the first non-finite (or non-positive

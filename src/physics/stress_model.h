@@ -32,7 +32,8 @@ struct StressPoint {
   double dt;
   long long id;           // the atom's ID
   int dim;
-  double population;      // atoms of the material in the scene
+  double population;      // atoms of the material in the scene, and their volume sum m/rho0
+  double material_volume;
   double damage;          // D: at the step's start, as the models before left it
   double released_bulk;   // of the models' work: what damage released from the tension energy
 };
@@ -45,8 +46,12 @@ class StressModel {
   // applies the model; `state` is the atom's row of its history; returns the
   // work of its process over the step (energy, >= 0 for a dissipative step)
   virtual double apply(StressPoint &at, double *state) const = 0;
-  // the damage D its state holds (0: the model does not damage)
+  // the damage D its state holds (0: the model does not damage; the state
+  // update asks only where the material has a fracture model)
   virtual double damage(const double * /*state*/) const { return 0.0; }
+  // the moduli scaled by `ratio` between runs (pair_style ssph sound_speed):
+  // the energies the state holds scale with them
+  virtual void scale_moduli(double * /*state*/, double /*ratio*/) const {}
 };
 
 // one model of an atom's chain and the atom's row of its state

@@ -81,3 +81,14 @@ TEST(Fracture, OutputsNeedAMaterialWithIt)
   EXPECT_NE(msg.find("damage"), std::string::npos) << msg;
   EXPECT_NE(msg.find("fracture weibull"), std::string::npos) << msg;
 }
+
+// Flaws come from atom IDs: a scene without them stops with an ERROR.
+TEST(Fracture, NeedsAtomIDs)
+{
+  Lmp l;
+  l.cmd("units si\natom_style atomic\natom_modify id no\nlattice fcc 0.15\nregion b block -1 1 -1 1 -1 1 units box\n"
+        "create_box 1 b\ncreate_atoms 1 region b\nmass 1 0.084375\n"
+        "pair_style ssph\npair_coeff * * elastic.ssph ice_brittle h 0.14\nfix state all ssph\n");
+  const auto msg = ssph_test::error_message(l, "run 0 post no");
+  EXPECT_NE(msg.find("the atoms need IDs"), std::string::npos) << msg;
+}

@@ -107,3 +107,17 @@ TEST(Damage, NoActivationWithoutTension)
   EXPECT_EQ(s.active, 1);
   EXPECT_NEAR(s.root, x + 0.02 / t_g, 1e-14);
 }
+
+// A step that starts above a flaw's threshold (a particle pre-stressed when
+// the model first sees it) activates the flaw at the step's start, whether
+// the strain then rises, holds or falls (not at its end, nor never).
+TEST(Damage, AStepStartingAboveAThresholdActivatesAtItsStart)
+{
+  const auto tk = activation_times();
+  for (double end : {tk[0] + 0.02, tk[0] + 0.01, tk[0] - 0.01, -0.1}) {
+    auto s = ssph::damage_start(flaws);
+    ssph::damage_step(flaws, tk[0] + 0.01, end, 1.0 / t_g, 0.02, s);
+    EXPECT_EQ(s.active, 1) << "end " << end;
+    EXPECT_NEAR(s.root, 0.02 / t_g, 1e-14) << "end " << end;
+  }
+}

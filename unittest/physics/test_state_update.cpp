@@ -50,7 +50,8 @@ struct Sums {
 AtomUpdate step(const Scheme &sc, const Material &mat, const Sums &s, double rho, const double *S, double dt,
                 const StressModel *model = nullptr, double *state = nullptr)
 {
-  const Plan plan = make_plan(sc, mat.has_strength());
+  Plan plan = make_plan(sc, mat.has_strength());
+  plan.damage = mat.fracture != nullptr;
   double eos[8] = {0.0, 0.0};
   AtomUpdate u{};
   const StressStage chain[1] = {{model, state}};
@@ -420,8 +421,11 @@ TEST(StateUpdate, DamageScalesTheForceStressAndItsEnergy)
       at.damage = std::max(at.damage, state[0]);
       return 0.0;
     }
-  } held;
-  const Material mat = solid();
+  };
+  const auto model = std::make_shared<HeldDamage>();
+  const HeldDamage &held = *model;
+  Material mat = solid();
+  mat.fracture = model;    // (the material's own model: the one that damages)
   Scheme sc;
   sc.correction = Correction::OFF;
   Eigen::Matrix3d L = Eigen::Matrix3d::Zero();

@@ -93,7 +93,7 @@ TEST(Weibull, OneFlawActivatesAndReleasesTheHeldStateEnergy)
   ASSERT_GT(ut, 0.0);
   for (int step = 0; step < 400; step++) {
     ssph::StressPoint at{rho, p, 3e5, mass, S, step == 0 ? S_old : S, &mat, step == 0 ? 100.0 : rho,
-                         step == 0 ? 0.0 : p, nullptr, dt, 1, 3, N, state[0], 0.0};
+                         step == 0 ? 0.0 : p, nullptr, dt, 1, 3, N, N * V, state[0], 0.0};
     released += model.apply(at, state);
     bulk += at.released_bulk;
     EXPECT_EQ(at.damage, state[0]);

@@ -3,7 +3,8 @@
 // Phys. Commun. 87, 253, after Grady & Kipp 1980, Int. J. Rock Mech. Min.
 // Sci. 17, 147), a stress model a material chooses (key fracture weibull):
 // the flaws n(eps) = k eps^m per unit volume of a particle (physics/flaws.h;
-// about ln N each of the material's N particles, at least one), activated by
+// about ln N each of the material's N particles -- (V N/V_body) ln N of
+// unequal ones -- and at least one), activated by
 // its local tensile strain eps = sigma_1/E -- sigma_1 the largest principal
 // stress of the intact matter, S - p I, and E = 9 K mu/(3 K + mu) -- and the
 // damage D growing as d(D^(1/3))/dt = n_a c_g/R_s (physics/damage.h) with
@@ -38,13 +39,21 @@ class WeibullFracture final : public StressModel {
   }
   bool acts_on(const Material &) const override { return true; }
   double damage(const double *state) const override { return state[DAMAGE]; }
+  void scale_moduli(double *state, double ratio) const override
+  {
+    state[SHEAR] *= ratio;
+    state[TENSION] *= ratio;
+  }
 
   double apply(StressPoint &at, double *state) const override
   {
     const Material &mat = *at.mat;
     const double V = at.mass / rho0_;
     if (state[FLAWS] == 0.0) {    // (a new particle draws its flaws)
-      state[FLAWS] = flaw_count(seed_, at.id, std::log(std::max(1.0, at.population)));
+      // Benz & Asphaug's N ln N thresholds of the body's volume reach a strain
+      // where k V_body eps^m = N ln N: a particle's share, (V N/V_body) ln N
+      const double share = at.material_volume > 0.0 ? V * at.population / at.material_volume : 1.0;
+      state[FLAWS] = flaw_count(seed_, at.id, share * std::log(std::max(1.0, at.population)));
       state[NEXT] = flaw_exponential(seed_, at.id, 1);
       state[SHEAR] = mat.specific_shear_energy(at.rho_old, 2.0 * second_invariant(at.S_old));
       state[TENSION] = at.p_old < 0.0 ? mat.eos->specific_energy(at.rho_old, at.eos) : 0.0;
