@@ -165,3 +165,97 @@ def analyse_porous(d):
     m = (a[:, 6] == 1) & (rho > 105.0)
     dev = (p[m] - sig[m]) / sig[m]
     return dict(rms_dev=float(np.sqrt(np.mean(dev ** 2))), rho_end=float(rho[m][-1]), points=int(m.sum()))
+
+
+# ---- fracture weibull (src/physics/flaws.h, damage.h): the flaws of an atom from its ID and the
+# material's seed, written again here, and the failure stress of a homogeneous bar with them
+_M64 = (1 << 64) - 1
+
+
+def _mix(z):
+    """splitmix64's finaliser (Steele, Lea & Flood 2014), as flaws.h"""
+    z = (z + 0x9E3779B97F4A7C15) & _M64
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & _M64
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & _M64
+    return z ^ (z >> 31)
+
+
+def flaw_exponential(seed, atom_id, j):
+    """the j-th unit exponential of an atom (flaws.h's flaw_exponential)"""
+    h = _mix(seed ^ _mix((atom_id & _M64) ^ _mix(j)))
+    return -np.log1p(-float(h >> 11) * 2.0 ** -53)
+
+
+def atom_flaws(seed, atom_id, kV, m, lambda_max):
+    """the activation strains of an atom's flaws: Lambda_j <= lambda_max, at least one"""
+    lam, eps = 0.0, []
+    while True:
+        lam += flaw_exponential(seed, atom_id, len(eps) + 1)
+        if lam > lambda_max and eps:
+            return np.array(eps)
+        eps.append((lam / kV) ** (1.0 / m))
+
+
+def bar_failure_stress(eps_flaws, E, edot, t_g, samples=20000):
+    """the peak of E eps (1 - <D>) of a homogeneous bar at eps = edot t whose particles have
+    these flaws, D^(1/3) = min over the caps of law B (damage.h): every particle at the same
+    strain, no stress redistribution (doc/fracture.md). Returns (sigma_f, eps at the peak)."""
+    top = max(e[-1] for e in eps_flaws) * 3.0
+    t = np.linspace(0.0, top / edot, samples)
+    D = np.zeros_like(t)
+    for e in eps_flaws:
+        tk, n = np.sort(e) / edot, len(e)
+        Ysum = (np.maximum(0.0, t[None, :] - tk[:, None]) / t_g).sum(axis=0)
+        K = np.searchsorted(tk, t, side="left")    # flaws active before t
+        x = np.where(K > 0, np.minimum(Ysum, np.cbrt(np.maximum(K, 1) / n)), 0.0)
+        for k in range(1, len(tk)):
+            # after the k-th activation: capped at (k/n)^(1/3), then the growth since t_(k+1)
+            Yk = Ysum - (np.maximum(0.0, tk[k] - tk) / t_g).sum()
+            x = np.where(K > k, np.minimum(x, np.cbrt(k / n) + Yk), x)
+        D += x ** 3
+    D /= len(eps_flaws)
+    s = E * edot * t * (1.0 - D)
+    i = int(np.argmax(s))
+    return float(s[i]), float(edot * t[i])
+
+
+_BASALT = ssph_materials.material("rock.ssph", "basalt")
+
+
+def analyse_rod_fracture(d, name, var):
+    """examples/rod_fracture: the peak of the gauge section's mean axial stress (the failure
+    stress) and its strain, the cracks at the end (lattice planes whose mean damage exceeds 0.9,
+    runs of them counted once) and where they are along the rod, the released energy; and the
+    homogeneous bar with the same particles' flaws (bar_failure_stress), whose flaws are drawn
+    again here from the atom IDs and checked against the run's (nflaws)"""
+    q = np.loadtxt(os.path.join(d, name + ".ss.dat"))
+    i = int(np.argmax(q[:, 2]))
+    out = dict(sigma_f=float(q[i, 2]), eps_f=float(q[i, 1]), D_rod=float(q[-1, 4]), fracture=float(q[-1, 5]))
+    with open(os.path.join(d, name + ".final.dump")) as f:
+        lines = f.read().splitlines()
+    start = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
+    a = np.array([[float(v) for v in line.split()] for line in lines[start:]])
+    ids, x, D, nflaws = a[:, 0].astype(int), a[:, 1], a[:, 4], a[:, 5]
+    n = int(var["n"])
+    dx = 0.004 / n
+    planes = np.floor((x - x.min()) / dx + 0.5).astype(int)
+    mean_D = np.array([D[planes == k].mean() for k in range(planes.max() + 1) if np.any(planes == k)])
+    cracked = mean_D > 0.9
+    starts = np.flatnonzero(cracked & ~np.r_[False, cracked[:-1]])
+    out["cracks"] = int(len(starts))
+    out["crack_at"] = [round(float(s) / len(mean_D), 3) for s in starts]
+    # the homogeneous bar of the gauge section's particles (the middle 60 %)
+    k, m, seed = _BASALT["weibull_k"], _BASALT["weibull_m"], int(_BASALT["flaw_seed"])
+    E = 9 * _BASALT["bulk_modulus"] * _BASALT["shear_modulus"] / (3 * _BASALT["bulk_modulus"] + _BASALT["shear_modulus"])
+    c_l = np.sqrt((_BASALT["bulk_modulus"] + 4 * _BASALT["shear_modulus"] / 3) / _BASALT["density"])
+    lam = np.log(len(ids))
+    flaws = {int(j): atom_flaws(seed, int(j), k * dx ** 3, m, lam) for j in ids}
+    out["flaw_counts_differ"] = int(sum(len(flaws[int(j)]) != int(c) for j, c in zip(ids, nflaws)))
+    xs = np.sort(x)
+    lo, hi = xs[0] + 0.2 * (xs[-1] - xs[0]), xs[0] + 0.8 * (xs[-1] - xs[0])
+    gauge = [flaws[int(j)] for j, xj in zip(ids, x) if lo <= xj <= hi]
+    edot = 2 * var["vpull"] / 0.04
+    out["edot"] = edot
+    out["sigma_hom"], out["eps_hom"] = bar_failure_stress(gauge, E, edot, dx / (0.4 * c_l))
+    out["ratio"] = out["sigma_f"] / out["sigma_hom"]
+    return out

@@ -88,6 +88,12 @@ ISOLATE = [("A_b0.8", "novm", dict(vonmises="off"), "no von Mises (the plastic s
            ("B_ice_60000_60000", "novm", dict(vonmises="off"), "no von Mises (the plastic shear)")]
 ISOLATE_QUANTITIES = {"A_b0.8": ("Q", "m1", "m2", "ejecta", "mix"), "B_ice_60000_60000": ("restitution", "Q")}
 SERIES["isolate"] = [dict(_SEQUENCE[case], name=f"{sequence_name(case)}_{suffix}", **o) for case, suffix, o, _ in ISOLATE]
+# the oblique impacts with fracture (doc/fracture.md): the sequence runs of b = 0.8 and 1.2 with the
+# paper's ice cracking by fracture weibull, with two flaw sets of the literature (potentials/ice.ssph)
+FRACTURE_FLAWS = (("frac", "ice_fracture", "flaws m = 9.6, k = 1.4e38 m^-3 (Benz & Asphaug 1999)"),
+                  ("frac9.1", "ice_fracture_m9.1", "flaws m = 9.1, k = 1e46 m^-3 (Schäfer et al. 2016)"))
+FRACTURE = [(case, suffix, dict(mat=mat), what) for case in ("A_b0.8", "A_b1.2") for suffix, mat, what in FRACTURE_FLAWS]
+SERIES["fracture"] = [dict(_SEQUENCE[case], name=f"{sequence_name(case)}_{suffix}", **o) for case, suffix, o, _ in FRACTURE]
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
                       for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 
@@ -349,7 +355,7 @@ def q_plot(results, path):
 
 ENERGY = [("kinetic", "kinetic (Q)"), ("bulk", "elastic bulk"), ("shear", "elastic shear"),
           ("plastic", "plastic shear"), ("compaction", "compaction"), ("tensile", "tensile yield"),
-          ("heat", "viscous heat")]
+          ("heat", "viscous heat"), ("fracture", "fracture")]
 
 # the budget's terms the table shows beside those of the plot (they may be negative or missing)
 BUDGET_ONLY = [("softening", "moduli change"), ("stress_rate", "stress-rate law")]
@@ -389,11 +395,14 @@ def energy_plot(picdir, names, path):
     if not runs:
         return False
     fig, axes = _panels(len(runs))
-    index = {"kinetic": 1, "bulk": 9, "shear": 10, "plastic": 11, "heat": 12, "compaction": 13, "tensile": 14}
+    index = {"kinetic": 1, "bulk": 9, "shear": 10, "plastic": 11, "heat": 12, "compaction": 13, "tensile": 14,
+             "fracture": 17}
     for ax, (n, q) in zip(axes.flat, runs):
-        ax.stackplot(q[:, 0], *[q[:, index[k]] for k, _ in ENERGY], labels=[lab for _, lab in ENERGY])
+        # (a run before fracture weibull has no fracture column: 0)
+        part = {k: q[:, i] if i < q.shape[1] else 0.0 * q[:, 0] for k, i in index.items()}
+        ax.stackplot(q[:, 0], *[part[k] for k, _ in ENERGY], labels=[lab for _, lab in ENERGY])
         ax.set_title(n, fontsize=8)
-        ax.set_ylim(0, max(1.05, float(sum(q[-1, index[k]] for k, _ in ENERGY)) * 1.05))
+        ax.set_ylim(0, max(1.05, float(sum(part[k][-1] for k, _ in ENERGY)) * 1.05))
         ax.tick_params(labelsize=6)
     axes.flat[0].legend(fontsize=5, loc="upper right")
     _save_panels(fig, "time after contact [s]", "fraction of the impact energy", path)
@@ -548,7 +557,7 @@ def errorbar_sections(docdir, picdir, rel, res):
                                              for k in ("m1", "m2", "ejecta")) + " |")
     if piece_plot(load, list(STATEMENTS), os.path.join(picdir, "pieces.png")):
         L += ["", f"![cumulative mass distributions of the pieces]({rel}/pieces.png)"]
-    return L + isolation_section(load, docdir)
+    return L + isolation_section(load, docdir) + fracture_section(load)
 
 
 def hertz(K, mu, rho, R, v):
@@ -647,6 +656,44 @@ def isolation_section(load, docdir):
                       "|---|---|---|---|---|"] + late + [x for p in text for x in ("", " ".join(p.split()))])
 
 
+def fracture_section(load):
+    """the oblique impacts with fracture: the sequence runs of b = 0.8 and 1.2 without and with
+    fracture weibull at the three resolutions, each quantity's error bar as in the statements'
+    table, and the wall time against the run without fracture (its cost)"""
+    h = collision_analysis.resolutions()
+    rows = []
+    for case in dict.fromkeys(c for c, *_ in FRACTURE):
+        base = sequence_name(case)
+        runs = [(base, "none (the sequence run)")] + [
+            (f"{base}_{suffix}", what) for c, suffix, _, what in FRACTURE if c == case]
+        for name, what in runs:
+            got = {r: load(r, name) for r in RESOLUTIONS}
+            if not any(got.values()):
+                continue
+            cost = []
+            for r in RESOLUTIONS:
+                b, s = load(r, base), got[r]
+                cost.append(f"{s['wall_seconds'] / b['wall_seconds']:.2f}" if s and b and b.get("wall_seconds")
+                            and s.get("wall_seconds") else "-")
+            for k, key in enumerate(("Q", "m1", "m2", "ejecta")):
+                label, fmt, f = QUANTITY[key]
+                vals = [report_template.FORMATS[fmt](f(got[r])) if got[r] else "-" for r in RESOLUTIONS]
+                bar = error_bar({r: (got[r], None) for r in RESOLUTIONS}, key, h)
+                rows.append(f"| {name if k == 0 else ''} | {what if k == 0 else ''} | {label} | {' | '.join(vals)} | "
+                            f"{_bar_text(bar, fmt)} | {' / '.join(cost) if k == 0 else ''} |")
+    if not rows:
+        return []
+    return ["", "## The oblique impacts with fracture", "",
+            "The sequence runs of b = 0.8 and 1.2 again with the paper's ice cracking in tension "
+            "(`fracture weibull` of pair_style ssph, explicit flaws after Benz & Asphaug 1995; "
+            "`ice_fracture` and `ice_fracture_m9.1` of potentials/ice.ssph, two flaw sets of the literature: "
+            "the sensitivity to m and k), series `fracture` of scripts/campaign.py, at the three resolutions. "
+            "The error bars as in the statements' table (without the speed options' term); the cost is the "
+            "wall time over that of the run without fracture at quick / paper / fine. doc/fracture.md reads them.",
+            "", "| run | fracture | quantity | quick | paper | fine | value ± error bar | cost |",
+            "|---|---|---|---|---|---|---|---|"] + rows
+
+
 def title(names, res):
     """what a report holds, from its series and resolution"""
     if names == ["numerics"]:
@@ -720,7 +767,8 @@ def report(results, res, path, outdir, heading=None):
         L += ["", "## Where the impact energy goes", "",
               "Fractions of the initial kinetic energy at the end (kinetic = Q; elastic bulk on the current "
               "elastic line and shear; deviatoric plastic work of fix ssph/vonmises; compaction and "
-              "tensile-yield work of the Sirono EOS and viscous heat, tallied by fix ssph; the elastic energy a "
+              "tensile-yield work of the Sirono EOS and viscous heat, tallied by fix ssph; the elastic energy "
+              "tensile damage released, fix ssph's element 12, in the runs with fracture; the elastic energy a "
               "change of the moduli took out, `sound_late`; less the energy the stress-rate law stored beyond the "
               "stress power, fix ssph's element 5, in the runs that record it). Their sum is 1 "
               "when the energy budget closes; the last column is its error.", "",

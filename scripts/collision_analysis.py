@@ -49,8 +49,9 @@ CASE_KEYS = ("vimp", "b", "mat", "R1", "R2", "spin1", "spin2", "correction", "vi
 # the parts of the energy budget, the columns of <name>.q.dat from the tenth on (fractions of the
 # impact energy; with Q they sum to 1 when the budget closes): stored elastic energy, the work of
 # fix ssph/vonmises, viscous heat, compaction and tensile-yield work, the elastic energy a change of
-# the moduli took out (sound_late) and less what the stress-rate law stored beyond the stress power
-ENERGY_PARTS = ("bulk", "shear", "plastic", "heat", "compaction", "tensile", "softening", "stress_rate")
+# the moduli took out (sound_late), less what the stress-rate law stored beyond the stress power,
+# and the elastic energy tensile damage released (fracture)
+ENERGY_PARTS = ("bulk", "shear", "plastic", "heat", "compaction", "tensile", "softening", "stress_rate", "fracture")
 
 REMNANT = 0.01
 EJECTA_FRAG = 0.10
@@ -287,7 +288,8 @@ def analyse(prefix, vimp, run=None):
     out["angular_momentum_drift"] = float(np.linalg.norm(L[-1] - L[0]) / Lscale)
     if q.shape[1] >= 15:    # the energy partition at the end, fractions of the impact energy
         e = {"kinetic": float(Q[-1])}
-        # (older runs lack the last columns: softening before sound_late, stress_rate before 2026-12-22)
+        # (older runs lack the last columns: softening before sound_late, stress_rate before 2026-12-22,
+        # fracture before 1.1.0's fracture weibull)
         e.update({n: float(q[-1, 9 + k]) for k, n in enumerate(ENERGY_PARTS) if 9 + k < q.shape[1]})
         e["budget_error"] = sum(e.values()) - 1.0
         out["energy"] = e

@@ -38,6 +38,7 @@ EXAMPLES = {
     "oscillating_plate/in.oscillating_plate": ({}, {"oscillating_plate.png": "plate.*.png"}),
     "oscillating_plate/in.oscillating_plate_smd": ({}, {"oscillating_plate_smd.png": "plate_smd.*.png"}),
     "rod_tension/in.rod_tension": ({}, {"rod_tension.png": "rod.*.png"}),
+    "rod_fracture/in.rod_fracture": ({}, {"rod_fracture.png": "rod_fracture.final.png"}),
     "rod_tension/in.rod_tension_smd": ({}, {}),
     "elastic_waves/in.elastic_waves": ({}, {}),
     "elastic_waves/in.elastic_waves_smd": ({}, {}),

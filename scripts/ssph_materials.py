@@ -34,7 +34,7 @@ def read(path):
 def material(path, name):
     """the numeric keys of one material as floats (the names of its laws, eos and strength, stay text)"""
     m = read(path)[name]
-    return {k: (v if k in ("eos", "strength") else float(v)) for k, v in m.items()}
+    return {k: (v if k in ("eos", "strength", "fracture") else float(v)) for k, v in m.items()}
 
 
 def elastic(m):

@@ -28,7 +28,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lmp_runner  # noqa: E402
 import report_template  # noqa: E402
 from analyses import (C_BAR, C_P, E_AL, PLATE_PERIOD, Y_AL, analyse_body_pair, analyse_plate,  # noqa: E402
-                      analyse_dust, analyse_rings, analyse_rod, analyse_spin, analyse_triaxial, analyse_wave,
+                      analyse_dust, analyse_rings, analyse_rod, analyse_rod_fracture, analyse_spin,
+                      analyse_triaxial, analyse_wave,
                       collins_yield)
 import ssph_materials  # noqa: E402
 
@@ -150,6 +151,13 @@ def cases(quick):
         C[f"dust_{av}_h{hfac:g}_dt{dt:g}"] = ("dust", os.path.join(EX, "dust_compression", "in.dust_compression"),
                                               dict(file=dust, av=av, hfac=hfac, dt=dt),
                                               f"viscosity {av}, h = {hfac:g} dx, dt = {dt:g} s")
+    # the basalt rod pulled apart (fracture weibull) at three strain rates and three resolutions
+    for n in (4, 6, 8):
+        # (faster, the step of 0.3 h/c_l takes the bar past its failure strain in a few steps)
+        for vpull, strain in ((2.0, 0.002), (20.0, 0.003), (60.0, 0.004)):
+            C[f"fracture_n{n}_v{vpull:g}"] = ("fracture", os.path.join(EX, "rod_fracture", "in.rod_fracture"),
+                                              dict(n=n, vpull=vpull, strain=strain),
+                                              f"{n} across, strain rate {2 * vpull / 0.04:g} /s")
     return C
 
 
@@ -513,6 +521,28 @@ def report(results, path, outdir, replot=True):
               "of the dumps); its unloading slopes are those of a ringing block. The paper's ice "
               "(examples/porous_compression: stiffer, faster waves) tracks M/V within 0.3 % with the "
               "switched viscosity (a reading of its committed log).", ""]
+    if R("fracture"):
+        L += ["## A basalt rod pulled apart: tensile fracture", "",
+              "`examples/rod_fracture`: a basalt rod (`potentials/rock.ssph`, fracture weibull with the flaws "
+              "m = 16, k = 1e61 m^-3 of Nakamura et al. 2007), 40 x 4 x 4 mm, pulled by its grips at a "
+              "constant strain rate, at 4, 6 and 8 particles across. The failure stress is the peak of the "
+              "gauge section's mean axial stress as the forces feel it; the homogeneous bar is the same "
+              "gauge particles with their own flaws (drawn again from the atom IDs by scripts/analyses.py, "
+              "the flaw counts checked against the run's) all at the bar's strain, without stress "
+              "redistribution (doc/fracture.md): what the model gives where nothing localises. Cracks: "
+              "lattice planes whose mean damage exceeds 0.9 at the end, a run of them counted once, at "
+              "their position along the rod (0 .. 1).", "",
+              "| case | strain rate [1/s] | failure stress [MPa] | its strain | homogeneous bar [MPa] | "
+              "ratio | flaw counts differing | cracks | where | rod's mean D | released energy [J] |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for n, s in R("fracture"):
+            L.append(f"| {s['label']} | {s['edot']:g} | {s['sigma_f'] / 1e6:.2f} | {s['eps_f']:.2e} | "
+                     f"{s['sigma_hom'] / 1e6:.2f} | {s['ratio']:.3f} | {s['flaw_counts_differ']} | {s['cracks']} | "
+                     f"{', '.join(f'{c:.2f}' for c in s['crack_at'])} | {s['D_rod']:.3f} | {s['fracture']:.3g} |")
+        L += ["", "The rods at the end, coloured by damage (blue 0, white 0.5, red 1):", "",
+              "| case | rod |", "|---|---|"]
+        L += [f"| {s['label']} | ![{n}]({rel}/{n}.png) |" for n, s in R("fracture")]
+        L.append("")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
 
@@ -547,7 +577,7 @@ def keep_example_outputs(results, outdir):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--only", default="rings,plate,rod,waves,spin,washers,spheres,triaxial,dust")
+    ap.add_argument("--only", default="rings,plate,rod,waves,spin,washers,spheres,triaxial,dust,fracture")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--match", help="run only the cases whose name matches this regular expression (the report "
                                     "keeps the other cases of the summary beside it)")
@@ -603,6 +633,8 @@ def main():
             s = analyse_triaxial(d, n, var)
         elif group == "dust":
             s = analyse_dust(d, var)
+        elif group == "fracture":
+            s = analyse_rod_fracture(d, n, var)
         else:
             s = analyse_spin(d, n)
         steps, atoms, secs = loop_stats(d)

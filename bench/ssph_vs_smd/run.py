@@ -50,6 +50,7 @@ VARIANTS = {
     "ssph off": ("ssph", {"corr": "off"}),
     "ssph angular 2 threads": ("ssph", {"corr": "angular", "@threads": 2}),
     "ssph angular 2 ranks": ("ssph", {"corr": "angular", "@np": 2}),
+    "ssph angular fracture": ("ssph", {"corr": "angular", "mat": "ice_fracture"}),
     "smd/ulsph GRADIENT_CORRECTION": ("smd", {"corr": "GRADIENT_CORRECTION"}),
     "smd/ulsph NO_GRADIENT_CORRECTION": ("smd", {"corr": "NO_GRADIENT_CORRECTION"}),
 }
