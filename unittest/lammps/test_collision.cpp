@@ -163,8 +163,8 @@ TEST(Collision, ResumeFromRestart)
     ASSERT_EQ(qa.size(), qb.size());
     for (std::size_t k = 0; k < qa.size(); k++) EXPECT_NEAR(qa[k][0], qb[k][0], 1e-12) << "row " << k;
     const auto &a = qa.back(), &b = qb.back();
-    ASSERT_EQ(a.size(), 17u);
-    ASSERT_EQ(b.size(), 17u);
+    ASSERT_EQ(a.size(), 18u);
+    ASSERT_EQ(b.size(), 18u);
     std::printf("resumed vs straight at t = %.4f: Q %.15g vs %.15g, rho %.15g vs %.15g, compaction %.15g vs %.15g\n",
                 a[0], a[1], b[1], a[8], b[8], a[13], b[13]);
     EXPECT_NEAR(a[0] / b[0], 1.0, 1e-12);
