@@ -574,8 +574,9 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     }
     const double mi = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
     // the atom's chain: the stages of its material whose face's group holds it
+    const int kmat = m.type2mat[type[i]];
     int length = 0;
-    for (const auto &st : stages_of[m.type2mat[type[i]]])
+    for (const auto &st : stages_of[kmat])
       if (mask[i] & st.groupbit) {
         chain[length] = {st.model, st.state >= 0 ? model_state[st.state][i] : nullptr};
         tally_of[length] = st.tally;
@@ -594,8 +595,8 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     in.chain = chain;
     in.chain_length = length;
     in.id = atom->tag[i];
-    in.population = population_of[m.type2mat[type[i]]];
-    in.material_volume = volume_of[m.type2mat[type[i]]];
+    in.population = population_of[kmat];
+    in.material_volume = volume_of[kmat];
     ssph::AtomUpdate u;
     m.update(m.scheme, m.plan, m.dim, dt, in, u);
     if (u.invalid) {    // (the run stops at this step: nothing of it is kept)
@@ -944,7 +945,8 @@ void FixSSPH::state_energies(double *e)
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     if (rho[i] <= 0.0) continue;    // not yet updated
-    const auto stored = ssph::elastic_energy(*mat, m, rho[i], eos ? eos[i] : nullptr, S[i], pressure[i], damage_of(i));
+    const auto stored = ssph::elastic_energy(*mat, m, rho[i], eos ? eos[i] : nullptr, S[i], pressure[i],
+                                             damage_of(i, model_of_run.type2mat[atom->type[i]]));
     local[1] += stored.bulk;
     local[2] += stored.shear;
   }
@@ -1081,7 +1083,7 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
   auto energy = [=](int i) {
     const auto *mat = m->material(at->type[i]);
     return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos ? f->eos[i] : nullptr, f->S[i],
-                                      f->pressure[i], f->damage_of(i))
+                                      f->pressure[i], f->damage_of(i, m->type2mat[at->type[i]]))
                : ssph::ElasticEnergy{0.0, 0.0};
   };
   out.push_back({"vonmises", "Pa", [=](int i) { return std::sqrt(3.0 * ssph::second_invariant(f->S[i])); }, ""});
@@ -1129,10 +1131,8 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
   return out;
 }
 
-double FixSSPH::damage_of(int i) const
+double FixSSPH::damage_of(int i, int k) const
 {
-  const SSPHModel *m = model();
-  const int k = m ? m->type2mat[atom->type[i]] : -1;
   if (k < 0 || k >= static_cast<int>(stages_of.size())) return 0.0;
   double D = 0.0;
   for (const auto &st : stages_of[k])

@@ -197,8 +197,8 @@ class FixSSPH : public Fix {
   };
   std::vector<std::vector<Stage>> stages_of;
   std::vector<double> population_of, volume_of;    // atoms of each material and their volume (the flaws)
-  // the damage D of owned atom i (its chain's; 0 without damage)
-  double damage_of(int i) const;
+  // the damage D of owned atom i of material k of the model (its chain's; 0 without damage)
+  double damage_of(int i, int k) const;
   std::vector<std::pair<class Fix *, SSPHStressFace *>> faces;
   std::vector<std::string> faces_of_laws;    // the faces' laws (the scene's layout)
   bool warned_plastic, warned_skin, warned_rebuild;    // each WARNING once

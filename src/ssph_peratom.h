@@ -20,6 +20,7 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -36,6 +37,11 @@ class SSPHPerAtom {
   // (empty: none) and their unit in units si ("" = dimensionless), or one
   // unit per column
   struct Output {
+    Output() = default;
+    Output(std::vector<std::string> names_, std::string unit_, std::vector<std::string> units_ = {})
+        : names(std::move(names_)), unit(std::move(unit_)), units(std::move(units_))
+    {
+    }
     std::vector<std::string> names;
     std::string unit;
     std::vector<std::string> units;

@@ -82,13 +82,14 @@ struct Material {
 struct ElasticEnergy {
   double bulk, shear;
 };
+// what damage D leaves of the pressure and of the compression energy at pressure p:
+// 1 - D in tension (p < 0), all of it in compression
+inline double tension_share(double p, double damage) { return p < 0.0 ? 1.0 - damage : 1.0; }
 inline ElasticEnergy elastic_energy(const Material &mat, double m, double rho, const double *state,
                                     const double *S, double p = 0.0, double damage = 0.0)
 {
-  const double u = m * mat.eos->specific_energy(rho, state);
-  const double es = m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S));
-  if (damage == 0.0) return {u, es};
-  return {p < 0.0 ? (1.0 - damage) * u : u, (1.0 - damage) * es};
+  return {tension_share(p, damage) * m * mat.eos->specific_energy(rho, state),
+          (1.0 - damage) * m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S))};
 }
 
 class MaterialError : public std::runtime_error {

@@ -114,9 +114,6 @@ namespace {
     }
   }
 
-  // the pressure the forces feel at damage D, and the stored energy's share of u
-  inline double damaged_pressure(double p, double D) { return p < 0.0 ? (1.0 - D) * p : p; }
-
   // the velocity gradient L of the deviatoric rates from the midpoint's G:
   // rates corrects it all or nothing (the paper), consistent and angular (and
   // whole) with their operator (Q, R) of the midpoint configuration
@@ -174,20 +171,13 @@ namespace {
         }
       }
       Snew = sym_from6(out.S);
-      if (DMG) {
-        const double a = 1.0 - D_old, b = 1.0 - out.damage;
-        const double power = 0.5 * (a * Sold + b * Snew).cwiseProduct(D).sum() / r_mid;
-        out.work_stress_rate = in.mass *
-                (b * mat.specific_shear_energy(r, Snew.squaredNorm()) -
-                 a * mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
-            (work_chain - released_bulk);
-      } else {
-        const double power = 0.5 * (Sold + Snew).cwiseProduct(D).sum() / r_mid;
-        out.work_stress_rate = in.mass *
-                (mat.specific_shear_energy(r, Snew.squaredNorm()) -
-                 mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
-            work_chain;
-      }
+      // (without damage the factors are the constant 1: the same bits as the intact formula)
+      const double a = DMG ? 1.0 - D_old : 1.0, b = DMG ? 1.0 - out.damage : 1.0;
+      const double power = 0.5 * (a * Sold + b * Snew).cwiseProduct(D).sum() / r_mid;
+      out.work_stress_rate = in.mass *
+              (b * mat.specific_shear_energy(r, Snew.squaredNorm()) -
+               a * mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
+          (DMG ? work_chain - released_bulk : work_chain);
       dS = (Snew - Sold) / dt;
     } else {
       Snew = Sold;
@@ -293,14 +283,12 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   if (DMG && Dn > 0.0) {
     Snew *= 1.0 - Dn;
     if (out.eos_process != Eos::NONE) {
-      const double uo = in.pressure < 0.0 ? (1.0 - D_old) * u_old : u_old;
-      const double un = p_eos < 0.0 ? (1.0 - Dn) * u_new : u_new;
-      out.work_eos = in.mass * irreversible_work(in.rho, damaged_pressure(in.pressure, D_old), uo, r,
-                                                 damaged_pressure(p_eos, Dn), un) -
+      const double so = tension_share(in.pressure, D_old), sn = tension_share(p_eos, Dn);
+      out.work_eos = in.mass * irreversible_work(in.rho, so * in.pressure, so * u_old, r, sn * p_eos, sn * u_new) -
           released_bulk;
     }
   }
-  const double pf = DMG ? damaged_pressure(p, Dn) : p;
+  const double pf = DMG ? tension_share(p, Dn) * p : p;
   const Eigen::Matrix3d pI = pf * Eigen::Matrix3d::Identity();
   force_stress<C>(scheme, dim, in, Snew, pI, r, consistent_force, out);
   // the stress power of the new state with the rates of the step, V (S:L - p tr G)
