@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 """The energy error of bodies that meet and part, at several fixed steps.
 
-    scripts/energy_order.py [--mode angular] [--scene elastic|porous|porous_benz|plastic|fluid]
+    scripts/energy_order.py [--mode angular] [--scene elastic|porous|porous_benz|plastic|fluid|
+                             tillotson|tillotson_plastic|elastic10]
                             [--viscosity off|standard|switched] [--tend T] [--tout S]
                             [--jitter M] [--out DIR] DT [DT ...]
 
@@ -28,6 +29,9 @@ SCENES = {    # material file, material, lattice constant, speed, yield
     "porous_benz": ("ice.ssph", "ice", 0.2235, 10.0, 1),
     "plastic": ("ice.ssph", "ice_plastic", 0.2235, 10.0, 1),
     "fluid": ("elastic.ssph", "ice_fluid", 0.15, 5.0, 0),
+    "tillotson": ("elastic.ssph", "ice_elastic_tillotson", 0.15, 10.0, 0),
+    "tillotson_plastic": ("elastic.ssph", "ice_plastic_tillotson", 0.15, 10.0, 1),
+    "elastic10": ("elastic.ssph", "ice_elastic", 0.15, 10.0, 0),
 }
 
 

@@ -157,6 +157,27 @@ def thermo(text):
     return blocks
 
 
+def dump_frames(path):
+    """the frames of a text dump (dump custom): a list of (step, time or None, columns, rows as a
+    numpy array); time where the dump has it (dump_modify time yes)"""
+    import numpy as np
+    lines = open(path).read().splitlines()
+    out, k, step, t, n = [], 0, None, None, 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step = int(lines[k + 1])
+        elif lines[k].startswith("ITEM: TIME"):    # (before the step's line)
+            t = float(lines[k + 1])
+        elif lines[k].startswith("ITEM: NUMBER"):
+            n = int(lines[k + 1])
+        elif lines[k].startswith("ITEM: ATOMS"):
+            cols = lines[k].split()[2:]
+            out.append((step, t, cols, np.array([[float(v) for v in ln.split()] for ln in lines[k + 1:k + 1 + n]])))
+            k, t = k + n, None
+        k += 1
+    return out
+
+
 # ---------------------------------------------------------------- the run record
 
 RECORD = "run.json"
@@ -209,6 +230,20 @@ def scene_digest(script):
                 if os.path.exists(inc):
                     files.append(inc)
     return _sha1_files(files + sorted(glob.glob(os.path.join(TOP, "potentials", "*.ssph"))))
+
+
+def example_analysis(script, variables, folder, analysis, dump, result="analysis.json"):
+    """Runs an example's input in folder (made here), then its analysis script on the dump it
+    wrote with --json: (the analysis's results, or None; what the run or the analysis printed)"""
+    os.mkdir(folder)
+    r = run(script, variables, cwd=folder, capture=True)
+    if r.returncode != 0:
+        return None, r.stdout + r.stderr
+    a = subprocess.run([sys.executable, analysis, dump, "--json", result], cwd=folder, capture_output=True, text=True)
+    if a.returncode != 0:
+        return None, a.stdout + a.stderr
+    with open(os.path.join(folder, result)) as f:
+        return json.load(f), a.stdout
 
 
 def run_key(script, variables, np_=1, threads=1, lmp=None, not_in_key=()):

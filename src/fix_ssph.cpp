@@ -70,6 +70,9 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
   peratom.add(rho, "ssph:rho", P::EXCHANGE | P::RESTART, 0.0, {{"rho"}, "kg/m^3"});
   peratom.add(S, 6, "ssph:S", P::EXCHANGE | P::RESTART, 0.0, stress);
   peratom.add(eos, std::max(1, ssph::max_history_width()), "ssph:eos", P::EXCHANGE | P::RESTART);
+  peratom.add(energy, "ssph:e", P::EXCHANGE | P::RESTART, 0.0, {{"eint"}, "J/kg"});
+  peratom.add(heat_due, "ssph:heat_due", P::EXCHANGE | P::RESTART);
+  peratom.add(heat_kept, "ssph:heat_kept", P::EXCHANGE | P::RESTART);
   peratom.add(fsave, 3, "ssph:fsave", P::EXCHANGE | P::RESTART);
   peratom.add(vsave, 3, "ssph:vsave", P::EXCHANGE | P::RESTART);
   peratom.add(fdsave, 6, "ssph:fdsave", P::EXCHANGE | P::RESTART);
@@ -116,6 +119,9 @@ FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
     if (law.kind == ssph::LawKind::STRESS_MODEL && !law.history.empty())
       peratom.use("ssph:" + law.name, false, memory);
   peratom.use("ssph:eos", false, memory);
+  peratom.use("ssph:e", false, memory);
+  peratom.use("ssph:heat_due", false, memory);
+  peratom.use("ssph:heat_kept", false, memory);
 
   FixSSPH::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -316,6 +322,9 @@ void FixSSPH::choose_state()
   volume_of.assign(all.begin() + nm, all.end());
   for (std::size_t k = 0; k < ledger.size(); k++)
     peratom.use("ssph:w_" + ledger[k].name, tallied[k], memory);
+  peratom.use("ssph:e", m.plan.internal_energy, memory);
+  peratom.use("ssph:heat_due", m.plan.internal_energy, memory);
+  peratom.use("ssph:heat_kept", m.plan.internal_energy, memory);
   // the history: the owned atoms of a law wider than the columns kept start at its initial history
   const int kept = peratom.use("ssph:eos", width > 0, memory, width);
   if (kept >= 0 && width > 0)
@@ -416,6 +425,20 @@ void FixSSPH::change_stiffness(double to)
           "stiffer)",
           std::sqrt(to), std::sqrt(stiffness), mat.name);
   const SSPHModel &m = *model();
+  // (a state of the internal energy that holds work: what the old moduli did is in e)
+  int worked = 0, any = 0;
+  for (int i = 0; energy && i < atom->nlocal; i++) {
+    const ssph::Material *mat = m.material(atom->type[i]);
+    if (mat && mat->eos->internal_energy() && (energy[i] != 0.0 || heat_due[i] != 0.0)) worked = 1;
+  }
+  MPI_Allreduce(&worked, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    for (const auto &mat : m.materials)
+      if (mat.eos->internal_energy())
+        error->all(FLERR, Error::NOLASTLINE,
+                   "Fix ssph: pair style ssph sound_speed {:.6g} differs from the {:.6g} the state of material {} "
+                   "was made with (not supported: its internal energy holds the work of the moduli it had)",
+                   std::sqrt(to), std::sqrt(stiffness), mat.name);
   for (int i = 0; i < atom->nlocal; i++) {
     for (int k = 0; k < 6; k++) S[i][k] *= ratio;
     saved[i] = 0;
@@ -550,6 +573,7 @@ void FixSSPH::step(double dt)
     if (rho[i] <= 0.0 && mat) {
       rho[i] = mat->rho0;
       if (eos) mat->eos->init_state(eos[i]);
+      if (energy) energy[i] = heat_due[i] = heat_kept[i] = 0.0;
     }
   }
   gradient->compute_peratom();
@@ -687,6 +711,11 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
     in.id = atom->tag[i];
     in.population = population_of[kmat];
     in.material_volume = volume_of[kmat];
+    const bool energetic = energy && mat->eos->internal_energy();
+    if (energetic) {
+      in.energy = energy[i];
+      in.heat = dt > 0.0 ? heat_due[i] : 0.0;
+    }
     ssph::AtomUpdate u;
     m.update(m.scheme, m.plan, m.dim, dt, in, u);
     if (u.invalid) {    // (the run stops at this step: nothing of it is kept)
@@ -718,12 +747,19 @@ void FixSSPH::update_atoms(int from, int to, double dt, Tally &tally)
       work[slot][i] += u.work_eos;
       tally.energy[NFIXED + slot] += u.work_eos;
     }
+    // (the internal energy holds the work of its atoms' processes and their heat:
+    // the per-atom works are kept, the tallies of the ledger are not theirs)
     for (int k = 0; k < length; k++)
       if (stage_work[k]) {
         stage_work[k][i] += u.work_stage[k];
-        tally.energy[NFIXED + tally_of[k]] += u.work_stage[k];
+        if (!energetic) tally.energy[NFIXED + tally_of[k]] += u.work_stage[k];
       }
     tally.energy[STRESS_RATE] += u.work_stress_rate;
+    if (energetic) {
+      energy[i] = u.energy;
+      tally.energy[HEAT] -= in.heat;
+      if (dt > 0.0) heat_due[i] = 0.0;
+    }
     if (u.strain_rate > tally.max_strain_rate) {
       tally.max_strain_rate = u.strain_rate;
       tally.max_strain_rate_atom = atom->tag[i];
@@ -745,10 +781,16 @@ void FixSSPH::setup(int)
   for (int i = 0; i < atom->nlocal; i++) {
     const bool keep =
         saved[i] && v[i][0] == vsave[i][0] && v[i][1] == vsave[i][1] && v[i][2] == vsave[i][2];
-    if (keep)
+    if (keep) {
       for (int k = 0; k < 3; k++) f[i][k] = fsave[i][k];
-    else
+    } else {
       for (int k = 0; k < 6; k++) fdsave[i][k] = fd ? fd[i][k] : 0.0;
+      // (the set-up force's heat, with v(n) for w, is owed over the first half step, in post_integrate)
+      if (heat_kept)
+        heat_kept[i] = fd && pair->ndiss == 7
+            ? fd[i][6] + fd[i][0] * v[i][0] + fd[i][1] * v[i][1] + fd[i][2] * v[i][2]
+            : 0.0;
+    }
     for (int k = 0; k < 3; k++) xprev[i][k] = x[i][k];
   }
 }
@@ -805,11 +847,15 @@ void FixSSPH::post_integrate()
     // step after a scheme without them, whose restored force may still hold them (setup)
     if (pair->fdiss || fdsave_live) {
       double heat = 0.0, art_power = 0.0;
-      for (int i = 0; i < atom->nlocal; i++)
+      for (int i = 0; i < atom->nlocal; i++) {
+        double q = 0.0;
         for (int k = 0; k < 3; k++) {
-          heat -= fdsave[i][k] * v_chord[i][k];
+          q -= fdsave[i][k] * v_chord[i][k];
           art_power += fdsave[i][3 + k] * v_chord[i][k];
         }
+        heat += q;
+        if (heat_due) heat_due[i] += 0.5 * dtv * (heat_kept[i] + q);
+      }
       energy_local[HEAT] += 0.5 * dtv * heat;
       energy_local[ART] += 0.5 * dtv * art_power;
       fdsave_live = pair->fdiss != nullptr;
@@ -841,10 +887,18 @@ void FixSSPH::post_force(int)
   energy_local[HEAT] += 0.5 * dtv * pair->heat_power;
   energy_local[ART] += 0.5 * dtv * pair->art_power;
   double **f = atom->f, **fd = pair->fdiss;
+  const bool heat_shares = heat_due && fd && pair->ndiss == 7;
   SSPHThreads::each_atom(atom->nlocal, std::max(1, comm->nthreads), [&](int i) {
     for (int k = 0; k < 3; k++) fsave[i][k] = f[i][k];
     if (fd)
       for (int k = 0; k < 6; k++) fdsave[i][k] = fd[i][k];
+    // (the heat owed: the pair's shares over this half step, the rest kept for the next)
+    if (heat_shares) {
+      heat_due[i] += 0.5 * dtv * fd[i][6];
+      heat_kept[i] = fd[i][6] + fd[i][0] * v_chord[i][0] + fd[i][1] * v_chord[i][1] + fd[i][2] * v_chord[i][2];
+    } else if (heat_kept) {
+      heat_kept[i] = 0.0;
+    }
     return true;
   });
 }
@@ -1036,7 +1090,8 @@ void FixSSPH::state_energies(double *e)
     local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     if (rho[i] <= 0.0) continue;    // not yet updated
     const auto stored = ssph::elastic_energy(*mat, m, rho[i], eos ? eos[i] : nullptr, S[i], pressure[i],
-                                             damage_of(i, model_of_run.type2mat[atom->type[i]]));
+                                             damage_of(i, model_of_run.type2mat[atom->type[i]]),
+                                             energy ? energy[i] : 0.0);
     local[1] += stored.bulk;
     local[2] += stored.shear;
   }
@@ -1163,6 +1218,8 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
         needs = law.make_stress_model ? "a material with fracture " + law.name + ": " + law.summary
                                       : "the stress model " + law.name + ": " + law.summary;
     }
+    if (c.array == "ssph:e" && !(m && m->plan.internal_energy))
+      needs = "a material whose EOS has the internal energy";
     out.push_back({c.name, c.unit, c.value, needs});
   }
   Atom *at = atom;    // (its arrays move as atoms are added: read them at the call)
@@ -1173,7 +1230,8 @@ std::vector<FixSSPH::Output> FixSSPH::outputs(const SSPHModel *m)
   auto energy = [=](int i) {
     const auto *mat = m->material(at->type[i]);
     return mat ? ssph::elastic_energy(*mat, mass(i), f->rho[i], f->eos ? f->eos[i] : nullptr, f->S[i],
-                                      f->pressure[i], f->damage_of(i, m->type2mat[at->type[i]]))
+                                      f->pressure[i], f->damage_of(i, m->type2mat[at->type[i]]),
+                                      f->energy ? f->energy[i] : 0.0)
                : ssph::ElasticEnergy{0.0, 0.0};
   };
   out.push_back({"vonmises", "Pa", [=](int i) { return std::sqrt(3.0 * ssph::second_invariant(f->S[i])); }, ""});

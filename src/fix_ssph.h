@@ -154,6 +154,19 @@ class FixSSPH : public Fix {
   double *rho;         // density (continuity equation)
   double **S;          // deviatoric stress: xx yy zz xy xz yz
   double **eos;        // history of the equation of state: as wide as the scene's widest law's
+  // specific internal energy e, only while a material's EOS has it (physics/eos.h):
+  // e' = e + the work of its stress + its heat (physics/state_update.h)
+  double *energy;
+  // the heat of the viscous forces owed to each atom of such a scene, taken into
+  // e at the next state update: of the force of x(n+1) paired with v(n+1/2)
+  // and v(n+3/2) over the two half steps dt' and dt'' of its kicks (the heat
+  // tally's trapezoid), each pair's half to each atom and the atom's own force
+  // with its change of velocity,
+  //   (dt'/2 + dt''/2) h_i + (dt''/2) fd_i . (v_i(n+1/2) - v_i(n+3/2)),  h_i = sum_j q_ij/2,
+  // which is Galilean invariant and sums to the heat tally's increment: dt'/2
+  // h_i at the force, the rest at the next step's move, from heat_kept
+  double *heat_due;
+  double *heat_kept;    // h_i + fd_i . v_i(n+1/2) of the last force (a power)
   double **fsave;      // force of the last step, restored at setup for exact continuation
   double **vsave;      // velocity when fsave was taken; restore only if unchanged
   double **fdsave;     // the viscous (0..2) and artificial-stress (3..5) parts of fsave

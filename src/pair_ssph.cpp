@@ -54,7 +54,7 @@ PairSSPH::PairSSPH(LAMMPS *lmp) :
   one_coeff = 1;
   manybody_flag = 1;
   comm_forward = 0;    // set by init_style from the plan
-  comm_reverse = 6;    // the dissipative forces of ghosts (newton on)
+  comm_reverse = 7;    // the dissipative forces of ghosts (newton on), and their heat (ndiss)
 }
 
 PairSSPH::~PairSSPH()
@@ -375,9 +375,13 @@ void PairSSPH::compute(int eflag, int vflag)
   const int nclear = force->newton_pair ? nall : nlocal;
   // the dissipative forces per atom (fix ssph's heat tally), with viscosity or artificial stress
   const bool dissipative = model_.plan.viscosity || model_.plan.artificial;
-  if (dissipative && atom->nmax > nmax_fdiss) {
+  // (and each atom's share of the viscous heat where a material has the internal energy)
+  const int width = model_.plan.internal_energy && model_.plan.viscosity ? 7 : 6;
+  if (dissipative && (atom->nmax > nmax_fdiss || width != ndiss)) {
+    if (width != ndiss) memory->destroy(fdiss);
+    ndiss = width;
     nmax_fdiss = atom->nmax;
-    memory->grow(fdiss, nmax_fdiss, 6, "pair:fdiss");
+    memory->grow(fdiss, nmax_fdiss, ndiss, "pair:fdiss");
   }
   if (!dissipative && fdiss) {
     memory->destroy(fdiss);
@@ -387,7 +391,7 @@ void PairSSPH::compute(int eflag, int vflag)
   if (nthreads > 1) {
     thread_f.fit(nthreads, nall, 3, atom->nmax);
     if (vflag_atom) thread_vatom.fit(nthreads, nall, 6, atom->nmax);
-    if (fdiss) thread_fdiss.fit(nthreads, nall, 6, atom->nmax);
+    if (fdiss) thread_fdiss.fit(nthreads, nall, ndiss, atom->nmax);
   }
   std::vector<Tally> tally(nthreads);
   for (auto &t : tally) t.dtmin = std::numeric_limits<double>::max();
@@ -406,8 +410,8 @@ void PairSSPH::compute(int eflag, int vflag)
     if (fd) {    // (the pass's own array, not cleared by LAMMPS: each thread a share of it)
       int zfrom, zto;
       SSPHThreads::share(nclear, nthreads, tid, zfrom, zto);
-      for (int i = zfrom; i < zto; i++) std::fill(fdiss[i], fdiss[i] + 6, 0.0);
-      if (tid > 0) SSPHThreads::Copies::zero(fd, nclear, 6);
+      for (int i = zfrom; i < zto; i++) std::fill(fdiss[i], fdiss[i] + ndiss, 0.0);
+      if (tid > 0) SSPHThreads::Copies::zero(fd, nclear, ndiss);
     }
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -425,7 +429,7 @@ void PairSSPH::compute(int eflag, int vflag)
     if (nthreads > 1) {
       thread_f.reduce(atom->f, nclear, 3);
       if (va) thread_vatom.reduce(vatom, nclear, 6);
-      if (fd) thread_fdiss.reduce(fdiss, nclear, 6);
+      if (fd) thread_fdiss.reduce(fdiss, nclear, ndiss);
     }
   }
   if (fdiss && force->newton_pair) comm->reverse_comm(this);
@@ -718,7 +722,8 @@ __attribute__((always_inline)) inline double PairSSPH::sum_pair_forces(int i, SS
                            *__restrict oaz = p.az.data();
   double fxi = 0.0, fyi = 0.0, fzi = 0.0;
   double rate_max = 0.0;
-  double fdi[6] = {0, 0, 0, 0, 0, 0};
+  double fdi[7] = {0, 0, 0, 0, 0, 0, 0};
+  const bool heat_share = ndiss == 7;
   for (int k = 0; k < n; k++) {
     const int j = pj[k];
     const double fx = ofx[k], fy = ofy[k], fz = ofz[k];
@@ -732,6 +737,12 @@ __attribute__((always_inline)) inline double PairSSPH::sum_pair_forces(int i, SS
       for (int c = 0; c < 3; c++) fdi[c] += d[c];
       if (NEWTON || j < nlocal)
         for (int c = 0; c < 3; c++) fd[j][c] -= d[c];
+      // half the pair's heat to each atom (oheat is half of it on each rank of a pair with a ghost, newton off)
+      if (heat_share) {
+        const double half = (NEWTON || j < nlocal) ? 0.5 * oheat[k] : oheat[k];
+        fdi[6] += half;
+        if (NEWTON || j < nlocal) fd[j][6] += half;
+      }
     }
     if (ART) {
       const double d[3] = {oax[k], oay[k], oaz[k]};
@@ -769,7 +780,7 @@ __attribute__((always_inline)) inline double PairSSPH::sum_pair_forces(int i, SS
   f[i][1] += fyi;
   f[i][2] += fzi;
   if (AV || ART)
-    for (int c = 0; c < 6; c++) fd[i][c] += fdi[c];
+    for (int c = 0; c < ndiss; c++) fd[i][c] += fdi[c];
   return rate_max;
 }
 
@@ -850,7 +861,7 @@ int PairSSPH::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int c = 0; c < 6; c++) buf[m++] = fdiss[i][c];
+    for (int c = 0; c < ndiss; c++) buf[m++] = fdiss[i][c];
   return m;
 }
 
@@ -858,7 +869,7 @@ void PairSSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   for (int i = 0; i < n; i++)
-    for (int c = 0; c < 6; c++) fdiss[list[i]][c] += buf[m++];
+    for (int c = 0; c < ndiss; c++) fdiss[list[i]][c] += buf[m++];
 }
 
 void *PairSSPH::extract(const char *str, int &dim)
@@ -876,5 +887,5 @@ void *PairSSPH::extract(const char *str, int &dim)
 double PairSSPH::memory_usage()
 {
   return (double) nmax * (stride + (force_rec_art ? 9 : 0)) * sizeof(double) +
-      (double) nmax_fdiss * 6 * sizeof(double);
+      (double) nmax_fdiss * ndiss * sizeof(double);
 }

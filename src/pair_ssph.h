@@ -53,8 +53,11 @@ class PairSSPH : public Pair {
   // per atom, of the last force pass: the viscous force (0..2) and the
   // artificial stress's force (3..5), owned atoms complete (reverse
   // communicated); nullptr without viscosity and artificial stress.  fix ssph
-  // pairs them with the next step's velocity (the trapezoid of its heat tally)
+  // pairs them with the next step's velocity (the trapezoid of its heat tally).
+  // Where a material has the internal energy (ndiss = 7): the atom's share of
+  // the viscous heat power, half of each of its pairs' (6)
   double **fdiss;
+  int ndiss = 6;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 

@@ -85,7 +85,10 @@ inline SSPHModel build_model(const SSPHModelInput &in, int ntypes, int dim,
   for (int t = 1; t <= ntypes; t++)
     if (m.material(t) && m.material(t)->has_strength()) strength = true;
   m.plan = ssph::make_plan(m.scheme, strength);
-  for (const auto &mat : m.materials) m.plan.damage = m.plan.damage || mat.fracture;
+  for (const auto &mat : m.materials) {
+    m.plan.damage = m.plan.damage || mat.fracture;
+    m.plan.internal_energy = m.plan.internal_energy || mat.eos->internal_energy();
+  }
   m.update = ssph::update_for(m.scheme, m.plan);
   // per type pair (both types mapped to a material): the kernel of h_ij = (h_i + h_j)/2 and the
   // force pass's constants

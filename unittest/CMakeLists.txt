@@ -21,6 +21,7 @@ add_executable(test_lammps lammps/test_elastic.cpp lammps/test_errors.cpp lammps
   lammps/test_pairs.cpp
   lammps/test_energy_order.cpp
   lammps/test_fracture.cpp
+  lammps/test_internal_energy.cpp
   golden/test_golden.cpp)
 # (compiled as the plugin is: test_pairs.cpp tests the plugin's gathers, the vector path it runs)
 target_compile_options(test_lammps PRIVATE -ffp-contract=off)
@@ -120,6 +121,9 @@ ssph_script_test(Validation test_validation.py 300 "${SSPH_LMP_ONE_THREAD}")
 
 # the jump conditions of a steady compaction front in every correction mode (examples/compaction_front)
 ssph_script_test(CompactionFront test_compaction_front.py 600 "${SSPH_LMP_ONE_THREAD}")
+
+# the Hugoniot and the release of Tillotson's basalt at three speeds (examples/shock_tillotson)
+ssph_script_test(ShockTillotson test_shock_tillotson.py 600 "${SSPH_LMP_ONE_THREAD}")
 
 # the plugin driven from Python through LAMMPS's module (examples/python, build/python-ssph)
 ssph_script_test(PythonExample test_python_example.py 300

@@ -15,25 +15,14 @@ pair_style ssph has them): P_visc,i = (rho_i / 2) sum_j m_j Pi_ij (x_j - x_i)_x 
 """
 import argparse
 import json
+import os
 import sys
 
 import numpy as np
 
-
-def frames(path):
-    lines = open(path).read().splitlines()
-    out, k = [], 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            step = int(lines[k + 1])
-        elif lines[k].startswith("ITEM: NUMBER"):
-            n = int(lines[k + 1])
-        elif lines[k].startswith("ITEM: ATOMS"):
-            cols = lines[k].split()[2:]
-            out.append((step, cols, np.array([[float(v) for v in ln.split()] for ln in lines[k + 1:k + 1 + n]])))
-            k += n
-        k += 1
-    return out
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                "scripts"))
+import lmp_runner  # noqa: E402
 
 
 def dw_dr(r, h):
@@ -80,7 +69,7 @@ def main():
     h, rho0, per_layer = 1.3 * a.dx, 100.0, a.ny * a.ny
     m = rho0 * a.dx ** 3
     rows = []
-    F = frames(a.dump)
+    F = [(step, cols, d) for step, _, cols, d in lmp_runner.dump_frames(a.dump)]
     need = ["x", "vx", "c_s[1]", "c_s[2]", "c_s[3]"]
     if any(c not in F[0][1] for c in need):
         sys.exit(f"front.py: the dump needs the columns {need} (in.compaction_front's dump)")

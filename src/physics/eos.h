@@ -16,10 +16,25 @@ class Eos {
   // Initial history for a particle at the reference density.
   virtual void init_state(double * /*state*/) const {}
   // Pressure p and bulk sound speed c at density rho.  May update `state`.
+  // (An EOS of the internal energy: of the matter at e = 0.)
   virtual void evaluate(double rho, double *state, double &p, double &c) const = 0;
+  // whether p depends on the specific internal energy e (the atoms carry it)
+  virtual bool internal_energy() const { return false; }
+  // the widest history such an EOS may carry (the state update's Newton
+  // iterations evaluate it on a copy; test_registry checks the laws)
+  static constexpr int max_energy_history = 8;
+  // p, c and dp/de at fixed rho, at rho and e (an EOS of the internal energy;
+  // the state update solves its step for e with them).  May update `state`.
+  virtual void evaluate_energy(double rho, double /*e*/, double *state, double &p, double &c,
+                               double &dp_de) const
+  {
+    evaluate(rho, state, p, c);
+    dp_de = 0.0;
+  }
   // Bulk modulus law K(rho) (for a shear modulus given as a ratio to it).
   virtual double bulk_modulus(double rho) const = 0;
-  // Specific compression energy u(rho) = int_{rho0}^{rho} p/rho'^2 drho' (elastic EOS).
+  // Specific compression energy u(rho) = int_{rho0}^{rho} p/rho'^2 drho' (elastic EOS;
+  // an EOS of the internal energy: of the cold matter, e = 0).
   virtual double specific_energy(double rho, const double *state) const = 0;
   // von Mises yield stress the model implies at rho (porous models); < 0: none.
   virtual double yield_strength(double /*rho*/) const { return -1.0; }

@@ -77,8 +77,10 @@ struct Material {
 // The stored elastic energy of a particle of mass m at density rho with EOS
 // history `state`, deviatoric stress S (six values), pressure p and damage D:
 // compression m u(rho) and shear m S:S/(4 mu rho), the shear and the tension
-// (p < 0) times 1 - D (physics/stress_model.h).  The one definition of the
-// package: fix ssph's global vector and compute ssph/atom energy, ebulk, eshear.
+// (p < 0) times 1 - D (physics/stress_model.h).  A material whose EOS has the
+// specific internal energy e: m e as its bulk energy, no shear energy (e holds
+// the work of its stress and its heat).  The one definition of the package:
+// fix ssph's global vector and compute ssph/atom energy, ebulk, eshear.
 struct ElasticEnergy {
   double bulk, shear;
 };
@@ -86,8 +88,9 @@ struct ElasticEnergy {
 // 1 - D in tension (p < 0), all of it in compression
 inline double tension_share(double p, double damage) { return p < 0.0 ? 1.0 - damage : 1.0; }
 inline ElasticEnergy elastic_energy(const Material &mat, double m, double rho, const double *state,
-                                    const double *S, double p = 0.0, double damage = 0.0)
+                                    const double *S, double p = 0.0, double damage = 0.0, double e = 0.0)
 {
+  if (mat.eos->internal_energy()) return {m * e, 0.0};
   return {tension_share(p, damage) * m * mat.eos->specific_energy(rho, state),
           (1.0 - damage) * m * mat.specific_shear_energy(rho, 2.0 * second_invariant(S))};
 }

@@ -11,6 +11,7 @@
 #include "laws/linear.h"
 #include "laws/murnaghan.h"
 #include "laws/sirono.h"
+#include "laws/tillotson.h"
 #include "laws/vonmises.h"
 #include "laws/weibull.h"
 
@@ -27,6 +28,7 @@ const std::vector<LawEntry> &laws()
       collins_law(),
       geretshauser_law(),
       weibull_law(),
+      tillotson_law(),
   };
   return all;
 }

@@ -66,6 +66,7 @@ struct Plan {
   bool art_moments = false;    // the artificial stress's own moment matrix Ba (angular)
   bool viscosity = true;       // the force pass reads the neighbours' rho and cs
   bool damage = false;         // a material of the scene has a fracture model (its state update scales by 1 - D)
+  bool internal_energy = false;    // a material's EOS has the internal energy (its atoms take their heat)
   int force_components = 9;    // force stress per atom: 1 (p I), 6 (symmetric), 9
 
   // values per row of the moments (0: none); of the sums, those the pass sums

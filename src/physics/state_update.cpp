@@ -114,6 +114,32 @@ namespace {
     }
   }
 
+  // The step of the specific internal energy of an EOS of e: e' = base +
+  // (p_F/rho'^2) drho/2, base holding e, the heat, the stress work and the
+  // trapezoid's old end, p_F = tension_share(p, D) p(rho', e') (what the
+  // forces feel); Newton's method on e' (its derivative 1 - (drho/2) dp/de/rho'^2
+  // is near 1 for a step that resolves the sound: a few iterations).  The
+  // EOS's history moves once, at the solution.  Returns e', with p and c there.
+  // (NaN where the iterations do not converge: the update names it invalid)
+  double energy_solve(const Eos &eos, int width, double r, double base, double half_dr, double damage,
+                      double *state, double &p, double &c)
+  {
+    const double k = half_dr / (r * r);
+    double e = base, dp_de = 0.0, scratch[Eos::max_energy_history];
+    bool converged = false;
+    for (int it = 0; it < 40 && !converged; it++) {
+      std::copy(state, state + width, scratch);
+      eos.evaluate_energy(r, e, scratch, p, c, dp_de);
+      const double share = tension_share(p, damage);
+      const double step = (e - base - k * share * p) / (1.0 - k * share * dp_de);
+      e -= step;
+      converged = std::fabs(step) <= 1e-15 * (std::fabs(e) + std::fabs(base)) || step == 0.0;
+    }
+    if (!converged) return std::nan("");
+    eos.evaluate_energy(r, e, state, p, c, dp_de);
+    return e;
+  }
+
   // the velocity gradient L of the deviatoric rates from the midpoint's G:
   // rates corrects it all or nothing (the paper), consistent and angular (and
   // whole) with their operator (Q, R) of the midpoint configuration
@@ -174,6 +200,7 @@ namespace {
       // (without damage the factors are the constant 1: the same bits as the intact formula)
       const double a = DMG ? 1.0 - D_old : 1.0, b = DMG ? 1.0 - out.damage : 1.0;
       const double power = 0.5 * (a * Sold + b * Snew).cwiseProduct(D).sum() / r_mid;
+      out.stress_work = power * dt;
       out.work_stress_rate = in.mass *
               (b * mat.specific_shear_energy(r, Snew.squaredNorm()) -
                a * mat.specific_shear_energy(in.rho, Sold.squaredNorm()) - power * dt) +
@@ -240,9 +267,6 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
   const Eigen::Matrix3d Gm = Eigen::Map<const RowMajor3>(in.sums + Plan::G) / r_mid;
   const double div = Gm.trace();
 
-  double p, c, u_old = 0.0, u_new = 0.0;
-  eos_step(mat, dt, in, r, out, p, c, u_old, u_new);
-  const double p_eos = p;
   // the damage of the step's start (of the chain's states; only a material's
   // fracture model damages)
   double D_old = 0.0;
@@ -250,7 +274,6 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
     for (int k = 0; k < in.chain_length; k++) D_old = std::max(D_old, in.chain[k].model->damage(in.chain[k].state));
   out.damage = D_old;
   double released_bulk = 0.0;
-  const double cdt = mat.eos->signal_speed(r, in.eos, c);
   const double mu = mat.shear_modulus(r);
 
   const bool strength = mat.has_strength();
@@ -258,6 +281,36 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
       (strength && (C == Correction::CONSISTENT || C == Correction::ANGULAR));
   const Eigen::Matrix3d L = deviatoric_rates<C>(scheme, dim, in, Gm, r_mid, strength, consistent_force, out);
   const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
+
+  double p, c, u_old = 0.0, u_new = 0.0;
+  const bool energetic = mat.eos->internal_energy();
+  // an EOS of e: the heat, the trapezoid's old end and, for the chain's
+  // pressure, the stress work of the trial stress (its difference to the
+  // stress's the chain leaves is of the step's order squared)
+  double e_base = 0.0, half_dr = 0.0, history[Eos::max_energy_history];
+  const int width = energetic ? mat.history_width() : 0;
+  if (energetic && dt > 0.0) {
+    std::copy(in.eos, in.eos + width, history);
+    const double p_old = tension_share(in.pressure, D_old) * in.pressure;
+    half_dr = 0.5 * (r - in.rho);
+    e_base = in.energy + in.heat / in.mass + half_dr * p_old / (in.rho * in.rho);
+    double trial = 0.0;
+    if (strength) {
+      const Eigen::Matrix3d Sold = sym_from6(in.S);
+      const Eigen::Matrix3d St = jaumann_stress_update(L, Sold, mu, dt);
+      trial = 0.5 * (DMG ? 1.0 - D_old : 1.0) * (Sold + St).cwiseProduct(D).sum() / r_mid * dt;
+    }
+    out.energy = energy_solve(*mat.eos, width, r, e_base + trial, half_dr, D_old, in.eos, p, c);
+  } else if (energetic) {
+    double dp_de;
+    mat.eos->evaluate_energy(r, in.energy, in.eos, p, c, dp_de);
+    out.energy = in.energy;
+  } else {
+    eos_step(mat, dt, in, r, out, p, c, u_old, u_new);
+    out.energy = 0.0;
+  }
+  const double p_eos = p;
+  out.stress_work = 0.0;
   Eigen::Matrix3d Snew = Eigen::Matrix3d::Zero();
   if (strength) {
     Snew = stress_step<DMG>(mat, dim, dt, in, L, D, r, r_mid, mu, D_old, p, released_bulk, out);
@@ -265,6 +318,16 @@ void update_as(const Scheme &scheme, const Plan &plan, int dim, double dt, const
     sym_to6(Snew, out.S);
     sym_to6(Snew, out.dS);
   }
+  if (energetic && dt > 0.0) {
+    // e' with the stress work of the stress the chain left, and the damage after it;
+    // the stress work and the heat are the state's own, not the stress-rate tally's
+    // (p is the EOS's of (rho', e'): no model of the chain changes the pressure of such matter)
+    std::copy(history, history + width, in.eos);    // (the history of the step's start moves once more)
+    out.energy = energy_solve(*mat.eos, width, r, e_base + out.stress_work, half_dr, out.damage, in.eos, p, c);
+    out.work_stress_rate = 0.0;
+  }
+  if (energetic && !std::isfinite(out.energy)) invalidate(out, "internal energy", out.energy);
+  const double cdt = mat.eos->signal_speed(r, in.eos, c);
 
   if (!std::isfinite(p)) invalidate(out, "pressure", p);
   if (!std::isfinite(c)) invalidate(out, "sound speed", c);

@@ -6,13 +6,22 @@
 //   continuity    rho' = rho - dt tr(rho G)           (uncorrected divergence; positive;
 //                 whole: rho' = rho exp(-dt tr(Q G R)), the corrected one)
 //   EOS           p, c at rho' (a porous EOS may move its history), and the
-//                 irreversible work of the step (of its law's process)
+//                 irreversible work of the step (of its law's process); an
+//                 EOS of the internal energy e: the energy step below, its
+//                 pressure that of (rho', e') predicted with the trial stress
 //   correction    L = G (off), G C (rates: all or nothing), Q G R (consistent,
 //                 angular) with the operator of physics/correction.h
 //   Jaumann       S' = Hooke/Jaumann step (physics/hooke.h)
 //   chain         the stress models of the atom's chain, in order (physics/stress_model.h)
 //   energy        the stress-rate work: the change of the stored shear energy
 //                 and the plastic work less the stress power of the step
+//   energy        (an EOS of e) e' = e + q/m + P dt + the trapezoid of
+//                 p_F/rho^2 over the density change, implicit in p(rho', e'):
+//                 q the heat the fix hands over (its viscous forces' work),
+//                 P dt the trapezoid of the stress power S:D/rho of the step
+//                 (the stress-rate tally's), p_F the pressure the forces feel;
+//                 the work the forces do in the discrete scheme, so that the
+//                 kinetic and internal energy are conserved to second order
 //   force stress  F = (Q S R - p I)/rho'^2 with (Q, R) of x(n+1) (whole:
 //                 Q (S - p I) R/rho'^2), and the artificial stress R; with
 //                 damage D of the chain, (1 - D) S and p_D for S and p
@@ -46,6 +55,8 @@ struct AtomStep {
   int chain_length;            // (0: elastic)
   long long id;                // the atom's ID, the atoms of its material and their volume (its flaws)
   double population, material_volume;
+  double energy = 0.0;         // specific internal energy e (an EOS of e; else unused)
+  double heat = 0.0;           // heat handed over to the atom for this step (energy; an EOS of e)
 };
 
 // what the update gives; invalid names the first non-finite (or non-positive
@@ -60,6 +71,8 @@ struct AtomUpdate {
   double work_stress_rate;
   double work_stage[max_stress_stages];    // work of each stage of the chain's process
   double damage;    // D of the chain after the step (0: none)
+  double energy;    // e after the step (an EOS of e; else 0)
+  double stress_work;    // the trapezoid stress power of the deviator over the step, per unit mass
   const char *invalid;
   double invalid_value;
 };

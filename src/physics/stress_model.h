@@ -4,7 +4,8 @@
 // acts on the atom's material is applied in order; each may change p and S,
 // keeps its per-atom state (its law entry's history) and returns the work of
 // its process (its entry's one process: a tally of the ledger and a per-atom
-// work).  A model that changes p accounts the work of that change itself.
+// work).  A model that changes p accounts the work of that change itself (not
+// for an EOS of the internal energy, whose p is that of the step's e).
 // Damage D scales what the forces feel, not the stored state: S and p stay
 // those of the intact matter, the force stress is (1 - D) S - p_D I with
 // p_D = (1 - D) p in tension (p < 0), p in compression, and the stored

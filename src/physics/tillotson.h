@@ -14,8 +14,7 @@
 // derivatives taken analytically in each regime.  The principal Hugoniot of
 // matter at rest at (rho0, e = 0, p = 0) follows from the EOS itself with the
 // Rankine-Hugoniot energy jump e = p (1/rho0 - 1/rho)/2 (tillotson_hugoniot).
-// This is the law's mathematics; the law that registers it as a material's
-// EOS needs the internal energy as the atoms' state (issue 40, item 1).
+// The law's mathematics; physics/laws/tillotson.h makes it a material's EOS.
 #pragma once
 
 #include <cmath>

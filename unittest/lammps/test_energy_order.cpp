@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // The energy of bodies that meet and part is second order in the time step,
 // in every mode whose force is the adjoint of its rates (off, consistent,
-// angular), on an elastic, a porous and a plastic scene, without viscosity.
+// angular), on an elastic, a porous and a plastic scene, without viscosity,
+// with the dissipative forces, with fracture, and with Tillotson's EOS of the
+// internal energy (elastic and yielding, with the viscosity's heat).
 #include "ssph_lammps.h"
 
 #include <gtest/gtest.h>
@@ -44,6 +46,17 @@ const Scene scenes[] = {
     // the same with the non-local strain (nonlocal_radius 0.45 m): the average
     // fix ssph takes between the steps, run on at its rate through the next
     {"fracture_nonlocal", "elastic.ssph", "ice_brittle_nonlocal", 0.15, 5.0, 4e-4, 0.2, ""},
+    // Tillotson's EOS of the internal energy (ice_elastic_tillotson) with the
+    // standard viscosity: the total is kinetic + internal energy (the heat and
+    // the stress work are the atoms' own), the impact at 10 m/s heating the
+    // atoms to e ~ 500 J/kg, whose pressure (a + b) rho e is a tenth of the
+    // elastic one; steps from 1e-4 s (Courant 0.07): from 2e-4 s the
+    // consistent mode is not yet asymptotic (3.39, 4.13, 3.97 per halving;
+    // the linear EOS's scene at the same speed 4.04, 4.07)
+    {"tillotson", "elastic.ssph", "ice_elastic_tillotson", 0.15, 10.0, 1e-4, 0.15, "", "viscosity standard"},
+    // the same yielding (von Mises with the chain's pressure of the predicted e)
+    {"tillotson_plastic", "elastic.ssph", "ice_plastic_tillotson", 0.15, 10.0, 1e-4, 0.15,
+     "fix yield all ssph/vonmises\n", "viscosity standard"},
 };
 
 // fix ssph's conserved total E(t) - E(0) over the impact energy, sampled every
@@ -91,7 +104,7 @@ class EnergyOrder : public ::testing::TestWithParam<std::tuple<int, const char *
 // Three steps, each half the last (the largest at a Courant factor of about
 // 0.3 for the elastic scene, 0.15 for the others): the largest energy error
 // falls 3.5 times or more per halving (second order gives 4, first order 2;
-// measured 3.7 to 4.6).  Before the continuity step was made exact for its
+// measured 3.7 to 4.6; the Tillotson scenes 3.97 to 4.20).  Before the continuity step was made exact for its
 // right-hand side (rho exp(-dt tr G), off by d^2/(2 rho) per step) and the
 // force's operator took its own configuration's density, the same runs fell
 // 2.0 times per halving (1.95 to 2.04 on the elastic and porous scenes), with
@@ -127,7 +140,7 @@ TEST(EnergyOrderFluid, SecondOrderInTheStep)
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
-                         ::testing::Combine(::testing::Values(0, 1, 2, 4, 5, 6),
+                         ::testing::Combine(::testing::Values(0, 1, 2, 4, 5, 6, 7, 8),
                                             ::testing::Values("off", "consistent", "angular")),
                          [](const ::testing::TestParamInfo<EnergyOrder::ParamType> &p) {
                            return std::string(scenes[std::get<0>(p.param)].name) + "_" + std::get<1>(p.param);

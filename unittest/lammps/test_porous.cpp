@@ -408,8 +408,8 @@ TEST(Porous, EnergyBudgetCloses)
 
 // The porous history (rho0', branch, compaction and tensile work: 4 values)
 // leaves the restart and exchange records of a scene without a porous EOS;
-// neither scene has fracture, whose state and work (9 values) the largest
-// record holds.
+// neither scene has fracture or an EOS of the internal energy, whose state
+// and work (9 values) and e with its heat owed and kept (3) the largest record holds.
 // Such a restart read into a porous scene starts every atom at the material's
 // initial history rho0' = rho0 = 100: after the setup's evaluation the atoms
 // on the elastic branch keep exactly 100, those the elastic run compressed
@@ -428,13 +428,13 @@ TEST(Porous, HistoryTravelsOnlyWithAPorousEos)
     Lmp l;
     l.cmd(block(0.2) + "run 0 post no");
     const auto [size, max] = record(l);
-    EXPECT_EQ(size, max - 9);
+    EXPECT_EQ(size, max - 12);
   }
   {
     Lmp l;
     l.cmd(block(0.2, elastic + " ice_elastic ice_elastic") + "run 50 post no\nwrite_restart " + file);
     const auto [size, max] = record(l);
-    EXPECT_EQ(size, max - 13);
+    EXPECT_EQ(size, max - 16);
   }
   Lmp l;
   l.cmd(block_after_restart(file) + "compute h block ssph/atom rho0p branch rho\nrun 0 post no");

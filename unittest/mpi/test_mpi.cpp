@@ -561,3 +561,94 @@ TEST(MPI8, TiledAndRebalancedAsOneRank)
   EXPECT_LT(diff, 1e-10);
   EXPECT_GE(imbalance, 1.0);    // (fix balance's value: the imbalance after its last balancing)
 }
+
+namespace {
+
+// the pair of ice_elastic_tillotson (Tillotson's EOS of the internal energy)
+// with the standard viscosity: the atoms' e holds the stress work and the heat
+std::string energy_styles()
+{
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "pair_style ssph viscosity standard\npair_coeff * * %s/elastic.ssph ice_elastic_tillotson "
+                "ice_elastic_tillotson h %.17g\n"
+                "neighbor 0.03 bin\nneigh_modify every 1 delay 0 check yes\n"
+                "fix state all ssph\ntimestep 2e-4\ncompute s all ssph/atom eint pressure\n"
+                "variable heat equal f_state[1]\nvariable total equal f_state[10]\n",
+                SSPH_POTENTIALS, 1.3 * 0.16 / std::sqrt(2.0));
+  return buf;
+}
+
+}    // namespace
+
+// Run under "mpirun -np 4".  The internal energy does not depend on the
+// ranks or on a restart: the Tillotson pair over 160 steps (contact from step
+// ~40) on 1 rank in one run, on 2 and 4 ranks in two, and continued on 1 and
+// 4 ranks from a restart the 2-rank run wrote at step 80 (e and the heat the
+// atoms are owed travel with them and are in the file; a pair's heat with a
+// ghost atom reaches its owner by the reverse communication): e, p and x
+// agree to 1e-10 of their scales, the ledger's heat (what the atoms are
+// still owed) to 1e-10 of the impact energy.  Planted: the heat shares of the
+// ghosts not sent (the pair's reverse communication of the heat column left
+// out), 2 and 4 ranks differ from 1 by 3.6e-2 of e (largest e 772 J/kg), the heat owed
+// by 4.9e-2 of the total.  Measured: 5e-15 and below.
+TEST(MPI4, InternalEnergyDoesNotDependOnTheRanksOrARestart)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) write_pair_data();
+  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string file = "ssph_test_mpi4_energy.restart";
+  struct State {
+    std::vector<double> x, s;
+    double heat = 0.0, total = 0.0;
+  };
+  auto state_of = [](Lmp &l) { return State{l.gather("x", 3), l.gather("c_s", 2), l.variable("heat"), l.variable("total")}; };
+  State d[3], r1, r4;
+  const int ranks[3] = {1, 2, 4};
+  for (int k = 0; k < 3; k++) {
+    MPI_Comm c = first_ranks(ranks[k]);
+    if (c != MPI_COMM_NULL) {
+      Lmp l(c);
+      l.cmd(read_pair() + energy_styles() +
+            (ranks[k] == 1 ? "run 160 post no"
+                           : "run 80 post no\n" + (ranks[k] == 2 ? "write_restart " + file + "\n" : std::string()) +
+                     "run 80 post no"));
+      d[k] = state_of(l);
+      MPI_Comm_free(&c);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  const std::string cont = "processors * 1 1\nread_restart " + file + "\n" + energy_styles() + "run 80 post no";
+  if (me == 0) {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(cont);
+    r1 = state_of(l);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  {
+    Lmp l(MPI_COMM_WORLD);
+    l.cmd(cont);
+    r4 = state_of(l);
+  }
+  std::vector<double> diff(6, 0.0);
+  if (me == 0) {
+    const State *other[4] = {&d[1], &d[2], &r1, &r4};
+    double emax = 0.0;
+    for (std::size_t i = 0; i < d[0].s.size(); i += 2) emax = std::max(emax, d[0].s[i]);
+    diff[5] = emax;
+    for (int k = 0; k < 4; k++) {
+      diff[k] = std::max(max_rel_diff(d[0].x, other[k]->x), max_rel_diff(d[0].s, other[k]->s));
+      diff[4] = std::max(diff[4], std::fabs(other[k]->heat - d[0].heat) / d[0].total);
+    }
+    std::printf("Tillotson pair, 160 steps, largest e %.4g J/kg: 1 vs 2 ranks %.3g, vs 4 ranks %.3g; restart on 2 "
+                "ranks continued on 1 %.3g, on 4 %.3g; heat owed differing by %.3g of the total\n",
+                diff[5], diff[0], diff[1], diff[2], diff[3], diff[4]);
+    std::remove(file.c_str());
+    std::remove(PAIR_DATA.c_str());
+  }
+  MPI_Bcast(diff.data(), 6, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_GT(diff[5], 10.0);    // the pair heated
+  for (int k = 0; k < 4; k++) EXPECT_LT(diff[k], 1e-10);
+  EXPECT_LT(diff[4], 1e-10);
+}

@@ -106,8 +106,8 @@ TEST(Material, Errors)
   EXPECT_NE(error_of(hdr + "material a\n density 1\n eos linear\n bulk_modulus 1\n shear_modulus -2\nend\n", "a")
                 .find("shear_modulus must be >= 0"),
             std::string::npos);
-  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos tillotson\n bulk_modulus 1\nend\n", "a")
-                .find("unknown eos 'tillotson'"),
+  EXPECT_NE(error_of(hdr + "material a\n density 1\n eos steam_table\n bulk_modulus 1\nend\n", "a")
+                .find("unknown eos 'steam_table'"),
             std::string::npos);
   EXPECT_NE(error_of(hdr + "material a\n density 1\n eos linear\n bulk_modulus 1\n colour red\nend\n", "a")
                 .find("unknown key 'colour'"),

@@ -91,6 +91,13 @@ TEST(Registry, LawsUseWhatTheyDeclare)
         for (int j = 0; j < nout; j++) EXPECT_TRUE(std::isfinite(m.eos->output(j, phi * m.rho0, state)));
       }
       for (int j = width; j < 16; j++) EXPECT_EQ(state[j], sentinel) << kv.first << " slot " << j;
+      // an EOS of the internal energy: its history fits the state update's copy of it
+      if (m.eos->internal_energy()) {
+        EXPECT_LE(width, ssph::Eos::max_energy_history) << kv.first;
+        double p, c, dp_de;
+        m.eos->evaluate_energy(1.1 * m.rho0, 1e3, state, p, c, dp_de);
+        EXPECT_TRUE(std::isfinite(p) && c > 0.0 && std::isfinite(dp_de)) << kv.first;
+      }
       materials++;
     }
   }

@@ -17,9 +17,7 @@ change what the front transmits.  correction whole is the exception the test rec
 falls below the spacing's (0.9915, bound 0.995), its stress to 0.987 of the flux (bound 2 %).
 """
 import concurrent.futures
-import json
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -37,17 +35,8 @@ WHOLE = "whole"
 
 def front(mode, top_dir):
     """(the analysis of the example run in correction mode, or None; what the run and front.py printed)"""
-    d = os.path.join(top_dir, mode)
-    os.mkdir(d)
-    r = lmp_runner.run(os.path.join(EXAMPLE, "in.compaction_front"), {"corr": mode}, cwd=d, capture=True)
-    if r.returncode != 0:
-        return None, r.stdout + r.stderr
-    a = subprocess.run([sys.executable, os.path.join(EXAMPLE, "front.py"), "front.dump", "--json", "front.json"],
-                       cwd=d, capture_output=True, text=True)
-    if a.returncode != 0:
-        return None, a.stdout + a.stderr
-    with open(os.path.join(d, "front.json")) as f:
-        return json.load(f), a.stdout
+    return lmp_runner.example_analysis(os.path.join(EXAMPLE, "in.compaction_front"), {"corr": mode},
+                                       os.path.join(top_dir, mode), os.path.join(EXAMPLE, "front.py"), "front.dump")
 
 
 class CompactionFront(unittest.TestCase):
