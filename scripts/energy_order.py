@@ -3,7 +3,7 @@
 """The energy error of bodies that meet and part, at several fixed steps.
 
     scripts/energy_order.py [--mode angular] [--scene elastic|porous|porous_benz|plastic|fluid|
-                             tillotson|tillotson_plastic|elastic10]
+                             tillotson|tillotson_plastic|elastic10|palpha]
                             [--viscosity off|standard|switched] [--tend T] [--tout S]
                             [--jitter M] [--out DIR] DT [DT ...]
 
@@ -32,6 +32,7 @@ SCENES = {    # material file, material, lattice constant, speed, yield
     "tillotson": ("elastic.ssph", "ice_elastic_tillotson", 0.15, 10.0, 0),
     "tillotson_plastic": ("elastic.ssph", "ice_plastic_tillotson", 0.15, 10.0, 1),
     "elastic10": ("elastic.ssph", "ice_elastic", 0.15, 10.0, 0),
+    "palpha": ("elastic.ssph", "ice_porous_palpha", 0.15, 10.0, 0),
 }
 
 

@@ -232,14 +232,16 @@ def scene_digest(script):
     return _sha1_files(files + sorted(glob.glob(os.path.join(TOP, "potentials", "*.ssph"))))
 
 
-def example_analysis(script, variables, folder, analysis, dump, result="analysis.json"):
+def example_analysis(script, variables, folder, analysis, dump, result="analysis.json", analysis_args=()):
     """Runs an example's input in folder (made here), then its analysis script on the dump it
-    wrote with --json: (the analysis's results, or None; what the run or the analysis printed)"""
+    wrote with --json (and analysis_args): (the analysis's results, or None; what the run or the
+    analysis printed)"""
     os.mkdir(folder)
     r = run(script, variables, cwd=folder, capture=True)
     if r.returncode != 0:
         return None, r.stdout + r.stderr
-    a = subprocess.run([sys.executable, analysis, dump, "--json", result], cwd=folder, capture_output=True, text=True)
+    a = subprocess.run([sys.executable, analysis, dump, "--json", result, *analysis_args], cwd=folder,
+                       capture_output=True, text=True)
     if a.returncode != 0:
         return None, a.stdout + a.stderr
     with open(os.path.join(folder, result)) as f:

@@ -4,7 +4,7 @@
 Tillotson's EOS (its compressed form; Tillotson 1962, Benz & Asphaug 1999 basalt), computed here
 from the EOS alone.
 
-    shock.py [shock.dump] [--dx 0.001] [--ny 3] [--n 240] [--json FILE] [--png FILE]
+    shock.py [shock.dump] [--dx 0.001] [--ny 3] [--n 240] [--alpha0 1] [--json FILE] [--png FILE]
 
 The shocked state: over the frames while the front crosses the middle half of the column, the
 front's track (where vx passes up/2) gives U_s, the plateau (from 15 layers behind the piston's
@@ -46,9 +46,9 @@ def sound_speed(rho, e):
     return np.sqrt(dr + pressure(rho, e) / rho ** 2 * de)
 
 
-def hugoniot_at(rho):
-    """the principal Hugoniot's p and e at rho (fixed point in p: p = p_EOS(rho, p dv/2))"""
-    dv = 1.0 / RHO0 - 1.0 / rho
+def hugoniot_at(rho, rho_a=RHO0):
+    """the principal Hugoniot's p and e at rho from rest at rho_a (fixed point in p: p = p_EOS(rho, p dv/2))"""
+    dv = 1.0 / rho_a - 1.0 / rho
     p = pressure(rho, 0.0)
     for _ in range(200):
         p_new = pressure(rho, 0.5 * p * dv)
@@ -58,19 +58,22 @@ def hugoniot_at(rho):
     return p, 0.5 * p * dv
 
 
-def hugoniot(up):
-    """the Hugoniot state of particle speed up: rho, p, e, U_s (bisection in rho)"""
-    lo, hi = RHO0 * (1 + 1e-9), 2.0 * RHO0
+def hugoniot(up, alpha0=1.0):
+    """the Hugoniot state of particle speed up from rest at rho0/alpha0 (P-alpha matter of distension
+    alpha0 behind a shock above its full-compaction pressure: the matrix's EOS there): rho, p, e, U_s
+    (bisection in rho)"""
+    rho_a = RHO0 / alpha0
+    lo, hi = rho_a * (1 + 1e-9), 2.0 * RHO0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        p, _ = hugoniot_at(mid)
-        if p * (1.0 / RHO0 - 1.0 / mid) < up * up:
+        p, _ = hugoniot_at(mid, rho_a)
+        if p * (1.0 / rho_a - 1.0 / mid) < up * up:
             lo = mid
         else:
             hi = mid
     rho = 0.5 * (lo + hi)
-    p, e = hugoniot_at(rho)
-    return rho, p, e, p / (RHO0 * up)
+    p, e = hugoniot_at(rho, rho_a)
+    return rho, p, e, p / (rho_a * up)
 
 
 def release(rho, e, steps=20000):
@@ -112,6 +115,8 @@ def main():
     ap.add_argument("--dx", type=float, default=0.001)
     ap.add_argument("--ny", type=int, default=3)
     ap.add_argument("--n", type=int, default=240)
+    ap.add_argument("--alpha0", type=float, default=1.0,
+                    help="the target's distension (basalt_porous: 2; the Hugoniot of its compacted state)")
     ap.add_argument("--json", help="write the results to this file")
     ap.add_argument("--png", help="draw the profiles of a mid and of the last frame to this file")
     a = ap.parse_args()
@@ -148,7 +153,7 @@ def main():
     track, rows = np.array(track), np.array(rows)
     Us = np.polyfit(track[:, 0], track[:, 1], 1)[0]
     up, rho, p, e = rows.mean(axis=0)
-    rho_h, p_h, e_h, us_h = hugoniot(up)
+    rho_h, p_h, e_h, us_h = hugoniot(up, a.alpha0)
     # the free end: once the release has run back 40 layers (its head at about U_s): the frames' mean
     t_break = length / Us
     late = [v for t, v in free if t > t_break + 40 * a.dx / Us]

@@ -312,13 +312,22 @@ std::string material_key_table()
         (k.unit.empty() ? "none" : k.unit) + "\n     - " + range + "\n     - " + law + "\n";
   };
   for (const auto &k : material_keys()) row(k, "all");
+  // a key several laws share (a matrix's of a porosity model) is one row, naming each
+  std::vector<std::pair<const LawKey *, std::string>> rows;
   for (const auto &e : laws()) {
     const char *kind = e.kind == LawKind::EOS ? "eos "
         : e.kind == LawKind::STRENGTH         ? "strength "
         : e.make_stress_model                 ? "fracture "
                                               : "";
-    for (const auto &k : e.keys) row(k, kind + e.name);
+    for (const auto &k : e.keys) {
+      auto it = std::find_if(rows.begin(), rows.end(), [&](const auto &r) { return r.first->name == k.name; });
+      if (it == rows.end())
+        rows.emplace_back(&k, kind + e.name);
+      else
+        it->second += std::string(", ") + kind + e.name;
+    }
   }
+  for (const auto &r : rows) row(*r.first, r.second);
   return t;
 }
 

@@ -10,6 +10,7 @@
 #include "laws/geretshauser.h"
 #include "laws/linear.h"
 #include "laws/murnaghan.h"
+#include "laws/palpha.h"
 #include "laws/sirono.h"
 #include "laws/tillotson.h"
 #include "laws/vonmises.h"
@@ -29,6 +30,7 @@ const std::vector<LawEntry> &laws()
       geretshauser_law(),
       weibull_law(),
       tillotson_law(),
+      palpha_law(),
   };
   return all;
 }

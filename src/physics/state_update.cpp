@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ssph {
 
@@ -127,13 +128,18 @@ namespace {
     const double k = half_dr / (r * r);
     double e = base, dp_de = 0.0, scratch[Eos::max_energy_history];
     bool converged = false;
+    double last = std::numeric_limits<double>::infinity();
     for (int it = 0; it < 40 && !converged; it++) {
       std::copy(state, state + width, scratch);
       eos.evaluate_energy(r, e, scratch, p, c, dp_de);
       const double share = tension_share(p, damage);
       const double step = (e - base - k * share * p) / (1.0 - k * share * dp_de);
       e -= step;
-      converged = std::fabs(step) <= 1e-15 * (std::fabs(e) + std::fabs(base)) || step == 0.0;
+      // (done at round-off, or where the steps stop falling at the EOS's own
+      // precision: an EOS that solves for its history, P-alpha's distension)
+      const double scale = std::fabs(e) + std::fabs(base) + std::fabs(k * share * p);
+      converged = std::fabs(step) <= 1e-15 * scale || (std::fabs(step) >= 0.5 * last && std::fabs(step) <= 1e-10 * scale);
+      last = std::fabs(step);
     }
     if (!converged) return std::nan("");
     eos.evaluate_energy(r, e, state, p, c, dp_de);

@@ -57,6 +57,10 @@ const Scene scenes[] = {
     // the same yielding (von Mises with the chain's pressure of the predicted e)
     {"tillotson_plastic", "elastic.ssph", "ice_plastic_tillotson", 0.15, 10.0, 1e-4, 0.15,
      "fix yield all ssph/vonmises\n", "viscosity standard"},
+    // P-alpha porosity on the Tillotson matrix (ice_porous_palpha): the pores
+    // crush from 600 Pa on, the matter at the contact fully compacts
+    // (1.2e5 Pa), the compaction's work in e
+    {"palpha", "elastic.ssph", "ice_porous_palpha", 0.15, 10.0, 1e-4, 0.15, "", "viscosity standard"},
 };
 
 // fix ssph's conserved total E(t) - E(0) over the impact energy, sampled every
@@ -104,7 +108,7 @@ class EnergyOrder : public ::testing::TestWithParam<std::tuple<int, const char *
 // Three steps, each half the last (the largest at a Courant factor of about
 // 0.3 for the elastic scene, 0.15 for the others): the largest energy error
 // falls 3.5 times or more per halving (second order gives 4, first order 2;
-// measured 3.7 to 4.6; the Tillotson scenes 3.97 to 4.20).  Before the continuity step was made exact for its
+// measured 3.7 to 4.6; the Tillotson and P-alpha scenes 3.97 to 4.20).  Before the continuity step was made exact for its
 // right-hand side (rho exp(-dt tr G), off by d^2/(2 rho) per step) and the
 // force's operator took its own configuration's density, the same runs fell
 // 2.0 times per halving (1.95 to 2.04 on the elastic and porous scenes), with
@@ -140,7 +144,7 @@ TEST(EnergyOrderFluid, SecondOrderInTheStep)
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EnergyOrder,
-                         ::testing::Combine(::testing::Values(0, 1, 2, 4, 5, 6, 7, 8),
+                         ::testing::Combine(::testing::Values(0, 1, 2, 4, 5, 6, 7, 8, 9),
                                             ::testing::Values("off", "consistent", "angular")),
                          [](const ::testing::TestParamInfo<EnergyOrder::ParamType> &p) {
                            return std::string(scenes[std::get<0>(p.param)].name) + "_" + std::get<1>(p.param);

@@ -81,7 +81,7 @@ TEST(Errors, PairCoeff)
                "Cannot open SSPH material file no_such_file.ssph");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic granite h 0.1",
                "Material granite not found in SSPH material file");
-  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic granite h 0.1", "(it has: gray_plate, ice_brittle, ice_brittle_nonlocal, ice_brittle_nonlocal_b, ice_elastic, ice_elastic_tillotson, ice_fluid, ice_plastic_tillotson, ice_solid)");
+  EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic granite h 0.1", "(it has: gray_plate, ice_brittle, ice_brittle_nonlocal, ice_brittle_nonlocal_b, ice_elastic, ice_elastic_tillotson, ice_fluid, ice_plastic_tillotson, ice_porous_palpha, ice_solid)");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h 0.1 0.2 0.3",
                "Keyword h needs 1 or 2 smoothing lengths, got 3");
   EXPECT_ERROR("pair_style ssph\npair_coeff * * " + MAT + " ice_elastic ice_elastic h -0.1",

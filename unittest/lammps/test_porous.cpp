@@ -754,3 +754,70 @@ TEST(Porous, DustPistonTracesSigmaAndUnloadsAtK)
   EXPECT_NEAR(slope / expect, 1.0, 0.015);
   EXPECT_EQ(l.variable("bmax"), 0.0) << "every particle elastic while unloading";
 }
+
+// The P-alpha test ice (ice_porous_palpha: distension 1.5, the quadratic crush
+// curve from p_e = 600 Pa to p_s = 1.2e5 Pa on its Tillotson matrix) in the
+// piston block, pushed at 0.1 m/s: no particle's (p, alpha) ever lies above
+// the crush curve (measured 5e-15; bound 1e-9: the step bounds alpha by the
+// curve at its own pressure).  The block rings: at each sample most particles
+// have unloaded a little from the pressure that crushed them (at most 2.3 %
+// on the curve within 1e-6), so the block's mean alpha lies below the mean of
+// the curve at the particles' pressures, by up to 11.7 % of alpha_0 - 1 at
+// 0.1 m/s (13.7 % at 0.2 m/s, 6.8 % at 0.05 m/s: less as the loading slows;
+// bound 20 %; a reading: the curve traces alpha against each particle's peak
+// pressure, which this test does not follow; one particle's compaction
+// traces it to 1e-9, PAlpha.QuasiStaticCompactionTracesTheCrushCurve).
+// Withdrawn, the block stays compacted: <alpha> moves by -0.3 % of
+// alpha_0 - 1 (its far end still compacting as the withdrawal starts; the
+// elastic rise, c_e/c_0 = 0.77, about +0.9 %), bound 3 % (pores reopening
+// along the curve: ~100 %).
+TEST(Porous, PAlphaPistonTracesTheCrushCurve)
+{
+  const std::string file = SSPH_POTENTIALS "/elastic.ssph";
+  Lmp l;
+  l.cmd(piston_block({file + " ice_porous_palpha ice_elastic", 100.0, "ssph viscosity standard", 0.1, 1.0e-4}) +
+        "compute a block ssph/atom alpha\ncompute am block reduce ave c_a\nvariable alpha equal c_am\n"
+        "thermo 1000\nrun 0 post no\n");
+  const double alpha0 = 1.5, pe = 600.0, ps = 1.2e5;
+  auto crush = [&](double p) {
+    if (p <= pe) return alpha0;
+    if (p >= ps) return 1.0;
+    const double x = (ps - p) / (ps - pe);
+    return 1.0 + (alpha0 - 1.0) * x * x;
+  };
+  double worst = 0.0, above = 0.0, least_on = 1.0;
+  int nsample = 0;
+  while (l.variable("p") < 0.8 * ps) {
+    l.cmd("run 200 post no");
+    const double p = l.variable("p");
+    if (p < 2.0 * pe || p > 0.8 * ps) continue;
+    const auto a = l.gather("c_a", 1), st = l.gather("c_s", 4);
+    double sum_a = 0.0, sum_c = 0.0;
+    int n = 0, on = 0;
+    for (std::size_t i = 0; i < a.size(); i++) {
+      if (a[i] == 0.0) continue;    // (a piston's)
+      sum_a += a[i];
+      sum_c += crush(st[4 * i + 1]);
+      above = std::max(above, a[i] - crush(st[4 * i + 1]));
+      if (std::fabs(a[i] - crush(st[4 * i + 1])) < 1e-6) on++;
+      n++;
+    }
+    worst = std::max(worst, std::fabs(sum_a - sum_c) / n / (alpha0 - 1.0));
+    least_on = std::min(least_on, static_cast<double>(on) / n);
+    nsample++;
+  }
+  const double alpha_max = l.variable("alpha");
+  std::printf("P-alpha block: %d samples, largest |<alpha> - <alpha_c(p)>| %.4f of alpha_0 - 1, largest alpha above "
+              "the curve %.3g, least share on it %.3f; compacted to <alpha> %.4f\n",
+              nsample, worst, above, least_on, alpha_max);
+  EXPECT_GE(nsample, 20);
+  EXPECT_LT(above, 1e-9);
+  EXPECT_LT(worst, 0.2);    // (the reading above: a block that never crushed would be off by ~1)
+  l.cmd("unfix push\nfix pull right move linear 0.1 0 0 units box");
+  for (int k = 0; k < 600 && l.variable("p") > 0.0; k++) l.cmd("run 100 post no");
+  const double rise = (l.variable("alpha") - alpha_max) / (alpha0 - 1.0);
+  std::printf("unloaded to p %.4g Pa: <alpha> %.5f, risen by %.4f of alpha_0 - 1\n", l.variable("p"),
+              l.variable("alpha"), rise);
+  EXPECT_LE(l.variable("p"), 0.0);
+  EXPECT_LT(std::fabs(rise), 0.03);
+}

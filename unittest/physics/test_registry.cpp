@@ -109,7 +109,8 @@ TEST(Registry, LawsUseWhatTheyDeclare)
 }
 
 // A law's name (a word that is not plain English) stands in at most three
-// files under src/: its own unit, the registry, and one comment at most.
+// files under src/: its own unit, the registry, and one comment at most --
+// besides the laws built on it, which include its unit (P-alpha on its matrix's).
 TEST(Registry, LawNameInAtMostThreeFiles)
 {
   const auto src = std::filesystem::path(SSPH_SOURCE_DIR) / "src";
@@ -117,8 +118,12 @@ TEST(Registry, LawNameInAtMostThreeFiles)
     if (e.kind == ssph::LawKind::STRESS_MODEL || e.name == "linear" || e.name == "constant") continue;
     std::vector<std::string> files;
     for (const auto &f : std::filesystem::recursive_directory_iterator(src))
-      if (f.is_regular_file() && lower(read(f.path())).find(e.name) != std::string::npos)
-        files.push_back(std::filesystem::relative(f.path(), src).string());
+      if (f.is_regular_file() && lower(read(f.path())).find(e.name) != std::string::npos) {
+        const std::string rel = std::filesystem::relative(f.path(), src).string();
+        const bool builds_on = rel.rfind("physics/laws/", 0) == 0 &&
+            read(f.path()).find("#include \"" + e.name + ".h\"") != std::string::npos;
+        if (!builds_on) files.push_back(rel);
+      }
     std::string list;
     for (const auto &f : files) list += " " + f;
     EXPECT_LE(files.size(), 3u) << e.name << ":" << list;

@@ -27,13 +27,18 @@ import lmp_runner  # noqa: E402
 
 EXAMPLE = os.path.join(top, "examples", "shock_tillotson")
 SPEEDS = (500.0, 1000.0, 2000.0)
+# the P-alpha basalt (distension 2, rho0 1350 kg/m^3; its shock about 2 u_p)
+POROUS = {"mat": "basalt_porous", "rho0": 1350.0}
 
 
-def shock(up, top_dir):
+def shock(up, top_dir, porous=False):
     """(the analysis of the example at particle speed up, or None; what the run and shock.py printed)"""
-    return lmp_runner.example_analysis(os.path.join(EXAMPLE, "in.shock_tillotson"), {"up": up},
-                                       os.path.join(top_dir, f"up{up:g}"), os.path.join(EXAMPLE, "shock.py"),
-                                       "shock.dump")
+    var = dict(up=up, **(dict(POROUS, Us=2.0 * up) if porous else {}))
+    name = f"{'porous' if porous else 'up'}{up:g}"
+    script = os.path.join(EXAMPLE, "shock.py")
+    # (shock.py with the target's distension)
+    return lmp_runner.example_analysis(os.path.join(EXAMPLE, "in.shock_tillotson"), var, os.path.join(top_dir, name),
+                                       script, "shock.dump", analysis_args=["--alpha0", "2"] if porous else [])
 
 
 class ShockTillotson(unittest.TestCase):
@@ -51,6 +56,30 @@ class ShockTillotson(unittest.TestCase):
                 self.assertGreaterEqual(r["release_frames"], 6)
                 for k in ("p", "rho", "e", "Us", "u_fs"):
                     self.assertLess(abs(r[k + "_ratio"] - 1.0), 0.01, k)
+
+
+    def test_porous_hugoniot(self):
+        """The P-alpha basalt (basalt_porous: alpha_0 = 2, crush curve from 1 to 213 MPa) hit at the
+        same speeds: behind the shock it is fully compacted, on the Hugoniot of the matrix's EOS from
+        rest at 1350 kg/m^3 (p, rho, e, U_s to 1 %; measured within 0.13 %, the elastic precursor's
+        1 MPa ahead of it 1e-4 .. 1.5e-3 of p); its release at the free face within 2 % (measured
+        0.9836, 0.9995, 0.9992: at 500 m/s the 10 layers read sit in the release fan of the thin
+        compacted face, a reading below the face's own speed).  Planted: the crush curve bound left
+        out of the step (the pores close only elastically) -- at 1000 m/s U_s and p 1.47 and rho
+        0.76 of the Hugoniot's, and the run loses atoms at its end."""
+        with tempfile.TemporaryDirectory() as top_dir:
+            with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+                res = list(pool.map(lambda up: shock(up, top_dir, porous=True), SPEEDS))
+        for up, (r, text) in zip(SPEEDS, res):
+            print(f"porous, up = {up:g} m/s:\n{text}")
+            self.assertIsNotNone(r, text)
+            with self.subTest(up=up):
+                self.assertLess(abs(r["up"] / up - 1.0), 0.001)
+                self.assertGreaterEqual(r["frames"], 12)
+                self.assertGreaterEqual(r["release_frames"], 6)
+                for k in ("p", "rho", "e", "Us"):
+                    self.assertLess(abs(r[k + "_ratio"] - 1.0), 0.01, k)
+                self.assertLess(abs(r["u_fs_ratio"] - 1.0), 0.02)
 
 
 if __name__ == "__main__":

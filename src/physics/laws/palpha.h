@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// The P-alpha model of porous matter (physics/palpha.h: Herrmann 1969;
+// Carroll & Holt 1972; Jutzi, Benz & Michel 2008) on Tillotson's EOS of the
+// matrix (physics/tillotson.h), as a material's EOS (eos palpha): the
+// material's density is the porous matter's, rho0 = rho_s0/alpha_0, and the
+// matrix's reference density rho_s0 = alpha_0 rho0; the atoms carry the
+// specific internal energy e (the compaction's work is in it) and, as
+// history, the distension alpha and the pressure of its last step.  The sound
+// speed: h(alpha) times the matrix's at (alpha rho, e) (Jutzi et al.'s linear
+// c(alpha) between c_e and c_0, which the matrix's rises from where it is
+// compressed).  K(rho), for a shear_ratio, is rho c_e^2 (the porous matter's
+// elastic modulus at its sound speed); the cold energy the matrix's at
+// alpha rho per unit mass.
+#pragma once
+
+#include "../eos.h"
+#include "../law.h"
+#include "../palpha.h"
+#include "tillotson.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssph {
+
+class PAlphaEos final : public Eos {
+ public:
+  enum { ALPHA, PALPHA };
+  PAlphaEos(const TillotsonParams &matrix, const PAlphaParams &q, double rho0)
+      : matrix_(matrix), q_(q), rho0_(rho0)
+  {
+  }
+  bool internal_energy() const override { return true; }
+  void init_state(double *state) const override
+  {
+    state[ALPHA] = q_.alpha0;
+    state[PALPHA] = 0.0;
+  }
+  void evaluate_energy(double rho, double e, double *state, double &p, double &c, double &dp_de) const override
+  {
+    const TillotsonParams &m = matrix_.params();
+    const double alpha = palpha_solve(q_, state[ALPHA], state[PALPHA], rho,
+                                      [&](double rho_s) { return tillotson(m, rho_s, e).p; }, p);
+    state[ALPHA] = alpha;
+    state[PALPHA] = p;
+    double ps, cs, dps_de;
+    matrix_.evaluate_energy(alpha * rho, e, nullptr, ps, cs, dps_de);
+    dp_de = dps_de / alpha;
+    c = palpha_h(q_, alpha) * cs;
+  }
+  void evaluate(double rho, double *state, double &p, double &c) const override
+  {
+    double dp_de;
+    evaluate_energy(rho, 0.0, state, p, c, dp_de);
+  }
+  double bulk_modulus(double rho) const override { return rho * q_.ce * q_.ce; }
+  double specific_energy(double rho, const double *state) const override
+  {
+    return matrix_.specific_energy((state ? state[ALPHA] : q_.alpha0) * rho, nullptr);
+  }
+  double output(int k, double /*rho*/, const double *state) const override
+  {
+    if (k == ALPHA || k == PALPHA) return state ? state[k] : (k == ALPHA ? q_.alpha0 : 0.0);
+    return matrix_.rho0() / (state ? state[ALPHA] : q_.alpha0);    // rho0p
+  }
+  double rho0() const override { return rho0_; }
+  const PAlphaParams &params() const { return q_; }
+
+ private:
+  TillotsonEos matrix_;
+  PAlphaParams q_;
+  double rho0_;
+};
+
+inline LawEntry palpha_law()
+{
+  LawEntry e;
+  e.kind = LawKind::EOS;
+  e.name = "palpha";
+  e.summary = "P-alpha porosity (Herrmann 1969; Jutzi et al. 2008) on Tillotson's matrix";
+  e.reference =
+      "@Article{Jutzi2008,\n author = {M. Jutzi and W. Benz and P. Michel},\n title = {Numerical simulations of "
+      "impacts involving porous bodies {I}. Implementing sub-resolution porosity in a {3D} {SPH} hydrocode},\n"
+      " journal = {Icarus},\n year = 2008,\n volume = 198,\n pages = {242--255}\n}\n\n";
+  e.keys = tillotson_law().keys;    // the matrix's (tillotson_A is its bulk modulus at rho_s0)
+  e.keys.push_back({"palpha_alpha0", "", LawKey::AT_LEAST_ONE, required_key,
+                    "distension :math:`\\alpha_0 = \\rho_{s0}/\\rho_0` of the virgin matter (``density`` is "
+                    ":math:`\\rho_0`)"});
+  e.keys.push_back({"palpha_alphae", "", LawKey::NON_NEGATIVE, 0.0,
+                    "distension :math:`\\alpha_e` of the elastic sound speed; 0: :math:`\\alpha_0`"});
+  e.keys.push_back({"palpha_pe", "Pa", LawKey::POSITIVE, required_key, "elastic limit :math:`p_e`"});
+  e.keys.push_back({"palpha_ps", "Pa", LawKey::POSITIVE, required_key,
+                    "full-compaction pressure :math:`p_s > p_e`"});
+  e.keys.push_back({"palpha_ce", "m/s", LawKey::POSITIVE, required_key,
+                    "elastic sound speed :math:`c_e` of the porous matter at :math:`\\alpha_e`"});
+  e.history = {{"alpha", "", "distension alpha = rho_s/rho", 0.0},
+               {"palpha", "Pa", "pressure of the distension's last step", 0.0}};
+  e.outputs = {{"rho0p", "kg/m^3", "reference density rho_s0/alpha"}};
+  e.make_eos = [](const LawParams &q, double rho0, double stiffness) {
+    const double alpha0 = q("palpha_alpha0");
+    if (!(q("tillotson_Ecv") > q("tillotson_Eiv"))) q.fail("tillotson_Ecv", "must exceed tillotson_Eiv");
+    if (!(q("palpha_ps") > q("palpha_pe"))) q.fail("palpha_ps", "must exceed palpha_pe");
+    const double rho_s0 = alpha0 * rho0;
+    const TillotsonParams m{rho_s0,
+                            stiffness * q("tillotson_A"),
+                            stiffness * q("tillotson_B"),
+                            q("tillotson_E0"),
+                            q("tillotson_Eiv"),
+                            q("tillotson_Ecv"),
+                            q("tillotson_a"),
+                            q("tillotson_b"),
+                            q("tillotson_alpha"),
+                            q("tillotson_beta")};
+    PAlphaParams p;
+    p.alpha0 = alpha0;
+    p.alpha_e = q("palpha_alphae") > 0.0 ? q("palpha_alphae") : alpha0;
+    if (p.alpha_e > alpha0) q.fail("palpha_alphae", "must not exceed palpha_alpha0");
+    p.p_e = q("palpha_pe");
+    p.p_s = q("palpha_ps");
+    p.c0 = std::sqrt(m.A / rho_s0);
+    p.ce = std::sqrt(stiffness) * q("palpha_ce");
+    if (!(p.ce <= p.c0)) q.fail("palpha_ce", "must not exceed the matrix's sound speed sqrt(tillotson_A/(alpha0 rho0))");
+    p.K0 = m.A;
+    return std::make_shared<PAlphaEos>(m, p, rho0);
+  };
+  return e;
+}
+
+}    // namespace ssph

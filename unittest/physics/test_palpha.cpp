@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// The P-alpha model (physics/palpha.h, Jutzi, Benz & Michel 2008) on
+// Tillotson's matrix as a material's EOS (eos palpha, physics/laws/palpha.h):
+// its crush curve and elastic regime, the step's distension as the fixed
+// point it is, and a quasi-static compaction of one particle through the state
+// update that traces the crush curve, unloads elastically, reloads to the
+// curve where it left it and ends on the matrix's EOS when fully compacted.
+#include "physics/laws/palpha.h"
+#include "physics/state_update.h"
+#include "physics/voigt.h"
+
+#include "material_errors.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+using namespace ssph;
+
+namespace {
+
+Material porous(const std::string &change = "")
+{
+  return ssph_test::material_of(ssph_test::material_block("rock.ssph", "basalt_porous", change));
+}
+
+const PAlphaEos &eos_of(const Material &m) { return dynamic_cast<const PAlphaEos &>(*m.eos); }
+
+// one step of a particle (mass 1 kg) under uniform compression at strain rate
+// -rate (negative: expansion) over dt: its density, pressure, e and history move
+struct Particle {
+  double rho, p = 0.0, e = 0.0, hist[8] = {};
+  double S[6] = {0, 0, 0, 0, 0, 0};
+};
+void step(const Material &mat, Particle &a, double rate, double dt)
+{
+  Scheme sc;
+  sc.correction = Correction::OFF;
+  const Plan plan = make_plan(sc, mat.has_strength());
+  double sums[16] = {}, moments[12] = {};
+  for (int k = 0; k < 3; k++) sums[Plan::G + 4 * k] = -rate * a.rho;
+  AtomStep in{&mat, 1.0, sums, moments, a.rho, a.p, a.S, a.hist, nullptr, 0, 1, 1.0, 1.0};
+  in.energy = a.e;
+  AtomUpdate u{};
+  update_atom(sc, plan, 3, dt, in, u);
+  ASSERT_EQ(u.invalid, nullptr) << u.invalid << " " << u.invalid_value << " at rho " << a.rho << " p " << a.p;
+  a.rho = u.rho;
+  a.p = u.p;
+  a.e = u.energy;
+}
+
+}    // namespace
+
+// The crush curve: alpha_0 at p_e, 1 at p_s with a zero slope there, the slope
+// -2 (alpha_0 - 1)/(p_s - p_e) at p_e (their quadratic form); the elastic
+// regime: h(alpha_e) = c_e/c_0, h(1) = 1, d alpha/dp = 0 at alpha = 1 and < 0
+// above it (the pores close elastically under pressure).
+TEST(PAlpha, CrushCurveAndElasticRegime)
+{
+  const PAlphaParams q = eos_of(porous()).params();
+  EXPECT_DOUBLE_EQ(palpha_crush(q, q.p_e), q.alpha0);
+  EXPECT_DOUBLE_EQ(palpha_crush(q, q.p_s), 1.0);
+  EXPECT_DOUBLE_EQ(palpha_crush(q, 0.5 * q.p_e), q.alpha0);
+  EXPECT_DOUBLE_EQ(palpha_crush(q, 2.0 * q.p_s), 1.0);
+  const double d = 1e-6 * (q.p_s - q.p_e);
+  EXPECT_NEAR((palpha_crush(q, q.p_e + d) - palpha_crush(q, q.p_e)) / d, -2.0 * (q.alpha0 - 1.0) / (q.p_s - q.p_e),
+              1e-5 * 2.0 * (q.alpha0 - 1.0) / (q.p_s - q.p_e));
+  EXPECT_NEAR((palpha_crush(q, q.p_s - d) - 1.0) / d, 0.0, 1e-5 * (q.alpha0 - 1.0) / (q.p_s - q.p_e));
+  EXPECT_NEAR(palpha_h(q, q.alpha_e), q.ce / q.c0, 1e-14);
+  EXPECT_DOUBLE_EQ(palpha_h(q, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(palpha_elastic_slope(q, 1.0), 0.0);
+  EXPECT_LT(palpha_elastic_slope(q, q.alpha0), 0.0);
+  EXPECT_DOUBLE_EQ(palpha_sound_speed(q, q.alpha_e), q.ce);
+}
+
+// The step's distension is the fixed point alpha' = step(alpha, p, P(alpha'))
+// with P(a) = p_s(a rho, e)/a, to 1e-12: from the virgin state compressed onto
+// the crush curve, from a compacted state unloaded (elastic), and compressed
+// beyond p_s (alpha' = 1, p' the matrix's).
+TEST(PAlpha, StepIsItsFixedPoint)
+{
+  const Material mat = porous();
+  const PAlphaEos &eos = eos_of(mat);
+  const PAlphaParams q = eos.params();
+  const TillotsonParams m{q.alpha0 * mat.rho0, q.K0, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
+  const double e = 1.0e4;
+  auto P = [&](double a, double rho) { return tillotson(m, a * rho, e).p / a; };
+  struct Case {
+    double alpha, p, rho;
+  } cases[] = {{q.alpha0, 0.0, 1.2 * mat.rho0}, {1.5, 0.5 * q.p_s, 1.1 * mat.rho0 * q.alpha0 / 1.5},
+               {q.alpha0, 0.0, 1.5 * q.alpha0 * mat.rho0}};
+  for (const auto &c : cases) {
+    double p_new;
+    const double a = palpha_solve(q, c.alpha, c.p, c.rho, [&](double rs) { return tillotson(m, rs, e).p; }, p_new);
+    EXPECT_NEAR(p_new, P(a, c.rho), 1e-12 * std::fabs(p_new) + 1e-6);
+    EXPECT_NEAR(a, palpha_step(q, c.alpha, c.p, p_new), 1e-12);
+    EXPECT_GE(a, 1.0);
+  }
+  double p_new;
+  EXPECT_EQ(palpha_solve(q, q.alpha0, 0.0, 1.5 * q.alpha0 * mat.rho0,
+                         [&](double rs) { return tillotson(m, rs, e).p; }, p_new),
+            1.0);
+  EXPECT_NEAR(p_new, tillotson(m, 1.5 * q.alpha0 * mat.rho0, e).p, 1e-9 * p_new);
+}
+
+// One particle compressed slowly (strain rate 10 /s in steps of 1e-5 s, so
+// that p rises by less than 1e-3 of p_s a step) through the state update:
+// above 1.1 p_e its (p, alpha) lie on the crush curve to 1e-9 of alpha_0 - 1
+// (the 1 % and far below); unloaded to p <= 0 from the half of p_s it
+// keeps its alpha but for the elastic change (within 1.05 (alpha^2/K_0)(1/h^2 - 1)
+// p_max) and stays below the curve; reloaded, it stays off the curve until p
+// passes the p_max it left it at (within 1 % of p_s), then follows it again;
+// compressed beyond p_s it is fully compacted, alpha = 1, its pressure the
+// matrix's at rho_s = rho and its e.  And its e is the compaction's work: after
+// the unloading, e > 0 (the loop's area) while the particle is back at p ~ 0.
+TEST(PAlpha, QuasiStaticCompactionTracesTheCrushCurve)
+{
+  const Material mat = porous();
+  const PAlphaEos &eos = eos_of(mat);
+  const PAlphaParams q = eos.params();
+  Particle a;
+  a.rho = mat.rho0;
+  eos.init_state(a.hist);
+  const double dt = 1e-5, rate = 10.0;
+  double worst = 0.0;
+  int on_curve = 0;
+  // load to p_s/2
+  while (a.p < 0.5 * q.p_s) {
+    step(mat, a, rate, dt);
+    if (a.p > 1.1 * q.p_e) {
+      worst = std::max(worst, std::fabs(a.hist[PAlphaEos::ALPHA] - palpha_crush(q, a.p)));
+      on_curve++;
+    }
+  }
+  std::printf("loading: %d steps on the crush curve, largest |alpha - alpha_c(p)| %.3g\n", on_curve, worst);
+  EXPECT_GT(on_curve, 100);
+  EXPECT_LT(worst, 1e-9 * (q.alpha0 - 1.0));
+  const double p_max = a.p, alpha_max = a.hist[PAlphaEos::ALPHA];
+  // unload
+  while (a.p > 0.0) {
+    step(mat, a, -rate, dt);
+    EXPECT_LT(a.hist[PAlphaEos::ALPHA], palpha_crush(q, a.p) + 1e-12);
+  }
+  const double h = palpha_h(q, alpha_max);
+  const double elastic = alpha_max * alpha_max / q.K0 * (1.0 / (h * h) - 1.0) * p_max;
+  std::printf("unloaded from p %.4g Pa at alpha %.6f: alpha %.6f (elastic change bound %.3g), e %.4g J/kg\n", p_max,
+              alpha_max, a.hist[PAlphaEos::ALPHA], elastic, a.e);
+  EXPECT_GE(a.hist[PAlphaEos::ALPHA], alpha_max);
+  EXPECT_LE(a.hist[PAlphaEos::ALPHA] - alpha_max, 1.05 * elastic);    // (the slope grows with alpha: 1.02 of it)
+  EXPECT_GT(a.e, 0.0);
+  // reload: off the curve until p_max
+  double p_met = -1.0;
+  while (a.p < 0.8 * q.p_s) {
+    step(mat, a, rate, dt);
+    const bool on = std::fabs(a.hist[PAlphaEos::ALPHA] - palpha_crush(q, a.p)) < 1e-9;
+    if (on && p_met < 0.0) p_met = a.p;
+  }
+  std::printf("reloaded: back on the crush curve at p %.4g Pa (left it at %.4g)\n", p_met, p_max);
+  EXPECT_NEAR(p_met, p_max, 0.01 * q.p_s);
+  // full compaction
+  while (a.p < 1.5 * q.p_s) step(mat, a, rate, dt);
+  EXPECT_DOUBLE_EQ(a.hist[PAlphaEos::ALPHA], 1.0);
+  const TillotsonParams m{q.alpha0 * mat.rho0, q.K0, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
+  EXPECT_NEAR(a.p, tillotson(m, a.rho, a.e).p, 1e-12 * a.p);
+}
