@@ -46,33 +46,26 @@ def sound_speed(rho, e):
     return np.sqrt(dr + pressure(rho, e) / rho ** 2 * de)
 
 
-def hugoniot_at(rho, rho_a=RHO0):
-    """the principal Hugoniot's p and e at rho from rest at rho_a (fixed point in p: p = p_EOS(rho, p dv/2))"""
-    dv = 1.0 / rho_a - 1.0 / rho
-    p = pressure(rho, 0.0)
-    for _ in range(200):
-        p_new = pressure(rho, 0.5 * p * dv)
-        if abs(p_new - p) <= 1e-14 * abs(p):
-            break
-        p = p_new
-    return p, 0.5 * p * dv
-
-
 def hugoniot(up, alpha0=1.0):
-    """the Hugoniot state of particle speed up from rest at rho0/alpha0 (P-alpha matter of distension
-    alpha0 behind a shock above its full-compaction pressure: the matrix's EOS there): rho, p, e, U_s
-    (bisection in rho)"""
-    rho_a = RHO0 / alpha0
-    lo, hi = rho_a * (1 + 1e-9), 2.0 * RHO0
+    """the Hugoniot state of particle speed up from rest at rho_a = rho0/alpha0 (P-alpha matter of
+    distension alpha0 behind a shock above its full-compaction pressure: the matrix's EOS there):
+    rho, p, e, U_s.  Mass and energy fix p = up^2/(1/rho_a - 1/rho) and e = up^2/2; the EOS then
+    fixes rho, by bisection of p_EOS(rho, e) - p (negative just above rho_a, positive at 2 rho0).
+    (From the porous state the Hugoniot lies at the matrix's limiting compression, where a
+    solution for p at a given rho contracts too slowly to find.)"""
+    rho_a, e = RHO0 / alpha0, 0.5 * up * up
+
+    def f(rho):
+        return pressure(rho, e) - up * up / (1.0 / rho_a - 1.0 / rho)
+    lo, hi = rho_a * (1 + 1e-12), 2.0 * RHO0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
-        p, _ = hugoniot_at(mid, rho_a)
-        if p * (1.0 / rho_a - 1.0 / mid) < up * up:
+        if f(mid) < 0.0:
             lo = mid
         else:
             hi = mid
     rho = 0.5 * (lo + hi)
-    p, e = hugoniot_at(rho, rho_a)
+    p = up * up / (1.0 / rho_a - 1.0 / rho)
     return rho, p, e, p / (rho_a * up)
 
 
@@ -81,9 +74,9 @@ def release(rho, e, steps=20000):
     integral of c/rho drho (the speed the release adds) and the density and e there"""
     def f(r, ee):
         return pressure(r, ee) / r ** 2
-    # the density of p = 0 on the isentrope: march (steps of (rho - rho0)/steps) until the
-    # pressure changes sign, at most down to rho0/2
-    hr = -(rho - RHO0) / steps
+    # the density of p = 0 on the isentrope: march (steps of rho0/steps) until the pressure
+    # changes sign, at most down to rho0/2
+    hr = -RHO0 / steps
     r, ee, u = rho, e, 0.0
     reached = False
     while r + hr > 0.5 * RHO0:

@@ -312,7 +312,7 @@ std::string material_key_table()
         (k.unit.empty() ? "none" : k.unit) + "\n     - " + range + "\n     - " + law + "\n";
   };
   for (const auto &k : material_keys()) row(k, "all");
-  // a key several laws share (a matrix's of a porosity model) is one row, naming each
+  // a key several laws share with the same meaning (a matrix's of a porosity model) is one row, naming each
   std::vector<std::pair<const LawKey *, std::string>> rows;
   for (const auto &e : laws()) {
     const char *kind = e.kind == LawKind::EOS ? "eos "
@@ -320,7 +320,11 @@ std::string material_key_table()
         : e.make_stress_model                 ? "fracture "
                                               : "";
     for (const auto &k : e.keys) {
-      auto it = std::find_if(rows.begin(), rows.end(), [&](const auto &r) { return r.first->name == k.name; });
+      auto it = std::find_if(rows.begin(), rows.end(), [&](const auto &r) {
+        return r.first->name == k.name && r.first->meaning == k.meaning && r.first->unit == k.unit &&
+            r.first->bound == k.bound && (r.first->required() == k.required()) &&
+            (k.required() || r.first->fallback == k.fallback);
+      });
       if (it == rows.end())
         rows.emplace_back(&k, kind + e.name);
       else

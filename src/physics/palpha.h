@@ -83,6 +83,11 @@ double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, c
     pa = P(a);
     return a - palpha_step(q, alpha, p, pa);
   };
+  double p_old;    // (the state's own alpha where nothing moved it: a set-up's evaluation, bit for bit)
+  if (g(alpha, p_old) == 0.0) {
+    p_new = p_old;
+    return alpha;
+  }
   double lo = 1.0, p_lo;
   double g_lo = g(lo, p_lo);
   if (g_lo >= 0.0) {    // (fully compacted)

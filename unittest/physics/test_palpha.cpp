@@ -165,3 +165,21 @@ TEST(PAlpha, QuasiStaticCompactionTracesTheCrushCurve)
   const TillotsonParams m{q.alpha0 * mat.rho0, q.K0, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
   EXPECT_NEAR(a.p, tillotson(m, a.rho, a.e).p, 1e-12 * a.p);
 }
+
+// The keys' errors: alpha_e outside [1, alpha_0]; an elastic sound speed that
+// makes h(alpha_0) <= 0 (alpha_e 1.2, c_e 700 m/s of c_0 3144.7: h = -2.9 --
+// the elastic regime would open the pores under pressure); p_s <= p_e.
+TEST(PAlpha, KeyErrors)
+{
+  auto error = [](const std::string &change) {
+    return ssph_test::material_error(ssph_test::material_block("rock.ssph", "basalt_porous", change));
+  };
+  EXPECT_EQ(error(""), "");
+  EXPECT_NE(error("palpha_alphae 0.5").find("palpha_alphae must lie between 1 and palpha_alpha0"), std::string::npos);
+  EXPECT_NE(error("palpha_alphae 2.5").find("palpha_alphae must lie between 1 and palpha_alpha0"), std::string::npos);
+  std::string two = ssph_test::material_block("rock.ssph", "basalt_porous", "palpha_alphae 1.2");
+  two.replace(two.find("palpha_ce        1572.0"), 22, "palpha_ce        700.0");
+  EXPECT_NE(ssph_test::material_error(two).find("palpha_ce gives h(alpha_0)"), std::string::npos)
+      << ssph_test::material_error(two);
+  EXPECT_NE(error("palpha_ps 1.0e5").find("palpha_ps must exceed palpha_pe"), std::string::npos);
+}

@@ -61,9 +61,9 @@ class ShockTillotson(unittest.TestCase):
     def test_porous_hugoniot(self):
         """The P-alpha basalt (basalt_porous: alpha_0 = 2, crush curve from 1 to 213 MPa) hit at the
         same speeds: behind the shock it is fully compacted, on the Hugoniot of the matrix's EOS from
-        rest at 1350 kg/m^3 (p, rho, e, U_s to 1 %; measured within 0.13 %, the elastic precursor's
+        rest at 1350 kg/m^3 (p, rho, e, U_s to 1 %; measured within 0.14 %, the elastic precursor's
         1 MPa ahead of it 1e-4 .. 1.5e-3 of p); its release at the free face within 2 % (measured
-        0.9836, 0.9995, 0.9992: at 500 m/s the 10 layers read sit in the release fan of the thin
+        0.9842, 1.0005, 0.9999: at 500 m/s the 10 layers read sit in the release fan of the thin
         compacted face, a reading below the face's own speed).  Planted: the crush curve bound left
         out of the step (the pores close only elastically) -- at 1000 m/s U_s and p 1.47 and rho
         0.76 of the Hugoniot's, and the run loses atoms at its end."""

@@ -8,9 +8,9 @@
 // history, the distension alpha and the pressure of its last step.  The sound
 // speed: h(alpha) times the matrix's at (alpha rho, e) (Jutzi et al.'s linear
 // c(alpha) between c_e and c_0, which the matrix's rises from where it is
-// compressed).  K(rho), for a shear_ratio, is rho c_e^2 (the porous matter's
-// elastic modulus at its sound speed); the cold energy the matrix's at
-// alpha rho per unit mass.
+// compressed).  K(rho), for a shear_ratio, is rho c_e^2 (the virgin porous
+// matter's elastic modulus at its sound speed: low for compacted matter); the
+// cold energy the matrix's at alpha rho per unit mass.
 #pragma once
 
 #include "../eos.h"
@@ -114,13 +114,18 @@ inline LawEntry palpha_law()
     PAlphaParams p;
     p.alpha0 = alpha0;
     p.alpha_e = q("palpha_alphae") > 0.0 ? q("palpha_alphae") : alpha0;
-    if (p.alpha_e > alpha0) q.fail("palpha_alphae", "must not exceed palpha_alpha0");
+    if (p.alpha_e > alpha0 || p.alpha_e < 1.0) q.fail("palpha_alphae", "must lie between 1 and palpha_alpha0 (or be 0)");
     p.p_e = q("palpha_pe");
     p.p_s = q("palpha_ps");
     p.c0 = std::sqrt(m.A / rho_s0);
     p.ce = std::sqrt(stiffness) * q("palpha_ce");
     if (!(p.ce <= p.c0)) q.fail("palpha_ce", "must not exceed the matrix's sound speed sqrt(tillotson_A/(alpha0 rho0))");
     p.K0 = m.A;
+    // (h falls linearly in alpha from 1: positive up to alpha_0, or the elastic regime would grow alpha under pressure)
+    if (alpha0 > 1.0 && p.alpha_e == 1.0 && p.ce != p.c0)
+      q.fail("palpha_alphae", "must exceed 1 where palpha_ce differs from the matrix's sound speed");
+    if (!(palpha_h(p, alpha0) > 0.0))
+      q.fail("palpha_ce", "gives h(alpha_0) = 1 + (alpha_0 - 1)(c_e - c_0)/(c_0 (alpha_e - 1)) <= 0");
     return std::make_shared<PAlphaEos>(m, p, rho0);
   };
   return e;
