@@ -136,9 +136,11 @@ namespace {
       const double step = (e - base - k * share * p) / (1.0 - k * share * dp_de);
       e -= step;
       // (done at round-off, or where the steps stop falling at the EOS's own
-      // precision: an EOS that solves for its history, P-alpha's distension)
+      // precision: an EOS that solves for its history, P-alpha's distension,
+      // gives p to a few 1e-14 of its modulus rho c^2, e to k times that)
       const double scale = std::fabs(e) + std::fabs(base) + std::fabs(k * share * p);
-      converged = std::fabs(step) <= 1e-15 * scale || (std::fabs(step) >= 0.5 * last && std::fabs(step) <= 1e-10 * scale);
+      const double floor = 1e-10 * scale + 1e-12 * std::fabs(k) * r * c * c;
+      converged = std::fabs(step) <= 1e-15 * scale || (std::fabs(step) >= 0.5 * last && std::fabs(step) <= floor);
       last = std::fabs(step);
     }
     if (!converged) return std::nan("");
