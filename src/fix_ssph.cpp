@@ -36,6 +36,16 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+namespace {
+// what a force's heat owes an atom over its second half step (fix_ssph.h,
+// heat_kept): its share h of the pairs' heat power (column 6 of the pair's
+// dissipative forces fd) and its own viscous force with the velocity w it took
+inline double heat_to_keep(const double *fd, const double *w)
+{
+  return fd[6] + fd[0] * w[0] + fd[1] * w[1] + fd[2] * w[2];
+}
+}    // namespace
+
 FixSSPH::FixSSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gradient(nullptr), dtv(0.0), dtf(0.0), strain_rate_max(0.0),
     strain_rate_tag(0), pair(nullptr), warned_plastic(false), warned_skin(false),
@@ -786,10 +796,7 @@ void FixSSPH::setup(int)
     } else {
       for (int k = 0; k < 6; k++) fdsave[i][k] = fd ? fd[i][k] : 0.0;
       // (the set-up force's heat, with v(n) for w, is owed over the first half step, in post_integrate)
-      if (heat_kept)
-        heat_kept[i] = fd && pair->ndiss == 7
-            ? fd[i][6] + fd[i][0] * v[i][0] + fd[i][1] * v[i][1] + fd[i][2] * v[i][2]
-            : 0.0;
+      if (heat_kept) heat_kept[i] = fd && pair->ndiss == 7 ? heat_to_keep(fd[i], v[i]) : 0.0;
     }
     for (int k = 0; k < 3; k++) xprev[i][k] = x[i][k];
   }
@@ -895,7 +902,7 @@ void FixSSPH::post_force(int)
     // (the heat owed: the pair's shares over this half step, the rest kept for the next)
     if (heat_shares) {
       heat_due[i] += 0.5 * dtv * fd[i][6];
-      heat_kept[i] = fd[i][6] + fd[i][0] * v_chord[i][0] + fd[i][1] * v_chord[i][1] + fd[i][2] * v_chord[i][2];
+      heat_kept[i] = heat_to_keep(fd[i], v_chord[i]);
     } else if (heat_kept) {
       heat_kept[i] = 0.0;
     }

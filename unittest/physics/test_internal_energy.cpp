@@ -10,6 +10,7 @@
 #include "physics/voigt.h"
 
 #include "material_errors.h"
+#include "particles.h"
 
 #include <gtest/gtest.h>
 
@@ -28,41 +29,12 @@ Material rock(const std::string &name = "basalt_tillotson", const std::string &c
   return ssph_test::material_of(ssph_test::material_block("rock.ssph", name, change));
 }
 
-// the sums of a gradient pass of an atom of density rho that sees the velocity gradient L (B = I)
-struct Sums {
-  double v[16] = {}, m[12] = {};
-  Sums(double rho, const Eigen::Matrix3d &L)
-  {
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) v[Plan::G + 3 * a + b] = rho * L(a, b);
-    sym_to6(rho * Eigen::Matrix3d::Identity(), v + Plan::B);
-    sym_to6(rho * Eigen::Matrix3d::Identity(), m + Plan::BF);
-  }
-};
+using Atom = ssph_test::StateParticle;
 
-struct Atom {
-  double rho, p, e, S[6] = {0, 0, 0, 0, 0, 0};
-};
-
-// one step of the atom (mass 2 kg) under L over dt with the heat q handed over
-AtomUpdate step(const Material &mat, Atom &a, const Eigen::Matrix3d &L, double dt, double q = 0.0,
-                Correction corr = Correction::OFF)
+// one step of the atom (mass 2 kg, set by the tests) under L over dt with the heat q handed over
+AtomUpdate step(const Material &mat, Atom &a, const Eigen::Matrix3d &L, double dt, double q = 0.0)
 {
-  Scheme sc;
-  sc.correction = corr;
-  const Plan plan = make_plan(sc, mat.has_strength());
-  const Sums s(a.rho, L);
-  double hist[8] = {};
-  AtomStep in{&mat, 2.0, s.v, s.m, a.rho, a.p, a.S, hist, nullptr, 0, 1, 1.0, 1.0};
-  in.energy = a.e;
-  in.heat = q;
-  AtomUpdate u{};
-  update_atom(sc, plan, 3, dt, in, u);
-  a.rho = u.rho;
-  a.p = u.p;
-  a.e = u.energy;
-  for (int k = 0; k < 6; k++) a.S[k] = u.S[k];
-  return u;
+  return ssph_test::step_particle(mat, a, L, dt, q);
 }
 
 }    // namespace
@@ -117,7 +89,7 @@ TEST(InternalEnergy, TillotsonIsTheMaterialsEos)
 TEST(InternalEnergy, StepIsTheTrapezoidOfTheWork)
 {
   const Material mat = rock();
-  Atom a{1.05 * basalt.rho0, 0.0, 1.0e5};
+  Atom a{1.05 * basalt.rho0, 0.0, 1.0e5, 2.0};
   a.p = tillotson(basalt, a.rho, a.e).p;
   a.S[3] = 1.0e8;
   Eigen::Matrix3d L = -1.0e4 * Eigen::Matrix3d::Identity();
@@ -171,7 +143,7 @@ TEST(InternalEnergy, CompressionFollowsTheIsentrope)
   for (int j = 0; j < 3; j++) {
     const int N = 50 << j;
     const double dt = T / N;
-    Atom a{basalt.rho0, 0.0, 0.0};
+    Atom a{basalt.rho0, 0.0, 0.0, 2.0};
     for (int k = 0; k < N; k++) {
       // (the summation density's increment: rho' = rho + 3 strain_rate rho dt, the continuity step's exactly)
       step(mat, a, -strain_rate * Eigen::Matrix3d::Identity(), dt);

@@ -10,6 +10,7 @@
 #include "physics/voigt.h"
 
 #include "material_errors.h"
+#include "particles.h"
 
 #include <gtest/gtest.h>
 
@@ -28,27 +29,14 @@ Material porous(const std::string &change = "")
 
 const PAlphaEos &eos_of(const Material &m) { return dynamic_cast<const PAlphaEos &>(*m.eos); }
 
-// one step of a particle (mass 1 kg) under uniform compression at strain rate
-// -rate (negative: expansion) over dt: its density, pressure, e and history move
-struct Particle {
-  double rho, p = 0.0, e = 0.0, hist[8] = {};
-  double S[6] = {0, 0, 0, 0, 0, 0};
-};
+// one step of a particle under uniform compression at strain rate rate
+// (negative: expansion) over dt: its density, pressure, e and history move
+using Particle = ssph_test::StateParticle;
 void step(const Material &mat, Particle &a, double rate, double dt)
 {
-  Scheme sc;
-  sc.correction = Correction::OFF;
-  const Plan plan = make_plan(sc, mat.has_strength());
-  double sums[16] = {}, moments[12] = {};
-  for (int k = 0; k < 3; k++) sums[Plan::G + 4 * k] = -rate * a.rho;
-  AtomStep in{&mat, 1.0, sums, moments, a.rho, a.p, a.S, a.hist, nullptr, 0, 1, 1.0, 1.0};
-  in.energy = a.e;
-  AtomUpdate u{};
-  update_atom(sc, plan, 3, dt, in, u);
-  ASSERT_EQ(u.invalid, nullptr) << u.invalid << " " << u.invalid_value << " at rho " << a.rho << " p " << a.p;
-  a.rho = u.rho;
-  a.p = u.p;
-  a.e = u.energy;
+  const double rho = a.rho, p = a.p;
+  const AtomUpdate u = ssph_test::step_particle(mat, a, -rate * Eigen::Matrix3d::Identity(), dt);
+  ASSERT_EQ(u.invalid, nullptr) << u.invalid << " " << u.invalid_value << " at rho " << rho << " p " << p;
 }
 
 }    // namespace
@@ -84,7 +72,7 @@ TEST(PAlpha, StepIsItsFixedPoint)
   const Material mat = porous();
   const PAlphaEos &eos = eos_of(mat);
   const PAlphaParams q = eos.params();
-  const TillotsonParams m{q.alpha0 * mat.rho0, q.K0, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
+  const TillotsonParams &m = eos.matrix();
   const double e = 1.0e4;
   auto P = [&](double a, double rho) { return tillotson(m, a * rho, e).p / a; };
   struct Case {
@@ -120,8 +108,7 @@ TEST(PAlpha, QuasiStaticCompactionTracesTheCrushCurve)
   const Material mat = porous();
   const PAlphaEos &eos = eos_of(mat);
   const PAlphaParams q = eos.params();
-  Particle a;
-  a.rho = mat.rho0;
+  Particle a{mat.rho0};
   eos.init_state(a.hist);
   const double dt = 1e-5, rate = 10.0;
   double worst = 0.0;
@@ -162,8 +149,7 @@ TEST(PAlpha, QuasiStaticCompactionTracesTheCrushCurve)
   // full compaction
   while (a.p < 1.5 * q.p_s) step(mat, a, rate, dt);
   EXPECT_DOUBLE_EQ(a.hist[PAlphaEos::ALPHA], 1.0);
-  const TillotsonParams m{q.alpha0 * mat.rho0, q.K0, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
-  EXPECT_NEAR(a.p, tillotson(m, a.rho, a.e).p, 1e-12 * a.p);
+  EXPECT_NEAR(a.p, tillotson(eos.matrix(), a.rho, a.e).p, 1e-12 * a.p);
 }
 
 // The keys' errors: alpha_e outside [1, alpha_0]; an elastic sound speed that

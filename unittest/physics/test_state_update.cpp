@@ -33,19 +33,7 @@ Material solid(double mu = 3.0e9)
   return m;
 }
 
-// the sums of a gradient pass of an atom of density rho whose neighbourhood
-// sees the velocity gradient L and the moment matrix B (the pass sums rho G and rho B)
-struct Sums {
-  double v[16] = {}, m[12] = {};
-  Sums(double rho, const Eigen::Matrix3d &L, const Eigen::Matrix3d &B = Eigen::Matrix3d::Identity())
-  {
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) v[Plan::G + 3 * a + b] = rho * L(a, b);
-    sym_to6(rho * B, v + Plan::B);
-    sym_to6(rho * B, m + Plan::BF);
-    sym_to6(rho * B, m + Plan::BA);
-  }
-};
+using ssph_test::Sums;
 
 AtomUpdate step(const Scheme &sc, const Material &mat, const Sums &s, double rho, const double *S, double dt,
                 const StressModel *model = nullptr, double *state = nullptr)

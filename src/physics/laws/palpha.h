@@ -65,6 +65,7 @@ class PAlphaEos final : public Eos {
   }
   double rho0() const override { return rho0_; }
   const PAlphaParams &params() const { return q_; }
+  const TillotsonParams &matrix() const { return matrix_.params(); }
 
  private:
   TillotsonEos matrix_;
@@ -98,19 +99,9 @@ inline LawEntry palpha_law()
   e.outputs = {{"rho0p", "kg/m^3", "reference density rho_s0/alpha"}};
   e.make_eos = [](const LawParams &q, double rho0, double stiffness) {
     const double alpha0 = q("palpha_alpha0");
-    if (!(q("tillotson_Ecv") > q("tillotson_Eiv"))) q.fail("tillotson_Ecv", "must exceed tillotson_Eiv");
     if (!(q("palpha_ps") > q("palpha_pe"))) q.fail("palpha_ps", "must exceed palpha_pe");
     const double rho_s0 = alpha0 * rho0;
-    const TillotsonParams m{rho_s0,
-                            stiffness * q("tillotson_A"),
-                            stiffness * q("tillotson_B"),
-                            q("tillotson_E0"),
-                            q("tillotson_Eiv"),
-                            q("tillotson_Ecv"),
-                            q("tillotson_a"),
-                            q("tillotson_b"),
-                            q("tillotson_alpha"),
-                            q("tillotson_beta")};
+    const TillotsonParams m = tillotson_params(q, rho_s0, stiffness);
     PAlphaParams p;
     p.alpha0 = alpha0;
     p.alpha_e = q("palpha_alphae") > 0.0 ? q("palpha_alphae") : alpha0;

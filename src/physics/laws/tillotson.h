@@ -55,6 +55,24 @@ class TillotsonEos final : public Eos {
   double c0_squared_;
 };
 
+// Tillotson's parameters from a material block's keys, at the reference
+// density rho0, the moduli A and B scaled by the stiffness (also a porosity
+// model's matrix's)
+inline TillotsonParams tillotson_params(const LawParams &q, double rho0, double stiffness)
+{
+  if (!(q("tillotson_Ecv") > q("tillotson_Eiv"))) q.fail("tillotson_Ecv", "must exceed tillotson_Eiv");
+  return {rho0,
+          stiffness * q("tillotson_A"),
+          stiffness * q("tillotson_B"),
+          q("tillotson_E0"),
+          q("tillotson_Eiv"),
+          q("tillotson_Ecv"),
+          q("tillotson_a"),
+          q("tillotson_b"),
+          q("tillotson_alpha"),
+          q("tillotson_beta")};
+}
+
 inline LawEntry tillotson_law()
 {
   LawEntry e;
@@ -77,18 +95,7 @@ inline LawEntry tillotson_law()
             {"tillotson_beta", "", LawKey::NON_NEGATIVE, required_key, "Tillotson's :math:`\\beta`"}};
   e.outputs = {{"rho0p", "kg/m^3", "reference density (rho0)"}};
   e.make_eos = [](const LawParams &q, double rho0, double stiffness) {
-    if (!(q("tillotson_Ecv") > q("tillotson_Eiv"))) q.fail("tillotson_Ecv", "must exceed tillotson_Eiv");
-    TillotsonParams t{rho0,
-                      stiffness * q("tillotson_A"),
-                      stiffness * q("tillotson_B"),
-                      q("tillotson_E0"),
-                      q("tillotson_Eiv"),
-                      q("tillotson_Ecv"),
-                      q("tillotson_a"),
-                      q("tillotson_b"),
-                      q("tillotson_alpha"),
-                      q("tillotson_beta")};
-    return std::make_shared<TillotsonEos>(t);
+    return std::make_shared<TillotsonEos>(tillotson_params(q, rho0, stiffness));
   };
   return e;
 }
