@@ -2,6 +2,8 @@
 // In-process LAMMPS tests of the porous agglomerate: Sirono EOS, von Mises.
 #include "ssph_lammps.h"
 
+#include "physics/palpha.h"
+
 #include "fix_ssph.h"
 #include "modify.h"
 #include "update.h"
@@ -757,62 +759,69 @@ TEST(Porous, DustPistonTracesSigmaAndUnloadsAtK)
 
 // The P-alpha test ice (ice_porous_palpha: distension 1.5, the quadratic crush
 // curve from p_e = 600 Pa to p_s = 1.2e5 Pa on its Tillotson matrix) in the
-// piston block, pushed at 0.1 m/s: no particle's (p, alpha) ever lies above
-// the crush curve (measured 5e-15; bound 1e-9: the step bounds alpha by the
-// curve at its own pressure).  The block rings: at each sample most particles
-// have unloaded a little from the pressure that crushed them (at most 2.3 %
-// on the curve within 1e-6), so the block's mean alpha lies below the mean of
-// the curve at the particles' pressures, by up to 11.7 % of alpha_0 - 1 at
-// 0.1 m/s (13.7 % at 0.2 m/s, 6.8 % at 0.05 m/s: less as the loading slows;
-// bound 20 %; a reading: the curve traces alpha against each particle's peak
-// pressure, which this test does not follow; one particle's compaction
-// traces it to 1e-9, PAlpha.QuasiStaticCompactionTracesTheCrushCurve).
-// Withdrawn, the block stays compacted: <alpha> moves by -0.3 % of
+// piston block, pushed at 0.1 m/s, quasi-static compaction: alpha is the crush
+// curve at the highest pressure a particle has felt (p_peak, followed every
+// step) plus the elastic regime's path from there, d alpha/dp = alpha^2 (1 -
+// 1/h^2)/K_0 (Jutzi, Benz & Michel 2008).  Every particle at every sample
+// lies on that path within 0.15 % of alpha_0 - 1 (bound 0.4 %: the elastic
+// step is explicit in p and the test's slope a two-point mean; without the
+// elastic regime, 10.7 %), and the block's mean alpha on the curve at its
+// particles' peaks within 0.93 % (the elastic rise, ~1.3e-7/Pa times the
+// ~4e4 Pa the ringing unloads; bound 2 %, the 1 % being the path's).
+// Against the curve at the current pressure the mean lies up to 15.6 % below
+// (a reading: the block rings from p ~ 4e4 Pa on, and the curve traces the
+// peak, not the present).  No particle's (p, alpha) lies above the curve
+// (5e-15; bound 1e-9: the step bounds alpha by the curve at its own
+// pressure).  Withdrawn, the block stays compacted: <alpha> moves by -0.5 % of
 // alpha_0 - 1 (its far end still compacting as the withdrawal starts; the
-// elastic rise, c_e/c_0 = 0.77, about +0.9 %), bound 3 % (pores reopening
-// along the curve: ~100 %).
+// elastic rise about +0.9 %), bound 3 % (pores reopening along the curve:
+// ~100 %).  One particle's compaction: PAlpha.QuasiStaticCompactionTracesTheCrushCurve.
 TEST(Porous, PAlphaPistonTracesTheCrushCurve)
 {
   const std::string file = SSPH_POTENTIALS "/elastic.ssph";
   Lmp l;
+  // (each particle's peak pressure: fix ave/atom holds this step's p, which
+  // store/state, defined after it, folds into the maximum)
   l.cmd(piston_block({file + " ice_porous_palpha ice_elastic", 100.0, "ssph viscosity standard", 0.1, 1.0e-4}) +
         "compute a block ssph/atom alpha\ncompute am block reduce ave c_a\nvariable alpha equal c_am\n"
+        "fix now block ave/atom 1 1 1 c_s[2]\nvariable peak atom ternary(f_now>f_peak,f_now,f_peak)\n"
+        "fix peak block store/state 1 v_peak\n"
         "thermo 1000\nrun 0 post no\n");
-  const double alpha0 = 1.5, pe = 600.0, ps = 1.2e5;
-  auto crush = [&](double p) {
-    if (p <= pe) return alpha0;
-    if (p >= ps) return 1.0;
-    const double x = (ps - p) / (ps - pe);
-    return 1.0 + (alpha0 - 1.0) * x * x;
-  };
-  double worst = 0.0, above = 0.0, least_on = 1.0;
+  // the material's numbers (potentials/elastic.ssph): the matrix's K_0 = A, c_0 = sqrt(A/rho_s0)
+  const double alpha0 = 1.5, pe = 600.0, ps = 1.2e5, A = 9.0e5;
+  const ssph::PAlphaParams q{alpha0, alpha0, pe, ps, std::sqrt(A / (alpha0 * 100.0)), 60.0, A};
+  double off_now = 0.0, off_peak = 0.0, off_path = 0.0, above = 0.0;
   int nsample = 0;
   while (l.variable("p") < 0.8 * ps) {
     l.cmd("run 200 post no");
     const double p = l.variable("p");
     if (p < 2.0 * pe || p > 0.8 * ps) continue;
-    const auto a = l.gather("c_a", 1), st = l.gather("c_s", 4);
-    double sum_a = 0.0, sum_c = 0.0;
-    int n = 0, on = 0;
+    const auto a = l.gather("c_a", 1), st = l.gather("c_s", 4), peak = l.gather("f_peak", 1);
+    double sum_now = 0.0, sum_peak = 0.0;
+    int n = 0;
     for (std::size_t i = 0; i < a.size(); i++) {
       if (a[i] == 0.0) continue;    // (a piston's)
-      sum_a += a[i];
-      sum_c += crush(st[4 * i + 1]);
-      above = std::max(above, a[i] - crush(st[4 * i + 1]));
-      if (std::fabs(a[i] - crush(st[4 * i + 1])) < 1e-6) on++;
+      const double pi = st[4 * i + 1], ac = ssph::palpha_crush(q, peak[i]);
+      const double slope = 0.5 * (ssph::palpha_elastic_slope(q, a[i]) + ssph::palpha_elastic_slope(q, ac));
+      sum_now += a[i] - ssph::palpha_crush(q, pi);
+      sum_peak += a[i] - ac;
+      off_path = std::max(off_path, std::fabs(a[i] - ac - slope * (pi - peak[i])) / (alpha0 - 1.0));
+      above = std::max(above, a[i] - ssph::palpha_crush(q, pi));
       n++;
     }
-    worst = std::max(worst, std::fabs(sum_a - sum_c) / n / (alpha0 - 1.0));
-    least_on = std::min(least_on, static_cast<double>(on) / n);
+    off_now = std::max(off_now, std::fabs(sum_now) / n / (alpha0 - 1.0));
+    off_peak = std::max(off_peak, std::fabs(sum_peak) / n / (alpha0 - 1.0));
     nsample++;
   }
   const double alpha_max = l.variable("alpha");
-  std::printf("P-alpha block: %d samples, largest |<alpha> - <alpha_c(p)>| %.4f of alpha_0 - 1, largest alpha above "
-              "the curve %.3g, least share on it %.3f; compacted to <alpha> %.4f\n",
-              nsample, worst, above, least_on, alpha_max);
+  std::printf("P-alpha block, %d samples, of alpha_0 - 1: largest |alpha - alpha_c(p_peak) - elastic path| %.3g, "
+              "|<alpha - alpha_c(p_peak)>| %.4f, |<alpha - alpha_c(p)>| %.4f; alpha above the curve %.3g; "
+              "compacted to <alpha> %.4f\n",
+              nsample, off_path, off_peak, off_now, above, alpha_max);
   EXPECT_GE(nsample, 20);
   EXPECT_LT(above, 1e-9);
-  EXPECT_LT(worst, 0.2);    // (the reading above: a block that never crushed would be off by ~1)
+  EXPECT_LT(off_path, 0.004);
+  EXPECT_LT(off_peak, 0.02);
   l.cmd("unfix push\nfix pull right move linear 0.1 0 0 units box");
   for (int k = 0; k < 600 && l.variable("p") > 0.0; k++) l.cmd("run 100 post no");
   const double rise = (l.variable("alpha") - alpha_max) / (alpha0 - 1.0);
