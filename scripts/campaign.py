@@ -95,6 +95,12 @@ FRACTURE_FLAWS = (("frac", "ice_fracture", "flaws m = 9.6, k = 1.4e38 m^-3 (Benz
                   ("fracnl", "ice_fracture_nonlocal", "flaws m = 9.6 with the non-local strain over 0.41 m"))
 FRACTURE = [(case, suffix, dict(mat=mat), what) for case in ("A_b0.8", "A_b1.2") for suffix, mat, what in FRACTURE_FLAWS]
 SERIES["fracture"] = [dict(_SEQUENCE[case], name=f"{sequence_name(case)}_{suffix}", **o) for case, suffix, o, _ in FRACTURE]
+# Sirono beside P-alpha (doc/collisions.md): the head-on and an oblique impact of series A with
+# correction angular (the accurate series; no sound speed trade, which a material with an internal
+# energy refuses) with the paper's ice on P-alpha, its crush curve Sirono's Sigma (potentials/ice.ssph)
+PALPHA = ("A_b0.0", "A_b0.8")
+SERIES["palpha"] = [dict(c, name=c["name"] + "_palpha", mat="ice_palpha") for c in SERIES["accurate"]
+                    if c["name"] in (n + ACCURATE for n in PALPHA)]
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
                       for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 

@@ -31,6 +31,10 @@ class Eos {
     evaluate(rho, state, p, c);
     dp_de = 0.0;
   }
+  // The modulus of p's round-off at rho, given the speed c of evaluate_energy
+  // (the energy step's Newton iterations stop at it): rho c^2, or an EOS's
+  // stiffer own where it solves for its history.
+  virtual double precision_modulus(double rho, const double * /*state*/, double c) const { return rho * c * c; }
   // Bulk modulus law K(rho) (for a shear modulus given as a ratio to it).
   virtual double bulk_modulus(double rho) const = 0;
   // Specific compression energy u(rho) = int_{rho0}^{rho} p/rho'^2 drho' (elastic EOS;

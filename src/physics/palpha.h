@@ -9,7 +9,11 @@
 // alpha follows the quadratic crush curve while the matter compacts, from
 // the elastic limit p_e to the full-compaction pressure p_s,
 //   alpha_c(p) = 1 + (alpha_0 - 1) (p_s - p)^2/(p_s - p_e)^2   (p_e <= p <= p_s),
-// alpha_0 below p_e and 1 from p_s on; elsewhere (below p_e, and unloading)
+// alpha_0 below p_e and 1 from p_s on, or, with an exponent a > 0, the
+// power-law crush curve of a compressive strength Sigma = p_e (alpha_0/alpha)^a,
+//   alpha_c(p) = alpha_0 (p_e/p)^(1/a)   (p_e <= p <= p_s = p_e alpha_0^a),
+// a porous agglomerate's power-law strength Sigma_0 (rho/rho_0)^a where the
+// matrix is incompressible; elsewhere (below p_e, and unloading)
 // alpha changes elastically,
 //   d alpha/dp = alpha^2/K_0 (1 - 1/h^2),  h = 1 + (alpha - 1)(c_e - c_0)/(c_0 (alpha_e - 1)),
 // with K_0 = rho_s0 c_0^2 the matrix's bulk modulus, c_0 its bulk sound speed
@@ -21,7 +25,13 @@
 // One step from (alpha, p) to the pressure p' the state update gives:
 // alpha' = max(1, min(alpha + dalpha/dp(alpha) (p' - p), alpha_c(p'))), the
 // elastic step bounded by the crush curve (compaction is irreversible: a
-// state below the curve unloads elastically from its own alpha).
+// state below the curve unloads elastically from its own alpha), for p' >
+// p_e; below p_e the elastic step alone, so that virgin matter in tension
+// opens its pores elastically, alpha > alpha_0, with h held at h(alpha_0).
+// (Capped at alpha_0, as miluphcuda's alpha that never grows, the matter in
+// tension would be its matrix's over alpha: sound speed c_0, not h c_0, 41
+// times the elastic one for the paper's P-alpha ice; the step's Courant
+// condition, from h c_0, fails there and the state diverges.)
 #pragma once
 
 #include <algorithm>
@@ -35,6 +45,7 @@ struct PAlphaParams {
   double p_e, p_s;   // elastic limit and full-compaction pressure
   double c0, ce;     // the matrix's bulk sound speed and the porous matter's at alpha_e
   double K0;         // the matrix's bulk modulus rho_s0 c0^2
+  double a = 0.0;    // the power-law crush curve's exponent (0: the quadratic)
 };
 
 // the crush curve alpha_c(p)
@@ -42,6 +53,7 @@ inline double palpha_crush(const PAlphaParams &q, double p)
 {
   if (p <= q.p_e) return q.alpha0;
   if (p >= q.p_s) return 1.0;
+  if (q.a > 0.0) return std::max(1.0, q.alpha0 * std::pow(q.p_e / p, 1.0 / q.a));
   const double x = (q.p_s - p) / (q.p_s - q.p_e);
   return 1.0 + (q.alpha0 - 1.0) * x * x;
 }
@@ -49,6 +61,7 @@ inline double palpha_crush(const PAlphaParams &q, double p)
 // h(alpha) of the elastic regime: the porous matter's sound speed over the matrix's
 inline double palpha_h(const PAlphaParams &q, double alpha)
 {
+  alpha = std::min(alpha, q.alpha0);    // (beyond alpha_0 only in tension: h(alpha_0))
   return q.alpha_e > 1.0 ? 1.0 + (alpha - 1.0) * (q.ce - q.c0) / (q.c0 * (q.alpha_e - 1.0)) : 1.0;
 }
 
@@ -66,59 +79,64 @@ inline double palpha_sound_speed(const PAlphaParams &q, double alpha) { return q
 inline double palpha_step(const PAlphaParams &q, double alpha, double p, double p_new)
 {
   const double elastic = alpha + palpha_elastic_slope(q, alpha) * (p_new - p);
-  return std::max(1.0, std::min(elastic, palpha_crush(q, p_new)));
+  return std::max(1.0, p_new > q.p_e ? std::min(elastic, palpha_crush(q, p_new)) : elastic);
 }
 
-// The distension and pressure of a step at bulk density rho: alpha' with
-// alpha' = palpha_step(alpha, p, P(alpha')), P(a) = p_s(a rho, e)/a the
-// pressure at distension a (matrix(rho_s) gives p_s).  P rises with a and
-// palpha_step falls with p', so g(a) = a - palpha_step(alpha, p, P(a)) rises:
-// one root, between 1 and the step's value at P(1); the Illinois variant of
-// regula falsi, to 1e-14 in alpha.  Returns alpha'; p_new its pressure.
+// d alpha_c/dp on the crush curve (p_e < p < p_s)
+inline double palpha_crush_slope(const PAlphaParams &q, double p)
+{
+  if (q.a > 0.0) return -palpha_crush(q, p) / (q.a * p);
+  return -2.0 * (q.alpha0 - 1.0) * (q.p_s - p) / ((q.p_s - q.p_e) * (q.p_s - q.p_e));
+}
+
+// The distension and pressure of a step at bulk density rho: alpha' =
+// palpha_step(alpha, p, p') with p' = P(alpha'), P(a) = p_s(a rho, e)/a the
+// pressure at distension a (matrix(rho_s) gives p_s and dp_s/drho_s, a
+// TillotsonState).  Solved in p': the step's alpha(p') falls with p' and P
+// rises with a, so F(p') = P(alpha(p')) - p' falls, with F' = P'(a)
+// alpha'(p') - 1 <= -1: one root, found by Newton's method from P(alpha)
+// (the steep crush curve, d alpha/dp times dP/d alpha ~ 1e4, makes a solve in
+// alpha crawl), kept in the bracket F's signs give (bisection where a step
+// leaves it), to round-off in p'.  Returns alpha' = alpha(p'); p_new =
+// P(alpha'), its own pressure.
 template <class Matrix>
 double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, const Matrix &matrix, double &p_new)
 {
-  auto P = [&](double a) { return matrix(a * rho) / a; };
-  auto g = [&](double a, double &pa) {
-    pa = P(a);
-    return a - palpha_step(q, alpha, p, pa);
+  auto P = [&](double a, double &dP_da) {
+    const auto s = matrix(a * rho);
+    dP_da = (rho * s.dp_drho - s.p / a) / a;
+    return s.p / a;
   };
-  double p_old;    // (the state's own alpha where nothing moved it: a set-up's evaluation, bit for bit)
-  if (g(alpha, p_old) == 0.0) {
-    p_new = p_old;
+  const double slope = palpha_elastic_slope(q, alpha);
+  auto alpha_of = [&](double pp, double &da_dp) {    // (palpha_step, with its slope in p')
+    const double a = palpha_step(q, alpha, p, pp);
+    da_dp = a == 1.0 ? 0.0 : a == alpha + slope * (pp - p) ? slope : palpha_crush_slope(q, pp);
+    return a;
+  };
+  double dP, da;
+  double pp = P(alpha, dP);
+  if (alpha_of(pp, da) == alpha) {    // (nothing moved it: a set-up's evaluation keeps alpha bit for bit)
+    p_new = pp;
     return alpha;
   }
-  double lo = 1.0, p_lo;
-  double g_lo = g(lo, p_lo);
-  if (g_lo >= 0.0) {    // (fully compacted)
-    p_new = p_lo;
-    return 1.0;
+  double lo = -HUGE_VAL, hi = HUGE_VAL;
+  for (int it = 0; it < 100; it++) {
+    const double a = alpha_of(pp, da);
+    const double F = P(a, dP) - pp;
+    // (done at P's round-off: its matrix pressure K_0 mu rounds mu to 1e-16)
+    if (std::fabs(F) <= 1e-15 * (std::fabs(pp) + q.K0 / a)) break;
+    (F > 0.0 ? lo : hi) = pp;
+    // (where the matrix's P(a) does not rise, as in Tillotson's expanded hot
+    // matter, the fixed point's step p' -> P(alpha(p')), F' = -1)
+    const double dF = dP * da - 1.0;
+    double next = pp - F / (dF < -1.0 ? dF : -1.0);
+    if (std::fabs(next - pp) <= 4e-16 * std::fabs(pp)) break;    // (p' itself at round-off)
+    // (a step leaves the bracket only towards its other, then finite, end)
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    pp = next;
   }
-  double hi = std::max(alpha, palpha_step(q, alpha, p, p_lo)), p_hi;
-  double g_hi = g(hi, p_hi);
-  if (g_hi <= 0.0) {
-    p_new = p_hi;
-    return hi;
-  }
-  int side = 0;
-  double a = lo, pa = p_lo;
-  for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; it++) {
-    a = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    const double ga = g(a, pa);
-    if (ga == 0.0) break;
-    if (ga < 0.0) {
-      lo = a;
-      g_lo = ga;
-      if (side == -1) g_hi *= 0.5;
-      side = -1;
-    } else {
-      hi = a;
-      g_hi = ga;
-      if (side == 1) g_lo *= 0.5;
-      side = 1;
-    }
-  }
-  p_new = pa;
+  const double a = alpha_of(pp, da);
+  p_new = P(a, dP);
   return a;
 }
 

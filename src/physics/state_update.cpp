@@ -137,9 +137,9 @@ namespace {
       e -= step;
       // (done at round-off, or where the steps stop falling at the EOS's own
       // precision: an EOS that solves for its history, P-alpha's distension,
-      // gives p to a few 1e-14 of its modulus rho c^2, e to k times that)
+      // gives p to a few 1e-14 of its precision modulus, e to k times that)
       const double scale = std::fabs(e) + std::fabs(base) + std::fabs(k * share * p);
-      const double floor = 1e-10 * scale + 1e-12 * std::fabs(k) * r * c * c;
+      const double floor = 1e-10 * scale + 1e-12 * std::fabs(k) * eos.precision_modulus(r, scratch, c);
       converged = std::fabs(step) <= 1e-15 * scale || (std::fabs(step) >= 0.5 * last && std::fabs(step) <= floor);
       last = std::fabs(step);
     }

@@ -768,7 +768,7 @@ TEST(Porous, DustPistonTracesSigmaAndUnloadsAtK)
 // elastic regime, 10.7 %), and the block's mean alpha on the curve at its
 // particles' peaks within 0.93 % (the elastic rise, ~1.3e-7/Pa times the
 // ~4e4 Pa the ringing unloads; bound 2 %, the 1 % being the path's).
-// Against the curve at the current pressure the mean lies up to 15.6 % below
+// Against the curve at the current pressure the mean lies up to 15.5 % below
 // (a reading: the block rings from p ~ 4e4 Pa on, and the curve traces the
 // peak, not the present).  No particle's (p, alpha) lies above the curve
 // (5e-15; bound 1e-9: the step bounds alpha by the curve at its own

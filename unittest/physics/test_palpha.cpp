@@ -81,14 +81,14 @@ TEST(PAlpha, StepIsItsFixedPoint)
                {q.alpha0, 0.0, 1.5 * q.alpha0 * mat.rho0}};
   for (const auto &c : cases) {
     double p_new;
-    const double a = palpha_solve(q, c.alpha, c.p, c.rho, [&](double rs) { return tillotson(m, rs, e).p; }, p_new);
+    const double a = palpha_solve(q, c.alpha, c.p, c.rho, [&](double rs) { return tillotson(m, rs, e); }, p_new);
     EXPECT_NEAR(p_new, P(a, c.rho), 1e-12 * std::fabs(p_new) + 1e-6);
     EXPECT_NEAR(a, palpha_step(q, c.alpha, c.p, p_new), 1e-12);
     EXPECT_GE(a, 1.0);
   }
   double p_new;
   EXPECT_EQ(palpha_solve(q, q.alpha0, 0.0, 1.5 * q.alpha0 * mat.rho0,
-                         [&](double rs) { return tillotson(m, rs, e).p; }, p_new),
+                         [&](double rs) { return tillotson(m, rs, e); }, p_new),
             1.0);
   EXPECT_NEAR(p_new, tillotson(m, 1.5 * q.alpha0 * mat.rho0, e).p, 1e-9 * p_new);
 }
@@ -152,6 +152,104 @@ TEST(PAlpha, QuasiStaticCompactionTracesTheCrushCurve)
   EXPECT_NEAR(a.p, tillotson(eos.matrix(), a.rho, a.e).p, 1e-12 * a.p);
 }
 
+// The power-law crush curve (palpha_exponent a) is an agglomerate's
+// compressive strength: the paper's P-alpha ice (ice.ssph ice_palpha: p_e =
+// 600 Pa, a = 6, alpha_0 = 9.17 on Tillotson's solid ice) compacted
+// quasi-statically to rho = 300 kg/m^3 lies on alpha_c(p) = alpha_0
+// (p_e/p)^(1/a) (9.5e-10 of alpha_0 - 1: the energy step's Newton tolerance;
+// bound 1e-8; without the exponent 0.21) and so on the paper's Sigma(rho) =
+// 600 Pa (rho/rho0)^6 up to the matrix's own compression: rho_s/rho_s0 - 1 ~
+// alpha p/A, Sigma/p - 1 ~ 6 alpha p/A (measured 0.994 of it; bound 1.05 of
+// it and 1e-3 overall).  p_s = p_e alpha_0^a, where alpha reaches 1.
+TEST(PAlpha, PowerLawCrushCurveIsTheAgglomeratesStrength)
+{
+  const Material mat = ssph_test::material_of(ssph_test::material_block("ice.ssph", "ice_palpha", ""));
+  const PAlphaEos &eos = eos_of(mat);
+  const PAlphaParams q = eos.params();
+  EXPECT_DOUBLE_EQ(q.p_s, 600.0 * std::pow(9.17, 6.0));
+  const double A = eos.matrix().A;
+  Particle a{mat.rho0};
+  eos.init_state(a.hist);
+  double on = 0.0, worst = 0.0, overall = 0.0;
+  int n = 0;
+  while (a.rho < 300.0) {
+    step(mat, a, 10.0, 1e-4);
+    if (a.p < 1.1 * q.p_e) continue;
+    const double alpha = a.hist[PAlphaEos::ALPHA], sigma = 600.0 * std::pow(a.rho / 100.0, 6.0);
+    on = std::max(on, std::fabs(alpha - palpha_crush(q, a.p)) / (q.alpha0 - 1.0));
+    const double off = sigma / a.p - 1.0, matrix = 6.0 * alpha * a.p / A;
+    worst = std::max(worst, std::fabs(off) / matrix);
+    overall = std::max(overall, std::fabs(off));
+    n++;
+  }
+  std::printf("%d steps to rho %.1f: |alpha - alpha_c(p)| %.3g of alpha_0 - 1; |Sigma/p - 1| up to %.3g, %.4f of "
+              "6 alpha p/A\n", n, a.rho, on, overall, worst);
+  EXPECT_GT(n, 100);
+  EXPECT_LT(on, 1e-8);
+  EXPECT_LT(worst, 1.05);
+  EXPECT_LT(overall, 1e-3);
+}
+
+// Why the paper's P-alpha ice takes the power-law crush curve: Jutzi et al.'s
+// quadratic cannot follow Sirono's Sigma(rho) = 600 Pa (rho/rho0)^6 where the
+// paper's collisions compact (600 Pa to 40 kPa, rho 100 to 200 kg/m^3).
+// With p_e = 600 Pa and alpha_0 = 9.17 fixed (both curves start there), the
+// best p_s (the minimax over 1e3 to 1e7 Pa) still leaves its density
+// rho_s0/alpha_c(p) off Sirono's by 24.7 % (bound: above 20 %, the curves'
+// shapes, p^(1/6) against a parabola in p; the power law: 0, and
+// PowerLawCrushCurveIsTheAgglomeratesStrength).
+TEST(PAlpha, QuadraticCrushCurveCannotFollowTheAgglomerate)
+{
+  const double alpha0 = 9.17, pe = 600.0;
+  double best = 1e300, best_ps = 0.0;
+  for (int k = 0; k <= 3000; k++) {
+    PAlphaParams q{alpha0, alpha0, pe, 1e3 * std::pow(1e4, k / 3000.0), 1.0, 1.0, 1.0};
+    if (q.p_s <= pe) continue;
+    double worst = 0.0;
+    for (int i = 0; i <= 400; i++) {
+      const double p = pe * std::pow(4e4 / pe, i / 400.0);
+      const double rho_sirono = 100.0 * std::pow(p / 600.0, 1.0 / 6.0), rho = 917.0 / palpha_crush(q, p);
+      worst = std::max(worst, std::fabs(rho / rho_sirono - 1.0));
+    }
+    if (worst < best) {
+      best = worst;
+      best_ps = q.p_s;
+    }
+  }
+  std::printf("the quadratic crush curve's best p_s %.4g Pa: density off Sirono's by up to %.4f\n", best_ps, best);
+  EXPECT_GT(best, 0.2);
+  EXPECT_LT(best, 0.3);
+}
+
+// Near rest the P-alpha ice's step is noise-limited: alpha, solved to 1e-14,
+// moves p by the matrix's modulus over alpha (rho c_s^2, 1700 times the porous
+// rho c^2 of its sound speed h c_s), and the energy step's Newton iterations
+// must stop there (Eos::precision_modulus): compressed from rest at 41 rates
+// from 0.1 to 10 per second in 40 steps of 5e-4 s (the paper's collisions at
+// contact), every step is valid and e is the trapezoid of the pressure work,
+// the sum of (p/rho^2 + p'/rho'^2)(rho' - rho)/2 (within 1.1e-10; bound 1e-9:
+// the Newton tolerance; with rho c^2 as the floor's modulus a state is invalid).
+TEST(PAlpha, StepsNearRestAtTheEosPrecision)
+{
+  const Material mat = ssph_test::material_of(ssph_test::material_block("ice.ssph", "ice_palpha", ""));
+  double worst = 0.0;
+  for (int i = 0; i <= 40; i++) {
+    const double rate = 0.1 * std::pow(100.0, i / 40.0);
+    Particle a{mat.rho0};
+    mat.eos->init_state(a.hist);
+    double work = 0.0;
+    for (int k = 0; k < 40; k++) {
+      const double rho = a.rho, p = a.p;
+      step(mat, a, rate, 5e-4);
+      if (HasFatalFailure()) return;
+      work += 0.5 * (p / (rho * rho) + a.p / (a.rho * a.rho)) * (a.rho - rho);
+    }
+    worst = std::max(worst, std::fabs(a.e / work - 1.0));
+  }
+  std::printf("41 rates, 40 steps each: e against the pressure work within %.3g\n", worst);
+  EXPECT_LT(worst, 1e-9);
+}
+
 // The keys' errors: alpha_e outside [1, alpha_0]; an elastic sound speed that
 // makes h(alpha_0) <= 0 (alpha_e 1.2, c_e 700 m/s of c_0 3144.7: h = -2.9 --
 // the elastic regime would open the pores under pressure); p_s <= p_e.
@@ -168,4 +266,12 @@ TEST(PAlpha, KeyErrors)
   EXPECT_NE(ssph_test::material_error(two).find("palpha_ce gives h(alpha_0)"), std::string::npos)
       << ssph_test::material_error(two);
   EXPECT_NE(error("palpha_ps 1.0e5").find("palpha_ps must exceed palpha_pe"), std::string::npos);
+  EXPECT_NE(error("palpha_ps 0").find("palpha_ps is required for the quadratic crush curve"), std::string::npos);
+  EXPECT_NE(error("palpha_exponent 6").find("palpha_ps is p_e alpha_0^a with palpha_exponent"), std::string::npos);
+  auto ice = [](const std::string &change) {
+    return ssph_test::material_error(ssph_test::material_block("ice.ssph", "ice_palpha", change));
+  };
+  EXPECT_EQ(ice(""), "");
+  EXPECT_NE(ice("palpha_alpha0 1.0").find("palpha_alpha0 must exceed 1 for a power-law crush curve"), std::string::npos)
+      << ice("palpha_alpha0 1.0");
 }

@@ -40,7 +40,7 @@ class PAlphaEos final : public Eos {
   {
     const TillotsonParams &m = matrix_.params();
     const double alpha = palpha_solve(q_, state[ALPHA], state[PALPHA], rho,
-                                      [&](double rho_s) { return tillotson(m, rho_s, e).p; }, p);
+                                      [&](double rho_s) { return tillotson(m, rho_s, e); }, p);
     state[ALPHA] = alpha;
     state[PALPHA] = p;
     double ps, cs, dps_de;
@@ -52,6 +52,12 @@ class PAlphaEos final : public Eos {
   {
     double dp_de;
     evaluate_energy(rho, 0.0, state, p, c, dp_de);
+  }
+  // (alpha, solved to 1e-14, moves p by the matrix's modulus over alpha, rho c_s^2, not the porous rho c^2)
+  double precision_modulus(double rho, const double *state, double c) const override
+  {
+    const double cs = c / palpha_h(q_, state[ALPHA]);
+    return rho * cs * cs;
   }
   double bulk_modulus(double rho) const override { return rho * q_.ce * q_.ce; }
   double specific_energy(double rho, const double *state) const override
@@ -90,16 +96,24 @@ inline LawEntry palpha_law()
   e.keys.push_back({"palpha_alphae", "", LawKey::NON_NEGATIVE, 0.0,
                     "distension :math:`\\alpha_e` of the elastic sound speed; 0: :math:`\\alpha_0`"});
   e.keys.push_back({"palpha_pe", "Pa", LawKey::POSITIVE, required_key, "elastic limit :math:`p_e`"});
-  e.keys.push_back({"palpha_ps", "Pa", LawKey::POSITIVE, required_key,
-                    "full-compaction pressure :math:`p_s > p_e`"});
+  e.keys.push_back({"palpha_ps", "Pa", LawKey::NON_NEGATIVE, 0.0,
+                    "full-compaction pressure :math:`p_s > p_e` of the quadratic crush curve (required for it); "
+                    "0 with ``palpha_exponent``: :math:`p_e\\alpha_0^a`"});
+  e.keys.push_back({"palpha_exponent", "", LawKey::NON_NEGATIVE, 0.0,
+                    "exponent :math:`a` of the power-law crush curve :math:`\\alpha_c = \\alpha_0 (p_e/p)^{1/a}` "
+                    "(the power-law strength :math:`\\Sigma_0\\varphi^a` of an agglomerate); 0: Jutzi et al.'s quadratic"});
   e.keys.push_back({"palpha_ce", "m/s", LawKey::POSITIVE, required_key,
                     "elastic sound speed :math:`c_e` of the porous matter at :math:`\\alpha_e`"});
   e.history = {{"alpha", "", "distension alpha = rho_s/rho", 0.0},
                {"palpha", "Pa", "pressure of the distension's last step", 0.0}};
   e.outputs = {{"rho0p", "kg/m^3", "reference density rho_s0/alpha"}};
   e.make_eos = [](const LawParams &q, double rho0, double stiffness) {
-    const double alpha0 = q("palpha_alpha0");
-    if (!(q("palpha_ps") > q("palpha_pe"))) q.fail("palpha_ps", "must exceed palpha_pe");
+    const double alpha0 = q("palpha_alpha0"), a = q("palpha_exponent");
+    const double ps = a > 0.0 ? q("palpha_pe") * std::pow(alpha0, a) : q("palpha_ps");
+    if (a > 0.0 && q("palpha_ps") != 0.0) q.fail("palpha_ps", "is p_e alpha_0^a with palpha_exponent (give 0 or leave it out)");
+    if (a == 0.0 && ps == 0.0) q.fail("palpha_ps", "is required for the quadratic crush curve (or give palpha_exponent)");
+    if (!(ps > q("palpha_pe")))
+      q.fail(a > 0.0 ? "palpha_alpha0" : "palpha_ps", a > 0.0 ? "must exceed 1 for a power-law crush curve" : "must exceed palpha_pe");
     const double rho_s0 = alpha0 * rho0;
     const TillotsonParams m = tillotson_params(q, rho_s0, stiffness);
     PAlphaParams p;
@@ -107,7 +121,8 @@ inline LawEntry palpha_law()
     p.alpha_e = q("palpha_alphae") > 0.0 ? q("palpha_alphae") : alpha0;
     if (p.alpha_e > alpha0 || p.alpha_e < 1.0) q.fail("palpha_alphae", "must lie between 1 and palpha_alpha0 (or be 0)");
     p.p_e = q("palpha_pe");
-    p.p_s = q("palpha_ps");
+    p.p_s = ps;
+    p.a = a;
     p.c0 = std::sqrt(m.A / rho_s0);
     p.ce = std::sqrt(stiffness) * q("palpha_ce");
     if (!(p.ce <= p.c0)) q.fail("palpha_ce", "must not exceed the matrix's sound speed sqrt(tillotson_A/(alpha0 rho0))");
