@@ -91,8 +91,8 @@ inline double palpha_crush_slope(const PAlphaParams &q, double p)
 
 // The distension and pressure of a step at bulk density rho: alpha' =
 // palpha_step(alpha, p, p') with p' = P(alpha'), P(a) = p_s(a rho, e)/a the
-// pressure at distension a (matrix(rho_s) gives p_s and dp_s/drho_s, a
-// TillotsonState).  Solved in p': the step's alpha(p') falls with p' and P
+// pressure at distension a (matrix(rho_s) gives p_s and dp_s/drho_s as .p
+// and .dp_drho).  Solved in p': the step's alpha(p') falls with p' and P
 // rises with a, so F(p') = P(alpha(p')) - p' falls, with F' = P'(a)
 // alpha'(p') - 1 <= -1: one root, found by Newton's method from P(alpha)
 // (the steep crush curve, d alpha/dp times dP/d alpha ~ 1e4, makes a solve in
@@ -126,7 +126,7 @@ double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, c
     // (done at P's round-off: its matrix pressure K_0 mu rounds mu to 1e-16)
     if (std::fabs(F) <= 1e-15 * (std::fabs(pp) + q.K0 / a)) break;
     (F > 0.0 ? lo : hi) = pp;
-    // (where the matrix's P(a) does not rise, as in Tillotson's expanded hot
+    // (where the matrix's P(a) does not rise, as in a shock EOS's expanded hot
     // matter, the fixed point's step p' -> P(alpha(p')), F' = -1)
     const double dF = dP * da - 1.0;
     double next = pp - F / (dF < -1.0 ? dF : -1.0);
