@@ -564,7 +564,7 @@ def errorbar_sections(docdir, picdir, rel, res):
                                              for k in ("m1", "m2", "ejecta")) + " |")
     if piece_plot(load, list(STATEMENTS), os.path.join(picdir, "pieces.png")):
         L += ["", f"![cumulative mass distributions of the pieces]({rel}/pieces.png)"]
-    return L + isolation_section(load, docdir) + fracture_section(load)
+    return L + isolation_section(load, docdir) + fracture_section(load) + palpha_section(load, docdir)
 
 
 def hertz(K, mu, rho, R, v):
@@ -661,6 +661,55 @@ def isolation_section(load, docdir):
             + rows + ["", "When it moves: Q(t) of the same runs, the plastic work done after 0.2 s and the energy "
                       "budget's error at the end, fractions of the impact energy (from their `.q.dat`).", "", "| run | quantity | quick | paper | fine |",
                       "|---|---|---|---|---|"] + late + [x for p in text for x in ("", " ".join(p.split()))])
+
+
+def _core_seconds(docdir, r, name, s):
+    """a kept run's cost: wall seconds times its MPI ranks (from its log's loop lines)"""
+    f = os.path.join(docdir, "results_" + r, name + ".log")
+    if not s or not s.get("wall_seconds") or not os.path.exists(f):
+        return None
+    with open(f) as fh:
+        procs = [int(m.group(1)) for m in re.finditer(r"Loop time of \S+ on (\d+) procs", fh.read())]
+    return s["wall_seconds"] * max(procs) if procs else None
+
+
+def palpha_section(load, docdir):
+    """Sirono beside P-alpha: the head-on and oblique runs of series A with correction angular and
+    the paper's ice on Sirono's EOS and on P-alpha (series palpha), their quantities at each
+    resolution with the error bars of the statements' table, and the cost of P-alpha (core
+    seconds over Sirono's)"""
+    h = collision_analysis.resolutions()
+    rows = []
+    for case in PALPHA:
+        base = case + ACCURATE
+        for name, what in ((base, "Sirono (`ice`)"), (base + "_palpha", "P-alpha (`ice_palpha`)")):
+            got = {r: load(r, name) for r in RESOLUTIONS}
+            if not any(got.values()):
+                continue
+            cost = []
+            for r in RESOLUTIONS:
+                a, b = _core_seconds(docdir, r, name, got[r]), _core_seconds(docdir, r, base, load(r, base))
+                cost.append(f"{a / b:.1f}" if a and b else "-")
+            for k, key in enumerate(("Q", "rho", "m1", "m2", "ejecta")):
+                label, fmt, f = QUANTITY[key]
+                vals = [report_template.FORMATS[fmt](f(got[r])) if got[r] else "-" for r in RESOLUTIONS]
+                bar = error_bar({r: (got[r], None) for r in RESOLUTIONS}, key, h)
+                rows.append(f"| {name if k == 0 else ''} | {what if k == 0 else ''} | "
+                            f"{' / '.join(got[r]['outcome'] if got[r] else '-' for r in RESOLUTIONS) if k == 0 else ''} | "
+                            f"{label} | {' | '.join(vals)} | {_bar_text(bar, fmt)} | {' / '.join(cost) if k == 0 else ''} |")
+    if not rows:
+        return []
+    return ["", "## Sirono beside P-alpha", "",
+            "The head-on and the b = 0.8 impacts of series A (20 m/s) with `correction angular`, the paper's ice on "
+            "Sirono's EOS (`ice`) and on the P-alpha model over Tillotson's solid ice (`ice_palpha` of "
+            "potentials/ice.ssph: the crush curve Sirono's Sigma, the elastic sound speed rising linearly in alpha "
+            "from 77.46 m/s to the matrix's 3214 m/s, a constant yield stress, no tensile yield), series `palpha` of "
+            "scripts/campaign.py; no speed option (a material with an internal energy refuses `sound_speed`). "
+            "The error bars as in the statements' table; outcomes at quick / paper / fine; the cost is the core "
+            "seconds (wall time times ranks) over those of the Sirono run at quick / paper / fine. "
+            "doc/collisions.md reads them.", "",
+            "| run | EOS | outcome | quantity | quick | paper | fine | value ± error bar | cost |",
+            "|---|---|---|---|---|---|---|---|---|"] + rows
 
 
 def fracture_section(load):

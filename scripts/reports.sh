@@ -13,8 +13,8 @@ if [ "$out" != "$top/doc" ]; then
     cp -r "$top"/data/. "$out"/
 fi
 rep() { if [ "$out" = "$top/doc" ]; then echo; else echo --report "$out/$1"; fi; }
-$py "$top/scripts/campaign.py" --series A,B,sirono,beyond,accurate,errorbars,isolate,fracture --res quick --report-only $(rep results_quick.md)
-$py "$top/scripts/campaign.py" --series A,B,sirono,accurate,errorbars,isolate,fracture --res paper --report-only $(rep results.md)
+$py "$top/scripts/campaign.py" --series A,B,sirono,beyond,accurate,errorbars,isolate,fracture,palpha --res quick --report-only $(rep results_quick.md)
+$py "$top/scripts/campaign.py" --series A,B,sirono,accurate,errorbars,isolate,fracture,palpha --res paper --report-only $(rep results.md)
 $py "$top/scripts/campaign.py" --series convergence,errorbars,isolate,fracture --res fine --report-only $(rep results_fine.md)
 $py "$top/scripts/campaign.py" --series numerics --res quick --report "$out/results_numerics.md" --report-only
 $py "$top/scripts/trade.py" --report-only $(rep trade.md)

@@ -656,6 +656,7 @@ def report(E, records, runs, path, files, rel, quick):
     if not quick:
         L += late_sound_section()
         L += fracture_section()
+        L += palpha_section()
     par = [n for n in records if "_par_" in n and records[n].get("cpu_seconds")]
     if par:
         base = records.get("coll_A_b0.0_base", {}).get("cpu_seconds")
@@ -795,6 +796,46 @@ def fracture_section(datadir=report_template.DATA):
             "the smallest value over the resolutions (what the choice buys in convergence; doc/results.md has the "
             "error bars).", "",
             "| impact | fracture | cost quick / paper / fine | Q | its spread | largest piece | its spread |",
+            "|---|---|---|---|---|---|---|"] + rows + [""]
+
+
+def palpha_section(datadir=report_template.DATA):
+    """P-alpha beside Sirono in the paper's head-on and b = 0.8 impacts (campaign series "palpha",
+    data/results_*): what P-alpha costs in core seconds against Sirono's run at each resolution,
+    and how far Q and the remnant density move across the resolutions"""
+    def load(res, name):
+        f = os.path.join(datadir, "results_" + res, name + ".json")
+        if not os.path.exists(f):
+            return None
+        with open(f) as fh:
+            return json.load(fh)
+    rows = []
+    for case in campaign.PALPHA:
+        base = case + campaign.ACCURATE
+        for name, what in ((base, "Sirono"), (base + "_palpha", "P-alpha")):
+            got = [load(r, name) for r in campaign.RESOLUTIONS]
+            if not any(got):
+                continue
+            cost = []
+            for r, s in zip(campaign.RESOLUTIONS, got):
+                a = campaign._core_seconds(datadir, r, name, s)
+                b = campaign._core_seconds(datadir, r, base, load(r, base))
+                cost.append(f"{a / b:.1f}" if a and b else "-")
+            q = [s["Q_end"] for s in got if s]
+            rho = [s["rho_mean_remnants"] for s in got if s]
+            rows.append(f"| {case} | {what} | {' / '.join(cost)} | {' / '.join(f'{x:.4f}' for x in q)} | "
+                        f"{max(q) - min(q):.4f} | {' / '.join(f'{x:.1f}' for x in rho)} | {max(rho) - min(rho):.1f} |")
+    if not rows:
+        return []
+    return ["## P-alpha in the collisions", "",
+            "The paper's head-on and b = 0.8 impacts with `correction angular`, the ice on Sirono's EOS and on "
+            "P-alpha over Tillotson's ice (`ice_palpha`, series `palpha` of scripts/campaign.py; doc/collisions.md): "
+            "the cost is the core seconds (wall time times ranks) over those of the Sirono run at the same "
+            "resolution, quick / paper / fine where it ran (runs of different sessions on this machine: a reading "
+            "to about 10 %); P-alpha's steps are shorter as its sound speed rises with compaction (h c_0), and each "
+            "solves for alpha inside the internal energy's Newton iterations. The spreads are the largest minus "
+            "the smallest value over the resolutions.", "",
+            "| impact | EOS | cost quick / paper / fine | Q | its spread | remnant density [kg/m^3] | its spread |",
             "|---|---|---|---|---|---|---|"] + rows + [""]
 
 

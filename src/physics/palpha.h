@@ -119,21 +119,34 @@ double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, c
     p_new = pp;
     return alpha;
   }
-  double lo = -HUGE_VAL, hi = HUGE_VAL;
-  for (int it = 0; it < 100; it++) {
+  double lo = -HUGE_VAL, hi = HUGE_VAL, F_last = HUGE_VAL;
+  bool converged = false;
+  pp = p;    // (from the step's start: the crush curve's steep F lands closer from there)
+  for (int it = 0; it < 100 && !converged; it++) {
     const double a = alpha_of(pp, da);
     const double F = P(a, dP) - pp;
     // (done at P's round-off: its matrix pressure K_0 mu rounds mu to 1e-16)
-    if (std::fabs(F) <= 1e-15 * (std::fabs(pp) + q.K0 / a)) break;
+    if (std::fabs(F) <= 1e-15 * (std::fabs(pp) + q.K0 / a)) {
+      converged = true;
+      break;
+    }
     (F > 0.0 ? lo : hi) = pp;
     // (where the matrix's P(a) does not rise, as in a shock EOS's expanded hot
     // matter, the fixed point's step p' -> P(alpha(p')), F' = -1)
     const double dF = dP * da - 1.0;
     double next = pp - F / (dF < -1.0 ? dF : -1.0);
-    if (std::fabs(next - pp) <= 4e-16 * std::fabs(pp)) break;    // (p' itself at round-off)
-    // (a step leaves the bracket only towards its other, then finite, end)
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    // (a Newton step leaves the bracket only towards its other, then finite,
+    // end; on F's kinks, elastic to crush and the clamp at 1, it may cycle:
+    // bisection where |F| has not halved)
+    const bool bracketed = lo > -HUGE_VAL && hi < HUGE_VAL;
+    if (!(next > lo && next < hi) || (bracketed && std::fabs(F) > 0.5 * F_last)) next = 0.5 * (lo + hi);
+    F_last = std::fabs(F);
+    converged = std::fabs(next - pp) <= 4e-16 * std::fabs(pp);    // (p' itself at round-off)
     pp = next;
+  }
+  if (!converged) {    // (the state update flags it)
+    p_new = std::nan("");
+    return alpha;
   }
   const double a = alpha_of(pp, da);
   p_new = P(a, dP);

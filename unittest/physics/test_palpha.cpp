@@ -93,6 +93,45 @@ TEST(PAlpha, StepIsItsFixedPoint)
   EXPECT_NEAR(p_new, tillotson(m, 1.5 * q.alpha0 * mat.rho0, e).p, 1e-9 * p_new);
 }
 
+// The solve on the kinks of F(p') = P(alpha(p')) - p' (elastic to crush,
+// hot matter where the matrix's P(a) falls): two states an independent review
+// found where Newton's steps cycled inside the bracket and the solve stopped
+// 60 % off the root without a sign (the paper's P-alpha ice, hot, on its crush
+// curve compressed by 0.28 %; the porous basalt compressed by 8 %).  Each now
+// converges: alpha' = step(alpha, p, p') with p' = P(alpha') (2e-11: d alpha/dp
+// times the 1e-15 K_0/alpha of P's round-off the solve stops at; bound 1e-10),
+// and on the root of a bisection of F in p' (200 halvings) to 1e-9 in alpha.
+TEST(PAlpha, SolveConvergesOnTheKinks)
+{
+  struct Case {
+    const char *file, *name;
+    double alpha, p, rho, e;
+  } cases[] = {{"ice.ssph", "ice_palpha", 8.7229474947975234, 809.81853786106853, 73.181880339819813, 2500021.32},
+               {"rock.ssph", "basalt_porous", 1.9163255527544905, 4257338.32, 866.0419, 2153336.69}};
+  for (const auto &c : cases) {
+    const Material mat = ssph_test::material_of(ssph_test::material_block(c.file, c.name, ""));
+    const PAlphaEos &eos = eos_of(mat);
+    const PAlphaParams q = eos.params();
+    const TillotsonParams &m = eos.matrix();
+    auto matrix = [&](double rs) { return tillotson(m, rs, c.e); };
+    double p_new;
+    const double a = palpha_solve(q, c.alpha, c.p, c.rho, matrix, p_new);
+    ASSERT_TRUE(std::isfinite(p_new)) << c.name;
+    EXPECT_NEAR(p_new, matrix(a * c.rho).p / a, 1e-12 * std::fabs(p_new)) << c.name;
+    EXPECT_NEAR(a, palpha_step(q, c.alpha, c.p, p_new), 1e-10) << c.name;
+    // the root by bisection: F falls with p'
+    auto F = [&](double pp) {
+      const double ap = palpha_step(q, c.alpha, c.p, pp);
+      return matrix(ap * c.rho).p / ap - pp;
+    };
+    double lo = -1e12, hi = 1e12;
+    for (int k = 0; k < 200; k++) (F(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    const double root = palpha_step(q, c.alpha, c.p, 0.5 * (lo + hi));
+    std::printf("%s: alpha' %.12f (bisection %.12f), p' %.8g Pa\n", c.name, a, root, p_new);
+    EXPECT_NEAR(a, root, 1e-9) << c.name;
+  }
+}
+
 // One particle compressed slowly (strain rate 10 /s in steps of 1e-5 s, so
 // that p rises by less than 1e-3 of p_s a step) through the state update:
 // above 1.1 p_e its (p, alpha) lie on the crush curve to 1e-9 of alpha_0 - 1
