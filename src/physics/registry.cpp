@@ -11,6 +11,7 @@
 #include "laws/linear.h"
 #include "laws/murnaghan.h"
 #include "laws/palpha.h"
+#include "laws/rhopower.h"
 #include "laws/sirono.h"
 #include "laws/tillotson.h"
 #include "laws/vonmises.h"
@@ -25,6 +26,7 @@ const std::vector<LawEntry> &laws()
       murnaghan_law(),
       sirono_law(),
       constant_yield_law(),
+      rhopower_law(),
       vonmises_law(),
       collins_law(),
       geretshauser_law(),

@@ -766,13 +766,13 @@ TEST(Porous, DustPistonTracesSigmaAndUnloadsAtK)
 // lies on that path within 0.15 % of alpha_0 - 1 (bound 0.4 %: the elastic
 // step is explicit in p and the test's slope a two-point mean; without the
 // elastic regime, 10.7 %), and the block's mean alpha on the curve at its
-// particles' peaks within 0.93 % (the elastic rise, ~1.3e-7/Pa times the
+// particles' peaks within 0.97 % (the elastic rise, ~1.3e-7/Pa times the
 // ~4e4 Pa the ringing unloads; bound 2 %, the 1 % being the path's).
-// Against the curve at the current pressure the mean lies up to 15.5 % below
+// Against the curve at the current pressure the mean lies up to 16.5 % below
 // (a reading: the block rings from p ~ 4e4 Pa on, and the curve traces the
 // peak, not the present).  No particle's (p, alpha) lies above the curve
-// (5e-15; bound 1e-9: the step bounds alpha by the curve at its own
-// pressure).  Withdrawn, the block stays compacted: <alpha> moves by -0.5 % of
+// (3e-15; bound 1e-9: the step bounds alpha by the curve at its own
+// pressure).  Withdrawn, the block stays compacted: <alpha> moves by -0.6 % of
 // alpha_0 - 1 (its far end still compacting as the withdrawal starts; the
 // elastic rise about +0.9 %), bound 3 % (pores reopening along the curve:
 // ~100 %).  One particle's compaction: PAlpha.QuasiStaticCompactionTracesTheCrushCurve.

@@ -199,13 +199,18 @@ TEST(PAlpha, QuasiStaticCompactionTracesTheCrushCurve)
 // bound 1e-8; without the exponent 0.21) and so on the paper's Sigma(rho) =
 // 600 Pa (rho/rho0)^6 up to the matrix's own compression: rho_s/rho_s0 - 1 ~
 // alpha p/A, Sigma/p - 1 ~ 6 alpha p/A (measured 0.994 of it; bound 1.05 of
-// it and 1e-3 overall).  p_s = p_e alpha_0^a, where alpha reaches 1.
+// it and 1e-3 overall).  p_s = p_e alpha_0^a, where alpha reaches 1; K(rho) of
+// its shear_ratio rho c^2 along that compaction, rho0 c_e^2 at rho0.
 TEST(PAlpha, PowerLawCrushCurveIsTheAgglomeratesStrength)
 {
   const Material mat = ssph_test::material_of(ssph_test::material_block("ice.ssph", "ice_palpha", ""));
   const PAlphaEos &eos = eos_of(mat);
   const PAlphaParams q = eos.params();
   EXPECT_DOUBLE_EQ(q.p_s, 600.0 * std::pow(9.17, 6.0));
+  // K(rho) for its shear_ratio: rho c^2 at alpha = rho_s0/rho, rho0 c_e^2 at rho0 (the paper's K0 = 6e5 Pa)
+  EXPECT_NEAR(eos.bulk_modulus(100.0), 100.0 * 77.46 * 77.46, 1e-9 * 6e5);
+  EXPECT_NEAR(eos.bulk_modulus(200.0), 200.0 * std::pow(palpha_sound_speed(q, 917.0 / 200.0), 2), 1e-9 * 6e5);
+  EXPECT_NEAR(eos.bulk_modulus(2000.0), 2000.0 * q.c0 * q.c0, 1e-9 * 2000.0 * q.c0 * q.c0);
   const double A = eos.matrix().A;
   Particle a{mat.rho0};
   eos.init_state(a.hist);

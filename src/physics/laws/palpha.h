@@ -8,9 +8,10 @@
 // history, the distension alpha and the pressure of its last step.  The sound
 // speed: h(alpha) times the matrix's at (alpha rho, e) (Jutzi et al.'s linear
 // c(alpha) between c_e and c_0, which the matrix's rises from where it is
-// compressed).  K(rho), for a shear_ratio, is rho c_e^2 (the virgin porous
-// matter's elastic modulus at its sound speed: low for compacted matter); the
-// cold energy the matrix's at alpha rho per unit mass.
+// compressed).  K(rho), for a shear_ratio, is rho (h c_0)^2 at alpha =
+// rho_s0/rho (the elastic modulus of matter compacted from virgin along an
+// incompressible matrix: rho0 c_e^2 at rho0); the cold energy the matrix's at
+// alpha rho per unit mass.
 #pragma once
 
 #include "../eos.h"
@@ -59,7 +60,12 @@ class PAlphaEos final : public Eos {
     const double cs = c / palpha_h(q_, state[ALPHA]);
     return rho * cs * cs;
   }
-  double bulk_modulus(double rho) const override { return rho * q_.ce * q_.ce; }
+  // K(rho) along the compaction of an incompressible matrix, alpha = rho_s0/rho: rho (h c_0)^2
+  double bulk_modulus(double rho) const override
+  {
+    const double c = palpha_sound_speed(q_, std::max(1.0, matrix_.rho0() / rho));
+    return rho * c * c;
+  }
   double specific_energy(double rho, const double *state) const override
   {
     return matrix_.specific_energy((state ? state[ALPHA] : q_.alpha0) * rho, nullptr);
