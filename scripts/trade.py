@@ -21,6 +21,7 @@ reduced grid (the test suite's) and writes its report beside the runs.
 """
 import argparse
 import concurrent.futures
+import functools
 import json
 import math
 import os
@@ -761,16 +762,20 @@ def late_sound_section(docdir=os.path.join(report_template.DATA, "results_paper"
     return L
 
 
+def _kept_run(datadir, res, name):
+    """the summary of a collision run kept for the reports (data/results_<res>/<name>.json), None if not kept"""
+    f = os.path.join(datadir, "results_" + res, name + ".json")
+    if not os.path.exists(f):
+        return None
+    with open(f) as fh:
+        return json.load(fh)
+
+
 def fracture_section(datadir=report_template.DATA):
     """fracture weibull in the paper's oblique impacts (campaign series "fracture", data/results_*):
     for each flaw set, local and non-local, what it costs against the run without fracture at each
     resolution, and how far Q and the largest piece move across the three (what it buys)"""
-    def load(res, name):
-        f = os.path.join(datadir, "results_" + res, name + ".json")
-        if not os.path.exists(f):
-            return None
-        with open(f) as fh:
-            return json.load(fh)
+    load = functools.partial(_kept_run, datadir)
     rows = []
     for case in dict.fromkeys(c for c, *_ in campaign.FRACTURE):
         base = campaign.sequence_name(case)
@@ -803,12 +808,7 @@ def palpha_section(datadir=report_template.DATA):
     """P-alpha beside Sirono in the paper's head-on and b = 0.8 impacts (campaign series "palpha",
     data/results_*): what P-alpha costs in core seconds against Sirono's run at each resolution,
     and how far Q and the remnant density move across the resolutions"""
-    def load(res, name):
-        f = os.path.join(datadir, "results_" + res, name + ".json")
-        if not os.path.exists(f):
-            return None
-        with open(f) as fh:
-            return json.load(fh)
+    load = functools.partial(_kept_run, datadir)
     rows = []
     for case in campaign.PALPHA:
         base = case + campaign.ACCURATE
@@ -823,8 +823,10 @@ def palpha_section(datadir=report_template.DATA):
                 cost.append(f"{a / b:.1f}" if a and b else "-")
             q = [s["Q_end"] for s in got if s]
             rho = [s["rho_mean_remnants"] for s in got if s]
+            one = len(q) == 1    # (no spread of one resolution)
             rows.append(f"| {case} | {what} | {' / '.join(cost)} | {' / '.join(f'{x:.4f}' for x in q)} | "
-                        f"{max(q) - min(q):.4f} | {' / '.join(f'{x:.1f}' for x in rho)} | {max(rho) - min(rho):.1f} |")
+                        f"{'-' if one else f'{max(q) - min(q):.4f}'} | {' / '.join(f'{x:.1f}' for x in rho)} | "
+                        f"{'-' if one else f'{max(rho) - min(rho):.1f}'} |")
     if not rows:
         return []
     return ["## P-alpha in the collisions", "",
