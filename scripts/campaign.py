@@ -99,8 +99,11 @@ SERIES["fracture"] = [dict(_SEQUENCE[case], name=f"{sequence_name(case)}_{suffix
 # correction angular (the accurate series; no sound speed trade, which a material with an internal
 # energy refuses) with the paper's ice on P-alpha, its crush curve Sirono's Sigma (potentials/ice.ssph)
 PALPHA = ("A_b0.0", "A_b0.8")
-SERIES["palpha"] = [dict(c, name=c["name"] + "_palpha", mat="ice_palpha") for c in SERIES["accurate"]
-                    if c["name"] in (n + ACCURATE for n in PALPHA)]
+# (and the paper's ice with P-alpha's tension, Sirono's tensile branch taken out: ice_tension)
+PALPHA_RUNS = (("_palpha", "ice_palpha", "P-alpha (`ice_palpha`)"),
+               ("_tension", "ice_tension", "Sirono with T0 = 6e5 Pa (`ice_tension`)"))
+SERIES["palpha"] = [dict(c, name=c["name"] + suffix, mat=mat) for c in SERIES["accurate"]
+                    if c["name"] in (n + ACCURATE for n in PALPHA) for suffix, mat, _ in PALPHA_RUNS]
 SERIES["numerics"] = [dict(c, name=f"num_{c['name']}_{k}", variant=v, **o)
                       for c in (SERIES["A"][0], SERIES["A"][3], SERIES["A"][4], SERIES["B"][4]) for k, v, o in VARIANTS]
 
@@ -682,7 +685,7 @@ def palpha_section(load, docdir):
     rows = []
     for case in PALPHA:
         base = case + ACCURATE
-        for name, what in ((base, "Sirono (`ice`)"), (base + "_palpha", "P-alpha (`ice_palpha`)")):
+        for name, what in [(base, "Sirono (`ice`)")] + [(base + suffix, what) for suffix, _, what in PALPHA_RUNS]:
             got = {r: load(r, name) for r in RESOLUTIONS}
             if not any(got.values()):
                 continue

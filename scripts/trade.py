@@ -812,7 +812,7 @@ def palpha_section(datadir=report_template.DATA):
     rows = []
     for case in campaign.PALPHA:
         base = case + campaign.ACCURATE
-        for name, what in ((base, "Sirono"), (base + "_palpha", "P-alpha")):
+        for name, what in [(base, "Sirono (`ice`)")] + [(base + suffix, what) for suffix, _, what in campaign.PALPHA_RUNS]:
             got = [load(r, name) for r in campaign.RESOLUTIONS]
             if not any(got):
                 continue
@@ -833,8 +833,9 @@ def palpha_section(datadir=report_template.DATA):
             "The paper's head-on and b = 0.8 impacts with `correction angular`, the ice on Sirono's EOS and on "
             "P-alpha over Tillotson's ice (`ice_palpha`, series `palpha` of scripts/campaign.py; doc/collisions.md): "
             "the cost is the core seconds (wall time times ranks) over those of the Sirono run at the same "
-            "resolution, quick / paper / fine where it ran (runs of different sessions on this machine: a reading "
-            "to about 10 %); P-alpha's steps are shorter as its sound speed rises with compaction (h c_0), and each "
+            "resolution, quick / paper / fine where it ran (runs of different sessions and loads on this machine: a "
+            "reading; the quick `ice_tension` runs shared the two cores with two others, which their 1.2 and 1.3 "
+            "for Sirono's own arithmetic show); P-alpha's steps are shorter as its sound speed rises with compaction (h c_0), and each "
             "solves for alpha inside the internal energy's Newton iterations. The spreads are the largest minus "
             "the smallest value over the resolutions.", "",
             "| impact | EOS | cost quick / paper / fine | Q | its spread | remnant density [kg/m^3] | its spread |",
