@@ -834,7 +834,7 @@ def palpha_section(datadir=report_template.DATA):
             "P-alpha over Tillotson's ice (`ice_palpha`, series `palpha` of scripts/campaign.py; doc/collisions.md): "
             "the cost is the core seconds (wall time times ranks) over those of the Sirono run at the same "
             "resolution, quick / paper / fine where it ran (runs of different sessions and loads on this machine: a "
-            "reading; the quick `ice_tension` runs shared the two cores with two others, which their 1.2 and 1.3 "
+            "reading; the quick `ice_tension` runs shared the two cores with two others, which their cost above 1 "
             "for Sirono's own arithmetic show); P-alpha's steps are shorter as its sound speed rises with compaction (h c_0), and each "
             "solves for alpha inside the internal energy's Newton iterations. The spreads are the largest minus "
             "the smallest value over the resolutions.", "",
