@@ -75,11 +75,15 @@ inline double palpha_elastic_slope(const PAlphaParams &q, double alpha)
 // the sound speed of the porous matter at alpha (c0 h)
 inline double palpha_sound_speed(const PAlphaParams &q, double alpha) { return q.c0 * palpha_h(q, alpha); }
 
-// alpha after a step from (alpha, p) to p'
+// alpha after a step from (alpha, p) to p', with the elastic slope at alpha
+inline double palpha_step(const PAlphaParams &q, double alpha, double p, double p_new, double slope)
+{
+  const double elastic = alpha + slope * (p_new - p);
+  return std::max(1.0, p_new > q.p_e ? std::min(elastic, palpha_crush(q, p_new)) : elastic);
+}
 inline double palpha_step(const PAlphaParams &q, double alpha, double p, double p_new)
 {
-  const double elastic = alpha + palpha_elastic_slope(q, alpha) * (p_new - p);
-  return std::max(1.0, p_new > q.p_e ? std::min(elastic, palpha_crush(q, p_new)) : elastic);
+  return palpha_step(q, alpha, p, p_new, palpha_elastic_slope(q, alpha));
 }
 
 // d alpha_c/dp on the crush curve (p_e < p < p_s)
@@ -94,42 +98,38 @@ inline double palpha_crush_slope(const PAlphaParams &q, double p)
 // pressure at distension a (matrix(rho_s) gives p_s and dp_s/drho_s as .p
 // and .dp_drho).  Solved in p': the step's alpha(p') falls with p' and P
 // rises with a, so F(p') = P(alpha(p')) - p' falls, with F' = P'(a)
-// alpha'(p') - 1 <= -1: one root, found by Newton's method from P(alpha)
-// (the steep crush curve, d alpha/dp times dP/d alpha ~ 1e4, makes a solve in
-// alpha crawl), kept in the bracket F's signs give (bisection where a step
-// leaves it), to round-off in p'.  Returns alpha' = alpha(p'); p_new =
-// P(alpha'), its own pressure.
-template <class Matrix>
-double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, const Matrix &matrix, double &p_new)
+// alpha'(p') - 1 <= -1: one root, found by Newton's method from the step's
+// pressure p (the steep crush curve, d alpha/dp times dP/d alpha ~ 1e4, makes
+// a solve in alpha crawl), kept in the bracket F's signs give (bisection
+// where a step leaves it or |F| has not halved), to round-off in p'.  Returns
+// alpha' = alpha(p'); p_new = P(alpha'), its own pressure; at the matrix's
+// state there (NaN and the state's alpha where it does not converge).
+template <class Matrix, class State>
+double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, const Matrix &matrix, double &p_new,
+                    State &at)
 {
   auto P = [&](double a, double &dP_da) {
-    const auto s = matrix(a * rho);
-    dP_da = (rho * s.dp_drho - s.p / a) / a;
-    return s.p / a;
+    at = matrix(a * rho);
+    dP_da = (rho * at.dp_drho - at.p / a) / a;
+    return at.p / a;
   };
   const double slope = palpha_elastic_slope(q, alpha);
   auto alpha_of = [&](double pp, double &da_dp) {    // (palpha_step, with its slope in p')
-    const double a = palpha_step(q, alpha, p, pp);
+    const double a = palpha_step(q, alpha, p, pp, slope);
     da_dp = a == 1.0 ? 0.0 : a == alpha + slope * (pp - p) ? slope : palpha_crush_slope(q, pp);
     return a;
   };
   double dP, da;
-  double pp = P(alpha, dP);
-  if (alpha_of(pp, da) == alpha) {    // (nothing moved it: a set-up's evaluation keeps alpha bit for bit)
-    p_new = pp;
-    return alpha;
-  }
+  p_new = P(alpha, dP);
+  if (alpha_of(p_new, da) == alpha) return alpha;    // (nothing moved it: a set-up's evaluation keeps alpha bit for bit)
   double lo = -HUGE_VAL, hi = HUGE_VAL, F_last = HUGE_VAL;
-  bool converged = false;
-  pp = p;    // (from the step's start: the crush curve's steep F lands closer from there)
-  for (int it = 0; it < 100 && !converged; it++) {
+  double pp = p;
+  for (int it = 0; it < 100; it++) {
     const double a = alpha_of(pp, da);
-    const double F = P(a, dP) - pp;
+    p_new = P(a, dP);
+    const double F = p_new - pp;
     // (done at P's round-off: its matrix pressure K_0 mu rounds mu to 1e-16)
-    if (std::fabs(F) <= 1e-15 * (std::fabs(pp) + q.K0 / a)) {
-      converged = true;
-      break;
-    }
+    if (std::fabs(F) <= 1e-15 * (std::fabs(pp) + q.K0 / a)) return a;
     (F > 0.0 ? lo : hi) = pp;
     // (where the matrix's P(a) does not rise, as in a shock EOS's expanded hot
     // matter, the fixed point's step p' -> P(alpha(p')), F' = -1)
@@ -141,16 +141,15 @@ double palpha_solve(const PAlphaParams &q, double alpha, double p, double rho, c
     const bool bracketed = lo > -HUGE_VAL && hi < HUGE_VAL;
     if (!(next > lo && next < hi) || (bracketed && std::fabs(F) > 0.5 * F_last)) next = 0.5 * (lo + hi);
     F_last = std::fabs(F);
-    converged = std::fabs(next - pp) <= 4e-16 * std::fabs(pp);    // (p' itself at round-off)
+    if (std::fabs(next - pp) <= 4e-16 * std::fabs(pp)) {    // (p' itself at round-off)
+      const double a_next = alpha_of(next, da);
+      p_new = P(a_next, dP);
+      return a_next;
+    }
     pp = next;
   }
-  if (!converged) {    // (the state update flags it)
-    p_new = std::nan("");
-    return alpha;
-  }
-  const double a = alpha_of(pp, da);
-  p_new = P(a, dP);
-  return a;
+  p_new = std::nan("");    // (the state update flags it)
+  return alpha;
 }
 
 }    // namespace ssph

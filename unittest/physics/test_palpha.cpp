@@ -81,14 +81,17 @@ TEST(PAlpha, StepIsItsFixedPoint)
                {q.alpha0, 0.0, 1.5 * q.alpha0 * mat.rho0}};
   for (const auto &c : cases) {
     double p_new;
-    const double a = palpha_solve(q, c.alpha, c.p, c.rho, [&](double rs) { return tillotson(m, rs, e); }, p_new);
+    TillotsonState at;
+    const double a = palpha_solve(q, c.alpha, c.p, c.rho, [&](double rs) { return tillotson(m, rs, e); }, p_new, at);
     EXPECT_NEAR(p_new, P(a, c.rho), 1e-12 * std::fabs(p_new) + 1e-6);
+    EXPECT_EQ(at.p, tillotson(m, a * c.rho, e).p);    // (the matrix's state at the solution)
     EXPECT_NEAR(a, palpha_step(q, c.alpha, c.p, p_new), 1e-12);
     EXPECT_GE(a, 1.0);
   }
   double p_new;
+  TillotsonState at;
   EXPECT_EQ(palpha_solve(q, q.alpha0, 0.0, 1.5 * q.alpha0 * mat.rho0,
-                         [&](double rs) { return tillotson(m, rs, e); }, p_new),
+                         [&](double rs) { return tillotson(m, rs, e); }, p_new, at),
             1.0);
   EXPECT_NEAR(p_new, tillotson(m, 1.5 * q.alpha0 * mat.rho0, e).p, 1e-9 * p_new);
 }
@@ -115,7 +118,8 @@ TEST(PAlpha, SolveConvergesOnTheKinks)
     const TillotsonParams &m = eos.matrix();
     auto matrix = [&](double rs) { return tillotson(m, rs, c.e); };
     double p_new;
-    const double a = palpha_solve(q, c.alpha, c.p, c.rho, matrix, p_new);
+    TillotsonState at;
+    const double a = palpha_solve(q, c.alpha, c.p, c.rho, matrix, p_new, at);
     ASSERT_TRUE(std::isfinite(p_new)) << c.name;
     EXPECT_NEAR(p_new, matrix(a * c.rho).p / a, 1e-12 * std::fabs(p_new)) << c.name;
     EXPECT_NEAR(a, palpha_step(q, c.alpha, c.p, p_new), 1e-10) << c.name;

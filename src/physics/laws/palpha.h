@@ -40,14 +40,13 @@ class PAlphaEos final : public Eos {
   void evaluate_energy(double rho, double e, double *state, double &p, double &c, double &dp_de) const override
   {
     const TillotsonParams &m = matrix_.params();
+    TillotsonState s;    // (the matrix at the solution)
     const double alpha = palpha_solve(q_, state[ALPHA], state[PALPHA], rho,
-                                      [&](double rho_s) { return tillotson(m, rho_s, e); }, p);
+                                      [&](double rho_s) { return tillotson(m, rho_s, e); }, p, s);
     state[ALPHA] = alpha;
     state[PALPHA] = p;
-    double ps, cs, dps_de;
-    matrix_.evaluate_energy(alpha * rho, e, nullptr, ps, cs, dps_de);
-    dp_de = dps_de / alpha;
-    c = palpha_h(q_, alpha) * cs;
+    dp_de = s.dp_de / alpha;
+    c = palpha_h(q_, alpha) * matrix_.sound_speed(s, alpha * rho);
   }
   void evaluate(double rho, double *state, double &p, double &c) const override
   {

@@ -28,7 +28,12 @@ class TillotsonEos final : public Eos {
     const TillotsonState s = tillotson(q_, rho, e);
     p = s.p;
     dp_de = s.dp_de;
-    c = std::sqrt(std::max(s.sound_speed_squared(rho), c0_squared_));
+    c = sound_speed(s, rho);
+  }
+  // the sound speed of state s at rho, floored at Benz & Asphaug's sqrt(A/rho0)
+  double sound_speed(const TillotsonState &s, double rho) const
+  {
+    return std::sqrt(std::max(s.sound_speed_squared(rho), c0_squared_));
   }
   void evaluate(double rho, double *state, double &p, double &c) const override
   {
