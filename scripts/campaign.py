@@ -676,6 +676,16 @@ def _core_seconds(docdir, r, name, s):
     return s["wall_seconds"] * max(procs) if procs else None
 
 
+def core_seconds_ratios(docdir, load, name, base):
+    """a kept run's core seconds over those of the run `base` at each resolution ("-" where either is missing);
+    load(resolution, run name) -> summary or None"""
+    out = []
+    for r in RESOLUTIONS:
+        a, b = _core_seconds(docdir, r, name, load(r, name)), _core_seconds(docdir, r, base, load(r, base))
+        out.append(f"{a / b:.1f}" if a and b else "-")
+    return out
+
+
 def palpha_section(load, docdir):
     """Sirono beside P-alpha: the head-on and oblique runs of series A with correction angular and
     the paper's ice on Sirono's EOS and on P-alpha (series palpha), their quantities at each
@@ -689,10 +699,7 @@ def palpha_section(load, docdir):
             got = {r: load(r, name) for r in RESOLUTIONS}
             if not any(got.values()):
                 continue
-            cost = []
-            for r in RESOLUTIONS:
-                a, b = _core_seconds(docdir, r, name, got[r]), _core_seconds(docdir, r, base, load(r, base))
-                cost.append(f"{a / b:.1f}" if a and b else "-")
+            cost = core_seconds_ratios(docdir, load, name, base)
             for k, key in enumerate(("Q", "rho", "m1", "m2", "ejecta")):
                 label, fmt, f = QUANTITY[key]
                 vals = [report_template.FORMATS[fmt](f(got[r])) if got[r] else "-" for r in RESOLUTIONS]

@@ -816,11 +816,7 @@ def palpha_section(datadir=report_template.DATA):
             got = [load(r, name) for r in campaign.RESOLUTIONS]
             if not any(got):
                 continue
-            cost = []
-            for r, s in zip(campaign.RESOLUTIONS, got):
-                a = campaign._core_seconds(datadir, r, name, s)
-                b = campaign._core_seconds(datadir, r, base, load(r, base))
-                cost.append(f"{a / b:.1f}" if a and b else "-")
+            cost = campaign.core_seconds_ratios(datadir, load, name, base)
             q = [s["Q_end"] for s in got if s]
             rho = [s["rho_mean_remnants"] for s in got if s]
             one = len(q) == 1    # (no spread of one resolution)
